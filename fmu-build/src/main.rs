@@ -1,0 +1,1 @@
+fn main() { println!("fmu-build: packaging arrives with the FMU issue"); }

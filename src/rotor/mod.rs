@@ -1,0 +1,1 @@
+//! Rotor finite-element model (paper §2.1).
