@@ -1,0 +1,791 @@
+//! The one vocabulary of the model: every parameter, input, output and calculated parameter, with its
+//! name, type, unit, default and description (DESIGN §4, §7).
+//!
+//! The scenario files of the native runner use these names as keys, and the FMI layer builds its
+//! variable table (value references, causality, modelDescription.xml, GUID) from these tables and
+//! nothing else. Names are structured with dots (`rb2.rotor.x`), units are SI; a display unit is the
+//! unit a user reads it in (µm, rpm, kN, cSt).
+
+use std::fmt;
+
+/// The type of a parameter value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    /// An enumeration; the value is the 1-based index into the item names (FMI 2.0 enumerations).
+    Enum(&'static EnumType),
+}
+
+/// An enumeration type: its name in modelDescription.xml and its items (name, description).
+#[derive(Debug, PartialEq)]
+pub struct EnumType {
+    pub name: &'static str,
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+impl EnumType {
+    /// 1-based index of an item name.
+    pub fn index_of(&self, item: &str) -> Option<i32> {
+        self.items
+            .iter()
+            .position(|(n, _)| *n == item)
+            .map(|i| i as i32 + 1)
+    }
+    /// Item name for a 1-based index.
+    pub fn item(&self, index: i32) -> Option<&'static str> {
+        if index >= 1 {
+            self.items.get(index as usize - 1).map(|(n, _)| *n)
+        } else {
+            None
+        }
+    }
+}
+
+pub static FRICTION_MODEL: EnumType = EnumType {
+    name: "FrictionModel",
+    items: &[
+        (
+            "coulomb",
+            "Coulomb friction, constant coefficient, regularised near zero slip",
+        ),
+        (
+            "combined",
+            "combined Coulomb-Stribeck-static friction (paper Fig. 4)",
+        ),
+    ],
+};
+pub static CONTACT_DAMPING: EnumType = EnumType {
+    name: "ContactDamping",
+    items: &[
+        (
+            "linear",
+            "Hertz plus linear damping: K d^1.5 + C dd/dt, C in N s/m",
+        ),
+        (
+            "huntCrossley",
+            "Hunt-Crossley: K d^1.5 (1 + 1.5 C dd/dt), C in s/m",
+        ),
+    ],
+};
+pub static CLEARANCE_CLASS: EnumType = EnumType {
+    name: "ClearanceClass",
+    items: &[
+        ("value", "diametral clearance given by bearing.clearance"),
+        ("zero", "zero radial clearance"),
+        ("C2", "ISO 5753-1 group 2 (mid-range)"),
+        ("normal", "ISO 5753-1 group N (mid-range)"),
+        ("C3", "ISO 5753-1 group 3 (mid-range)"),
+    ],
+};
+pub static SOLVER_METHOD: EnumType = EnumType {
+    name: "SolverMethod",
+    items: &[
+        (
+            "rk4",
+            "classic 4th-order Runge-Kutta at the fixed step solver.step (the paper's method)",
+        ),
+        (
+            "adaptive",
+            "Dormand-Prince 5(4) with error control at solver.tolerance",
+        ),
+    ],
+};
+pub static AMB_MODE: EnumType = EnumType {
+    name: "AmbMode",
+    items: &[
+        (
+            "idealHold",
+            "rotor held centred and spinning without vibration until the drop (paper §3.2)",
+        ),
+        (
+            "forceInputs",
+            "AMB forces from the inputs amb1.Fx ... amb2.Fy act until the drop",
+        ),
+    ],
+};
+
+/// Every enumeration type used by a parameter, in declaration order.
+pub static ENUM_TYPES: &[&EnumType] = &[
+    &FRICTION_MODEL,
+    &CONTACT_DAMPING,
+    &CLEARANCE_CLASS,
+    &SOLVER_METHOD,
+    &AMB_MODE,
+];
+
+/// A parameter value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+/// The default of a parameter (a `const`-friendly [`Value`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Default {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+    /// Item name of an enumeration.
+    Enum(&'static str),
+}
+
+/// One parameter of the model.
+#[derive(Debug)]
+pub struct ParamSpec {
+    pub name: &'static str,
+    pub kind: Kind,
+    pub default: Default,
+    /// SI unit (FMI unit name), "" for none.
+    pub unit: &'static str,
+    /// Display unit, "" for none.
+    pub display_unit: &'static str,
+    /// Inclusive lower bound, if any.
+    pub min: Option<f64>,
+    /// Inclusive upper bound, if any.
+    pub max: Option<f64>,
+    pub description: &'static str,
+}
+
+const fn real(
+    name: &'static str,
+    default: f64,
+    unit: &'static str,
+    display_unit: &'static str,
+    min: Option<f64>,
+    max: Option<f64>,
+    description: &'static str,
+) -> ParamSpec {
+    ParamSpec {
+        name,
+        kind: Kind::Real,
+        default: Default::Real(default),
+        unit,
+        display_unit,
+        min,
+        max,
+        description,
+    }
+}
+
+const fn enumeration(
+    name: &'static str,
+    ty: &'static EnumType,
+    default: &'static str,
+    description: &'static str,
+) -> ParamSpec {
+    ParamSpec {
+        name,
+        kind: Kind::Enum(ty),
+        default: Default::Enum(default),
+        unit: "",
+        display_unit: "",
+        min: None,
+        max: None,
+        description,
+    }
+}
+
+/// 15 000 rpm in rad/s, the paper's initial speed (§3.2).
+pub const PAPER_SPEED: f64 = 15_000.0 * std::f64::consts::PI / 30.0;
+
+/// All parameters. Order is the order of the variables in modelDescription.xml.
+pub static PARAMETERS: &[ParamSpec] = &[
+    ParamSpec {
+        name: "rotor.file",
+        kind: Kind::String,
+        default: Default::String("rotor_default.json"),
+        unit: "",
+        display_unit: "",
+        min: None,
+        max: None,
+        description: "rotor description (JSON): a file name in the FMU's resources folder or an absolute path",
+    },
+    ParamSpec {
+        name: "modes.flexible",
+        kind: Kind::Integer,
+        default: Default::Integer(32),
+        unit: "",
+        display_unit: "",
+        min: Some(0.0),
+        max: None,
+        description: "number of free-free flexible modes kept, counted over both bending planes (even); the 4 rigid-body modes are always kept",
+    },
+    real("speed.initial", PAPER_SPEED, "rad/s", "rpm", Some(0.0), None,
+        "rotor speed at the start and, with the ideal hold, until the drop"),
+    real("drop.time", 0.0, "s", "", None, None,
+        "time at which the AMBs fail (standalone); the Boolean input drop triggers it earlier"),
+    real("drop.decayTime", 0.0, "s", "ms", Some(0.0), None,
+        "time constant of the AMB force decay after the drop; 0 cuts the forces at once (the paper)"),
+    enumeration("amb.mode", &AMB_MODE, "idealHold",
+        "what holds the rotor before the drop: the ideal hold or the AMB force inputs"),
+    real("unbalance.mass", 1e-3, "kg", "g", Some(0.0), None, "unbalance mass (paper §3.2: 1 g)"),
+    real("unbalance.radius", 0.0425, "m", "mm", Some(0.0), None,
+        "unbalance eccentricity (paper §3.2: 42.5 mm)"),
+    real("unbalance.angle", std::f64::consts::FRAC_PI_2, "rad", "deg", None, None,
+        "angle of the unbalance from +X at rotor angle 0 (paper: 90 deg)"),
+    real("support.stiffness", 3e8, "N/m", "", Some(0.0), None,
+        "stiffness Ks of each bearing housing to ground, per direction (paper §3.2)"),
+    real("support.damping", 5000.0, "N.s/m", "", Some(0.0), None,
+        "damping Cs of each bearing housing to ground, per direction (paper §3.2)"),
+    real("housing.mass", 5.0, "kg", "", Some(0.0), None,
+        "mass of each retainer-bearing housing with its outer ring (not in the paper)"),
+    real("contact.airGap", 300e-6, "m", "um", Some(0.0), None,
+        "radial air gap c_r between rotor journal and retainer inner ring, Eq. (22), Table 1"),
+    real("contact.stiffness", 5e8, "N/m1.5", "", Some(0.0), None,
+        "Hertz stiffness K of the rotor-ring contact, Eq. (19), Table 1"),
+    enumeration("contact.dampingModel", &CONTACT_DAMPING, "linear",
+        "reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)"),
+    real("contact.damping", 1000.0, "N.s/m", "", Some(0.0), None,
+        "contact damping C for the linear reading, Table 1"),
+    real("contact.huntCrossleyDamping", 1000.0, "s/m", "", Some(0.0), None,
+        "contact damping C for the Hunt-Crossley reading"),
+    enumeration("friction.model", &FRICTION_MODEL, "coulomb",
+        "friction between rotor and inner ring (paper §2.3)"),
+    real("friction.mu", 0.15, "", "", Some(0.0), None,
+        "dynamic (sliding) friction coefficient between rotor and inner ring"),
+    real("friction.staticIncrease", 0.05, "", "", Some(0.0), None,
+        "static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)"),
+    real("friction.stribeckVelocity", 0.1, "m/s", "", Some(0.0), None,
+        "Stribeck velocity of the combined model"),
+    real("friction.regularisationVelocity", 1e-3, "m/s", "mm/s", Some(0.0), None,
+        "slip velocity over which friction is regularised through zero"),
+    enumeration("bearing.clearanceClass", &CLEARANCE_CLASS, "value",
+        "radial clearance class of both retainer bearings (paper §3.2.4)"),
+    real("bearing.clearance", 15e-6, "m", "um", Some(0.0), None,
+        "diametral clearance of both retainer bearings when the class is 'value' (Table 2: 15 um)"),
+    real("bearing.damping", 250.0, "N.s/m", "", Some(0.0), None,
+        "bearing damping Cb on the relative ring velocity (Table 2)"),
+    real("bearing.f0", 1.5, "", "", Some(0.0), None,
+        "viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)"),
+    real("bearing.CT", 3e-4, "", "", Some(0.0), None, "load friction factor C_T of Eq. (16) (paper: 0.0003)"),
+    ParamSpec {
+        name: "bearing.seals",
+        kind: Kind::Integer,
+        default: Default::Integer(0),
+        unit: "",
+        display_unit: "",
+        min: Some(0.0),
+        max: Some(2.0),
+        description: "number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)",
+    },
+    ParamSpec {
+        name: "lubricant.film",
+        kind: Kind::Boolean,
+        default: Default::Boolean(true),
+        unit: "",
+        display_unit: "",
+        min: None,
+        max: None,
+        description: "include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)",
+    },
+    real("lubricant.viscosity", 25e-6, "m2/s", "cSt", Some(0.0), None,
+        "kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)"),
+    real("lubricant.density", 870.0, "kg/m3", "", Some(0.0), None,
+        "lubricant density (not in the paper: mineral oil)"),
+    real("lubricant.pressureViscosity", 2e-8, "1/Pa", "", Some(0.0), None,
+        "pressure-viscosity coefficient alpha (not in the paper: mineral oil)"),
+    real("aero.deceleration", 0.1, "1/s", "", Some(0.0), None,
+        "deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)"),
+    real("gravity", 9.81, "m/s2", "", Some(0.0), None, "gravitational acceleration, acting along -Y"),
+    enumeration("solver.method", &SOLVER_METHOD, "rk4", "time integration method"),
+    real("solver.step", 1.5e-5, "s", "us", Some(0.0), None,
+        "fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method"),
+    real("solver.tolerance", 1e-6, "", "", Some(0.0), Some(1.0),
+        "relative tolerance of the adaptive method"),
+];
+
+/// A model input (continuous Real unless `boolean`).
+#[derive(Debug)]
+pub struct InputSpec {
+    pub name: &'static str,
+    pub boolean: bool,
+    pub unit: &'static str,
+    pub display_unit: &'static str,
+    pub description: &'static str,
+}
+
+/// Index of each input in [`INPUTS`].
+pub mod input {
+    pub const AMB1_FX: usize = 0;
+    pub const AMB1_FY: usize = 1;
+    pub const AMB2_FX: usize = 2;
+    pub const AMB2_FY: usize = 3;
+    pub const DROP: usize = 4;
+}
+
+pub static INPUTS: &[InputSpec] = &[
+    InputSpec {
+        name: "amb1.Fx",
+        boolean: false,
+        unit: "N",
+        display_unit: "kN",
+        description:
+            "AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)",
+    },
+    InputSpec {
+        name: "amb1.Fy",
+        boolean: false,
+        unit: "N",
+        display_unit: "kN",
+        description: "AMB1 force on the rotor along Y (up)",
+    },
+    InputSpec {
+        name: "amb2.Fx",
+        boolean: false,
+        unit: "N",
+        display_unit: "kN",
+        description: "AMB2 force on the rotor along X",
+    },
+    InputSpec {
+        name: "amb2.Fy",
+        boolean: false,
+        unit: "N",
+        display_unit: "kN",
+        description: "AMB2 force on the rotor along Y (up)",
+    },
+    InputSpec {
+        name: "drop",
+        boolean: true,
+        unit: "",
+        display_unit: "",
+        description: "AMB failure trigger: when true the AMBs fail (latching)",
+    },
+];
+
+/// A model output (continuous Real unless `boolean`).
+#[derive(Debug)]
+pub struct OutputSpec {
+    pub name: &'static str,
+    pub boolean: bool,
+    pub unit: &'static str,
+    pub display_unit: &'static str,
+    pub description: &'static str,
+}
+
+macro_rules! outputs {
+    ($( $id:ident = $name:literal, $bool:literal, $unit:literal, $disp:literal, $desc:literal; )*) => {
+        /// Index of each output in [`OUTPUTS`].
+        #[allow(non_camel_case_types, clippy::upper_case_acronyms)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        #[repr(usize)]
+        pub enum Output { $( $id, )* }
+        pub static OUTPUTS: &[OutputSpec] = &[
+            $( OutputSpec { name: $name, boolean: $bool, unit: $unit, display_unit: $disp, description: $desc }, )*
+        ];
+    };
+}
+
+outputs! {
+    RB1_ROTOR_X = "rb1.rotor.x", false, "m", "um", "rotor displacement along X at retainer bearing 1";
+    RB1_ROTOR_Y = "rb1.rotor.y", false, "m", "um", "rotor displacement along Y (up) at retainer bearing 1";
+    RB1_ROTOR_VX = "rb1.rotor.vx", false, "m/s", "", "rotor velocity along X at retainer bearing 1";
+    RB1_ROTOR_VY = "rb1.rotor.vy", false, "m/s", "", "rotor velocity along Y at retainer bearing 1";
+    RB2_ROTOR_X = "rb2.rotor.x", false, "m", "um", "rotor displacement along X at retainer bearing 2";
+    RB2_ROTOR_Y = "rb2.rotor.y", false, "m", "um", "rotor displacement along Y (up) at retainer bearing 2";
+    RB2_ROTOR_VX = "rb2.rotor.vx", false, "m/s", "", "rotor velocity along X at retainer bearing 2";
+    RB2_ROTOR_VY = "rb2.rotor.vy", false, "m/s", "", "rotor velocity along Y at retainer bearing 2";
+    AMB1_SENSOR_X = "amb1.sensor.x", false, "m", "um", "rotor displacement along X at the AMB1 sensor plane";
+    AMB1_SENSOR_Y = "amb1.sensor.y", false, "m", "um", "rotor displacement along Y at the AMB1 sensor plane";
+    AMB1_SENSOR_VX = "amb1.sensor.vx", false, "m/s", "", "rotor velocity along X at the AMB1 sensor plane";
+    AMB1_SENSOR_VY = "amb1.sensor.vy", false, "m/s", "", "rotor velocity along Y at the AMB1 sensor plane";
+    AMB2_SENSOR_X = "amb2.sensor.x", false, "m", "um", "rotor displacement along X at the AMB2 sensor plane";
+    AMB2_SENSOR_Y = "amb2.sensor.y", false, "m", "um", "rotor displacement along Y at the AMB2 sensor plane";
+    AMB2_SENSOR_VX = "amb2.sensor.vx", false, "m/s", "", "rotor velocity along X at the AMB2 sensor plane";
+    AMB2_SENSOR_VY = "amb2.sensor.vy", false, "m/s", "", "rotor velocity along Y at the AMB2 sensor plane";
+    RB1_HOUSING_X = "rb1.housing.x", false, "m", "um", "displacement of bearing housing 1 along X";
+    RB1_HOUSING_Y = "rb1.housing.y", false, "m", "um", "displacement of bearing housing 1 along Y";
+    RB2_HOUSING_X = "rb2.housing.x", false, "m", "um", "displacement of bearing housing 2 along X";
+    RB2_HOUSING_Y = "rb2.housing.y", false, "m", "um", "displacement of bearing housing 2 along Y";
+    RB1_RING_X = "rb1.innerRing.x", false, "m", "um", "displacement of the inner ring of retainer bearing 1 along X";
+    RB1_RING_Y = "rb1.innerRing.y", false, "m", "um", "displacement of the inner ring of retainer bearing 1 along Y";
+    RB2_RING_X = "rb2.innerRing.x", false, "m", "um", "displacement of the inner ring of retainer bearing 2 along X";
+    RB2_RING_Y = "rb2.innerRing.y", false, "m", "um", "displacement of the inner ring of retainer bearing 2 along Y";
+    RB1_RING_SPEED = "rb1.innerRing.speed", false, "rad/s", "rpm", "angular speed of the inner ring of retainer bearing 1";
+    RB2_RING_SPEED = "rb2.innerRing.speed", false, "rad/s", "rpm", "angular speed of the inner ring of retainer bearing 2";
+    ROTOR_SPEED = "rotor.speed", false, "rad/s", "rpm", "rotor angular speed";
+    ROTOR_ANGLE = "rotor.angle", false, "rad", "", "rotor angle of rotation";
+    RB1_CONTACT_FORCE = "rb1.contact.force", false, "N", "kN", "magnitude of the rotor-ring normal contact force at retainer bearing 1";
+    RB1_CONTACT_FX = "rb1.contact.Fx", false, "N", "kN", "contact force (normal and friction) on the rotor along X at retainer bearing 1";
+    RB1_CONTACT_FY = "rb1.contact.Fy", false, "N", "kN", "contact force (normal and friction) on the rotor along Y at retainer bearing 1";
+    RB1_CONTACT_PEN = "rb1.contact.penetration", false, "m", "um", "rotor-ring penetration at retainer bearing 1 (negative: gap open)";
+    RB1_CONTACT_SLIP = "rb1.contact.slipVelocity", false, "m/s", "", "slip velocity rotor surface minus ring surface at retainer bearing 1";
+    RB2_CONTACT_FORCE = "rb2.contact.force", false, "N", "kN", "magnitude of the rotor-ring normal contact force at retainer bearing 2";
+    RB2_CONTACT_FX = "rb2.contact.Fx", false, "N", "kN", "contact force (normal and friction) on the rotor along X at retainer bearing 2";
+    RB2_CONTACT_FY = "rb2.contact.Fy", false, "N", "kN", "contact force (normal and friction) on the rotor along Y at retainer bearing 2";
+    RB2_CONTACT_PEN = "rb2.contact.penetration", false, "m", "um", "rotor-ring penetration at retainer bearing 2 (negative: gap open)";
+    RB2_CONTACT_SLIP = "rb2.contact.slipVelocity", false, "m/s", "", "slip velocity rotor surface minus ring surface at retainer bearing 2";
+    DROPPED = "dropped", true, "", "", "true once the AMBs have failed (latching)";
+}
+
+/// A calculated parameter: a property of the rotor model, known once the parameters are set.
+#[derive(Debug)]
+pub struct CalculatedSpec {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub display_unit: &'static str,
+    pub description: &'static str,
+}
+
+pub static CALCULATED: &[CalculatedSpec] = &[
+    CalculatedSpec {
+        name: "rotor.mass",
+        unit: "kg",
+        display_unit: "",
+        description: "rotor mass including layers and disks (Table 1)",
+    },
+    CalculatedSpec {
+        name: "rotor.Ip",
+        unit: "kg.m2",
+        display_unit: "",
+        description: "rotor polar moment of inertia (Table 1)",
+    },
+    CalculatedSpec {
+        name: "rotor.Id",
+        unit: "kg.m2",
+        display_unit: "",
+        description: "rotor diametral moment of inertia about the centre of mass (Table 1)",
+    },
+    CalculatedSpec {
+        name: "rotor.freeFree.f1",
+        unit: "Hz",
+        display_unit: "",
+        description: "1st free-free bending frequency (Table 3)",
+    },
+    CalculatedSpec {
+        name: "rotor.freeFree.f2",
+        unit: "Hz",
+        display_unit: "",
+        description: "2nd free-free bending frequency (Table 3)",
+    },
+    CalculatedSpec {
+        name: "rotor.freeFree.f3",
+        unit: "Hz",
+        display_unit: "",
+        description: "3rd free-free bending frequency (Table 3)",
+    },
+    CalculatedSpec {
+        name: "rotor.freeFree.f4",
+        unit: "Hz",
+        display_unit: "",
+        description: "4th free-free bending frequency (Table 3)",
+    },
+    CalculatedSpec {
+        name: "rotor.freeFree.f5",
+        unit: "Hz",
+        display_unit: "",
+        description: "5th free-free bending frequency",
+    },
+    CalculatedSpec {
+        name: "rotor.freeFree.f6",
+        unit: "Hz",
+        display_unit: "",
+        description: "6th free-free bending frequency",
+    },
+    CalculatedSpec {
+        name: "rotor.freeFree.f7",
+        unit: "Hz",
+        display_unit: "",
+        description: "7th free-free bending frequency",
+    },
+    CalculatedSpec {
+        name: "rotor.freeFree.f8",
+        unit: "Hz",
+        display_unit: "",
+        description: "8th free-free bending frequency",
+    },
+    CalculatedSpec {
+        name: "modes.highestFrequency",
+        unit: "Hz",
+        display_unit: "",
+        description:
+            "natural frequency of the highest retained flexible mode (sets the explicit step limit)",
+    },
+];
+
+/// An error in a parameter name or value; the message names the parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamError(pub String);
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// Index of a parameter by name.
+pub fn param_index(name: &str) -> Option<usize> {
+    PARAMETERS.iter().position(|p| p.name == name)
+}
+
+/// The values of all parameters, indexed like [`PARAMETERS`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamValues {
+    values: Vec<Value>,
+}
+
+impl std::default::Default for ParamValues {
+    fn default() -> Self {
+        let values = PARAMETERS
+            .iter()
+            .map(|p| match (p.default, p.kind) {
+                (Default::Real(v), _) => Value::Real(v),
+                (Default::Integer(v), _) => Value::Integer(v),
+                (Default::Boolean(v), _) => Value::Boolean(v),
+                (Default::String(v), _) => Value::String(v.to_string()),
+                (Default::Enum(item), Kind::Enum(ty)) => {
+                    Value::Integer(ty.index_of(item).expect("default enumeration item exists"))
+                }
+                (Default::Enum(_), _) => unreachable!("enumeration default on a non-enumeration"),
+            })
+            .collect();
+        Self { values }
+    }
+}
+
+impl ParamValues {
+    /// The value of parameter `index` (see [`PARAMETERS`]).
+    pub fn value(&self, index: usize) -> &Value {
+        &self.values[index]
+    }
+
+    fn spec(name: &str) -> Result<(usize, &'static ParamSpec), ParamError> {
+        let i =
+            param_index(name).ok_or_else(|| ParamError(format!("unknown parameter '{name}'")))?;
+        Ok((i, &PARAMETERS[i]))
+    }
+
+    /// Sets parameter `index`, checking type and range. On error nothing changes.
+    pub fn set_index(&mut self, index: usize, value: Value) -> Result<(), ParamError> {
+        let spec = PARAMETERS
+            .get(index)
+            .ok_or_else(|| ParamError(format!("no parameter with index {index}")))?;
+        let name = spec.name;
+        let check_range = |x: f64| -> Result<(), ParamError> {
+            if !x.is_finite() {
+                return Err(ParamError(format!(
+                    "parameter '{name}' must be finite, got {x}"
+                )));
+            }
+            if let Some(min) = spec.min {
+                if x < min {
+                    return Err(ParamError(format!(
+                        "parameter '{name}' = {x} is below its minimum {min}"
+                    )));
+                }
+            }
+            if let Some(max) = spec.max {
+                if x > max {
+                    return Err(ParamError(format!(
+                        "parameter '{name}' = {x} is above its maximum {max}"
+                    )));
+                }
+            }
+            Ok(())
+        };
+        let stored = match (spec.kind, value) {
+            (Kind::Real, Value::Real(x)) => {
+                check_range(x)?;
+                Value::Real(x)
+            }
+            (Kind::Real, Value::Integer(i)) => {
+                check_range(i as f64)?;
+                Value::Real(i as f64)
+            }
+            (Kind::Integer, Value::Integer(i)) => {
+                check_range(i as f64)?;
+                Value::Integer(i)
+            }
+            (Kind::Boolean, Value::Boolean(b)) => Value::Boolean(b),
+            (Kind::String, Value::String(s)) => {
+                if s.is_empty() {
+                    return Err(ParamError(format!("parameter '{name}' must not be empty")));
+                }
+                Value::String(s)
+            }
+            (Kind::Enum(ty), Value::Integer(i)) => {
+                if ty.item(i).is_none() {
+                    return Err(ParamError(format!(
+                        "parameter '{name}' = {i} is not an item of {} (1..={})",
+                        ty.name,
+                        ty.items.len()
+                    )));
+                }
+                Value::Integer(i)
+            }
+            (Kind::Enum(ty), Value::String(s)) => {
+                Value::Integer(ty.index_of(&s).ok_or_else(|| {
+                    let names: Vec<&str> = ty.items.iter().map(|(n, _)| *n).collect();
+                    ParamError(format!(
+                        "parameter '{name}' = '{s}' is not one of {names:?}"
+                    ))
+                })?)
+            }
+            (kind, value) => {
+                return Err(ParamError(format!(
+                    "parameter '{name}' expects {}, got {value:?}",
+                    kind_name(kind)
+                )))
+            }
+        };
+        self.values[index] = stored;
+        Ok(())
+    }
+
+    /// Sets a parameter by name.
+    pub fn set(&mut self, name: &str, value: Value) -> Result<(), ParamError> {
+        let (i, _) = Self::spec(name)?;
+        self.set_index(i, value)
+    }
+
+    /// Sets a parameter from a JSON value (scenario files): numbers, booleans, strings, and
+    /// enumeration item names.
+    pub fn set_json(&mut self, name: &str, value: &serde_json::Value) -> Result<(), ParamError> {
+        let (i, spec) = Self::spec(name)?;
+        let v = match (spec.kind, value) {
+            (Kind::Real, serde_json::Value::Number(n)) => {
+                Value::Real(n.as_f64().unwrap_or(f64::NAN))
+            }
+            (Kind::Integer, serde_json::Value::Number(n)) => match n.as_i64() {
+                Some(k) if i32::try_from(k).is_ok() => Value::Integer(k as i32),
+                _ => {
+                    return Err(ParamError(format!(
+                        "parameter '{name}' expects an integer, got {n}"
+                    )))
+                }
+            },
+            (Kind::Enum(_), serde_json::Value::Number(n)) => match n.as_i64() {
+                Some(k) if i32::try_from(k).is_ok() => Value::Integer(k as i32),
+                _ => {
+                    return Err(ParamError(format!(
+                        "parameter '{name}' expects an item name, got {n}"
+                    )))
+                }
+            },
+            (Kind::Boolean, serde_json::Value::Bool(b)) => Value::Boolean(*b),
+            (Kind::String | Kind::Enum(_), serde_json::Value::String(s)) => {
+                Value::String(s.clone())
+            }
+            (kind, v) => {
+                return Err(ParamError(format!(
+                    "parameter '{name}' expects {}, got {v}",
+                    kind_name(kind)
+                )))
+            }
+        };
+        self.set_index(i, v)
+    }
+
+    /// Real parameter by name. Panics on a name that is not a Real parameter: callers use the
+    /// names of [`PARAMETERS`] as literals, and a test checks every one of them.
+    pub fn real(&self, name: &str) -> f64 {
+        match self.values[param_index(name).unwrap_or_else(|| panic!("no parameter '{name}'"))] {
+            Value::Real(x) => x,
+            ref v => panic!("parameter '{name}' is not Real: {v:?}"),
+        }
+    }
+
+    /// Integer (or enumeration index) parameter by name.
+    pub fn integer(&self, name: &str) -> i32 {
+        match self.values[param_index(name).unwrap_or_else(|| panic!("no parameter '{name}'"))] {
+            Value::Integer(x) => x,
+            ref v => panic!("parameter '{name}' is not Integer: {v:?}"),
+        }
+    }
+
+    /// Boolean parameter by name.
+    pub fn boolean(&self, name: &str) -> bool {
+        match self.values[param_index(name).unwrap_or_else(|| panic!("no parameter '{name}'"))] {
+            Value::Boolean(x) => x,
+            ref v => panic!("parameter '{name}' is not Boolean: {v:?}"),
+        }
+    }
+
+    /// String parameter by name.
+    pub fn string(&self, name: &str) -> &str {
+        match &self.values[param_index(name).unwrap_or_else(|| panic!("no parameter '{name}'"))] {
+            Value::String(s) => s,
+            v => panic!("parameter '{name}' is not String: {v:?}"),
+        }
+    }
+
+    /// Item name of an enumeration parameter.
+    pub fn item(&self, name: &str) -> &'static str {
+        let spec =
+            &PARAMETERS[param_index(name).unwrap_or_else(|| panic!("no parameter '{name}'"))];
+        match spec.kind {
+            Kind::Enum(ty) => ty
+                .item(self.integer(name))
+                .expect("stored enumeration index is valid"),
+            _ => panic!("parameter '{name}' is not an enumeration"),
+        }
+    }
+}
+
+fn kind_name(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Real => "a real number",
+        Kind::Integer => "an integer",
+        Kind::Boolean => "a boolean",
+        Kind::String => "a string",
+        Kind::Enum(_) => "an enumeration item name",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_unique_across_all_tables() {
+        let mut names: Vec<&str> = PARAMETERS.iter().map(|p| p.name).collect();
+        names.extend(INPUTS.iter().map(|p| p.name));
+        names.extend(OUTPUTS.iter().map(|p| p.name));
+        names.extend(CALCULATED.iter().map(|p| p.name));
+        let n = names.len();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), n, "duplicate variable names");
+    }
+
+    #[test]
+    fn defaults_are_within_their_own_ranges() {
+        let mut p = ParamValues::default();
+        for (i, _) in PARAMETERS.iter().enumerate() {
+            let v = p.value(i).clone();
+            p.set_index(i, v).unwrap();
+        }
+        assert_eq!(p.item("solver.method"), "rk4");
+        assert!((p.real("speed.initial") * 30.0 / std::f64::consts::PI - 15000.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn bad_values_are_rejected_with_the_name() {
+        let mut p = ParamValues::default();
+        let e = p.set("friction.mu", Value::Real(-0.1)).unwrap_err();
+        assert!(e.0.contains("friction.mu"), "{e}");
+        let e = p.set("friction.mu", Value::Real(f64::NAN)).unwrap_err();
+        assert!(e.0.contains("friction.mu"), "{e}");
+        let e = p.set("no.such", Value::Real(1.0)).unwrap_err();
+        assert!(e.0.contains("no.such"), "{e}");
+        let e = p
+            .set_json("friction.model", &serde_json::json!("viscous"))
+            .unwrap_err();
+        assert!(e.0.contains("friction.model"), "{e}");
+        p.set_json("friction.model", &serde_json::json!("combined"))
+            .unwrap();
+        assert_eq!(p.item("friction.model"), "combined");
+        let e = p
+            .set_json("modes.flexible", &serde_json::json!(2.5))
+            .unwrap_err();
+        assert!(e.0.contains("modes.flexible"), "{e}");
+    }
+}
