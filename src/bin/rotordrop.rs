@@ -1,1 +1,271 @@
-fn main() {}
+//! `rotordrop`: the command-line face of the model.
+//!
+//! - `rotordrop modes [--rotor FILE] [--json]`: mesh, mass properties, free–free frequencies;
+//! - `rotordrop campbell [--rotor FILE] [--stiffness N/m] [--speeds rpm,rpm,…] [--count N] [--json]`;
+//! - `rotordrop critical-speed-map [--rotor FILE] [--kmin N/m] [--kmax N/m] [--points N] [--count N] [--json]`.
+//!
+//! CSV goes to stdout unless `--json` is given; errors go to stderr with exit code 2.
+
+use std::process::ExitCode;
+
+use rotordrop::rotor::{self, campbell, PlaneModes, RotorDescription, RotorModel};
+
+const USAGE: &str = "usage:
+  rotordrop modes [--rotor FILE] [--json]
+  rotordrop campbell [--rotor FILE] [--stiffness N_PER_M] [--speeds RPM,RPM,...] [--count N] [--json]
+  rotordrop critical-speed-map [--rotor FILE] [--kmin N_PER_M] [--kmax N_PER_M] [--points N] [--count N] [--json]
+Without --rotor the default rotor (resources/rotors/rotor_default.json, built in) is used.";
+
+/// Parsed `--key value` options and flags.
+struct Args {
+    opts: Vec<(String, Option<String>)>,
+}
+
+impl Args {
+    fn parse(args: &[String], flags: &[&str], valued: &[&str]) -> Result<Self, String> {
+        let mut opts = Vec::new();
+        let mut i = 0;
+        while i < args.len() {
+            let a = &args[i];
+            if flags.contains(&a.as_str()) {
+                opts.push((a.clone(), None));
+                i += 1;
+            } else if valued.contains(&a.as_str()) {
+                let v = args
+                    .get(i + 1)
+                    .ok_or_else(|| format!("option {a} needs a value"))?;
+                opts.push((a.clone(), Some(v.clone())));
+                i += 2;
+            } else {
+                return Err(format!("unknown argument '{a}'"));
+            }
+        }
+        Ok(Self { opts })
+    }
+
+    fn flag(&self, name: &str) -> bool {
+        self.opts.iter().any(|(k, _)| k == name)
+    }
+
+    fn value(&self, name: &str) -> Option<&str> {
+        self.opts
+            .iter()
+            .rev()
+            .find(|(k, _)| k == name)
+            .and_then(|(_, v)| v.as_deref())
+    }
+
+    fn number(&self, name: &str, default: f64) -> Result<f64, String> {
+        match self.value(name) {
+            None => Ok(default),
+            Some(s) => s
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("option {name}: '{s}' is not a finite number")),
+        }
+    }
+
+    fn count(&self, name: &str, default: usize) -> Result<usize, String> {
+        match self.value(name) {
+            None => Ok(default),
+            Some(s) => s
+                .parse::<usize>()
+                .map_err(|_| format!("option {name}: '{s}' is not a whole number")),
+        }
+    }
+
+    fn rotor(&self) -> Result<RotorModel, String> {
+        let desc = match self.value("--rotor") {
+            Some(path) => RotorDescription::from_file(std::path::Path::new(path)),
+            None => RotorDescription::from_json_str(rotor::DEFAULT_ROTOR_JSON),
+        }
+        .map_err(|e| e.to_string())?;
+        RotorModel::new(&desc, 1).map_err(|e| e.to_string())
+    }
+}
+
+fn json_list(v: &[f64]) -> serde_json::Value {
+    serde_json::Value::Array(v.iter().map(|&x| serde_json::json!(x)).collect())
+}
+
+fn modes(args: &[String]) -> Result<(), String> {
+    let a = Args::parse(args, &["--json"], &["--rotor"])?;
+    let start = std::time::Instant::now();
+    let model = a.rotor()?;
+    let modes = PlaneModes::solve(&model).map_err(|e| e.to_string())?;
+    let elapsed = start.elapsed().as_secs_f64();
+    let f = modes.bending_frequencies_hz();
+    let mp = model.mass_properties;
+    if a.flag("--json") {
+        let out = serde_json::json!({
+            "name": model.description.name,
+            "nodes": model.node_count(),
+            "dofs": model.dof_count(),
+            "flexible_modes_available": 2 * f.len(),
+            "mass_kg": mp.mass,
+            "center_of_mass_m": mp.center_of_mass,
+            "polar_inertia_kg_m2": mp.polar_inertia,
+            "diametral_inertia_kg_m2": mp.diametral_inertia,
+            "length_m": model.description.length(),
+            "free_free_hz": json_list(&f),
+            "solve_seconds": elapsed,
+        });
+        println!("{out}");
+    } else {
+        println!("rotor: {}", model.description.name);
+        println!(
+            "nodes: {}  DOFs: {}  flexible modes available: {}",
+            model.node_count(),
+            model.dof_count(),
+            2 * f.len()
+        );
+        println!("mass: {:.3} kg  Ip: {:.5} kg m^2  Id: {:.4} kg m^2 (about the centre of mass at z = {:.4} m)",
+            mp.mass, mp.polar_inertia, mp.diametral_inertia, mp.center_of_mass);
+        println!("free-free bending frequencies [Hz] (one per pair of planes):");
+        for (i, x) in f.iter().enumerate() {
+            println!("  {:2}  {:10.2}", i + 1, x);
+        }
+        println!("built and solved in {:.1} ms", elapsed * 1e3);
+    }
+    Ok(())
+}
+
+fn campbell_cmd(args: &[String]) -> Result<(), String> {
+    let a = Args::parse(
+        args,
+        &["--json"],
+        &["--rotor", "--stiffness", "--speeds", "--count"],
+    )?;
+    let model = a.rotor()?;
+    let modes = PlaneModes::solve(&model).map_err(|e| e.to_string())?;
+    let k = a.number("--stiffness", 3e8)?;
+    let count = a.count("--count", 4)?;
+    let speeds_rpm: Vec<f64> = match a.value("--speeds") {
+        None => (0..=20).map(|i| i as f64 * 1000.0).collect(),
+        Some(s) => s
+            .split(',')
+            .map(|x| {
+                x.trim()
+                    .parse::<f64>()
+                    .map_err(|_| format!("--speeds: '{x}' is not a number"))
+            })
+            .collect::<Result<_, _>>()?,
+    };
+    let rad: Vec<f64> = speeds_rpm
+        .iter()
+        .map(|n| n * std::f64::consts::PI / 30.0)
+        .collect();
+    let res = campbell::campbell(&model, &modes, k, k, &rad, count);
+    if a.flag("--json") {
+        let rows: Vec<_> = res
+            .iter()
+            .zip(&speeds_rpm)
+            .map(|(w, rpm)| {
+                serde_json::json!({"speed_rpm": rpm, "forward_hz": json_list(&w.forward_hz),
+                    "backward_hz": json_list(&w.backward_hz)})
+            })
+            .collect();
+        println!(
+            "{}",
+            serde_json::json!({"support_stiffness_n_per_m": k, "rows": rows})
+        );
+    } else {
+        let mut head = vec!["speed_rpm".to_string()];
+        for i in 1..=count {
+            head.push(format!("forward{i}_hz"));
+            head.push(format!("backward{i}_hz"));
+        }
+        println!("{}", head.join(","));
+        for (w, rpm) in res.iter().zip(&speeds_rpm) {
+            let mut row = vec![format!("{rpm}")];
+            for i in 0..count {
+                row.push(
+                    w.forward_hz
+                        .get(i)
+                        .map(|x| format!("{x:.6}"))
+                        .unwrap_or_default(),
+                );
+                row.push(
+                    w.backward_hz
+                        .get(i)
+                        .map(|x| format!("{x:.6}"))
+                        .unwrap_or_default(),
+                );
+            }
+            println!("{}", row.join(","));
+        }
+    }
+    Ok(())
+}
+
+fn critical_speed_map(args: &[String]) -> Result<(), String> {
+    let a = Args::parse(
+        args,
+        &["--json"],
+        &["--rotor", "--kmin", "--kmax", "--points", "--count"],
+    )?;
+    let model = a.rotor()?;
+    let modes = PlaneModes::solve(&model).map_err(|e| e.to_string())?;
+    let kmin = a.number("--kmin", 1e5)?;
+    let kmax = a.number("--kmax", 1e10)?;
+    let points = a.count("--points", 51)?;
+    let count = a.count("--count", 4)?;
+    if !(kmin > 0.0 && kmax > kmin) || points < 2 {
+        return Err("need 0 < --kmin < --kmax and --points >= 2".into());
+    }
+    let ks: Vec<f64> = (0..points)
+        .map(|i| kmin * (kmax / kmin).powf(i as f64 / (points - 1) as f64))
+        .collect();
+    let rows: Vec<Vec<f64>> = ks
+        .iter()
+        .map(|&k| {
+            campbell::supported_frequencies_hz(&model, &modes, k, k)
+                .into_iter()
+                .take(count)
+                .collect()
+        })
+        .collect();
+    if a.flag("--json") {
+        let r: Vec<_> = ks
+            .iter()
+            .zip(&rows)
+            .map(|(k, f)| serde_json::json!({"stiffness_n_per_m": k, "frequencies_hz": json_list(f)}))
+            .collect();
+        println!("{}", serde_json::json!({"rows": r}));
+    } else {
+        let head: Vec<String> = std::iter::once("stiffness_n_per_m".to_string())
+            .chain((1..=count).map(|i| format!("f{i}_hz")))
+            .collect();
+        println!("{}", head.join(","));
+        for (k, f) in ks.iter().zip(&rows) {
+            let row: Vec<String> = std::iter::once(format!("{k:e}"))
+                .chain(f.iter().map(|x| format!("{x:.6}")))
+                .collect();
+            println!("{}", row.join(","));
+        }
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("modes") => modes(&args[1..]),
+        Some("campbell") => campbell_cmd(&args[1..]),
+        Some("critical-speed-map") => critical_speed_map(&args[1..]),
+        Some("-h") | Some("--help") | Some("help") => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown command '{other}'\n{USAGE}")),
+        None => Err(USAGE.to_string()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("rotordrop: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

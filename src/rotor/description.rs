@@ -1,0 +1,592 @@
+//! The rotor description file (JSON, DESIGN §1): stations along the axis, shaft sections, layers
+//! that add mass and rotary inertia without stiffness (laminations, sleeves), rigid disks
+//! (couplings), and the axial positions of the AMBs, retainer bearings, sensor planes and unbalance.
+//! All values SI.
+//!
+//! ```json
+//! {
+//!   "name": "example",
+//!   "materials": { "steel": { "density": 7800, "youngs_modulus": 2.1e11, "poisson_ratio": 0.3 },
+//!                  "lamination": { "density": 7600 } },
+//!   "shaft": [ { "length": 0.1, "outer_diameter": 0.0744, "inner_diameter": 0.0, "material": "steel" } ],
+//!   "layers": [ { "name": "AMB1 stack", "start": 0.02, "end": 0.08, "outer_diameter": 0.12,
+//!                 "inner_diameter": 0.0744, "material": "lamination" } ],
+//!   "disks": [ { "name": "coupling 1", "position": 0.0, "mass": 2.8, "polar_inertia": 0.0075,
+//!                "diametral_inertia": 0.005 } ],
+//!   "stations": { "rb1": 0.01, "amb1": 0.05, "sensor1": 0.03, "unbalance": 0.05,
+//!                 "amb2": 0.06, "sensor2": 0.07, "rb2": 0.09 },
+//!   "mesh": { "max_element_length": 0.1 }
+//! }
+//! ```
+//! A material without `youngs_modulus` carries no stiffness and may only be used by layers.
+//! Shaft sections follow each other from z = 0. Every key is checked: an unknown key, a missing
+//! key, a wrong type or an unphysical value is an error that names the key with its path
+//! (`shaft[2].inner_diameter`); a syntax error names line and column.
+
+use serde_json::{Map, Value};
+
+use super::RotorError;
+
+/// A material.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Material {
+    pub name: String,
+    /// Density ρ [kg/m³].
+    pub density: f64,
+    /// Young's modulus E [Pa]; `None` for a material without stiffness (laminations).
+    pub youngs_modulus: Option<f64>,
+    /// Poisson's ratio ν (needed with a Young's modulus).
+    pub poisson_ratio: f64,
+}
+
+/// A shaft section: a hollow cylinder carrying stiffness.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShaftSection {
+    /// Length [m].
+    pub length: f64,
+    /// Outer diameter [m].
+    pub outer_diameter: f64,
+    /// Inner diameter [m].
+    pub inner_diameter: f64,
+    /// Index into [`RotorDescription::materials`].
+    pub material: usize,
+}
+
+/// A layer: mass and rotary inertia without stiffness between `start` and `end`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layer {
+    pub name: String,
+    /// Axial start [m].
+    pub start: f64,
+    /// Axial end [m].
+    pub end: f64,
+    /// Outer diameter [m].
+    pub outer_diameter: f64,
+    /// Inner diameter [m].
+    pub inner_diameter: f64,
+    /// Index into [`RotorDescription::materials`].
+    pub material: usize,
+}
+
+/// A rigid disk at a node.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Disk {
+    pub name: String,
+    /// Axial position [m].
+    pub position: f64,
+    /// Mass [kg].
+    pub mass: f64,
+    /// Polar moment of inertia I_p [kg m²].
+    pub polar_inertia: f64,
+    /// Diametral moment of inertia about its own centre I_d [kg m²].
+    pub diametral_inertia: f64,
+}
+
+/// The named stations [m] where forces act and displacements are read.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stations {
+    pub amb1: f64,
+    pub amb2: f64,
+    pub rb1: f64,
+    pub rb2: f64,
+    pub sensor1: f64,
+    pub sensor2: f64,
+    pub unbalance: f64,
+}
+
+impl Stations {
+    /// Names and positions, in a fixed order.
+    pub fn all(&self) -> [(&'static str, f64); 7] {
+        [
+            ("amb1", self.amb1),
+            ("amb2", self.amb2),
+            ("rb1", self.rb1),
+            ("rb2", self.rb2),
+            ("sensor1", self.sensor1),
+            ("sensor2", self.sensor2),
+            ("unbalance", self.unbalance),
+        ]
+    }
+}
+
+/// A validated rotor description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RotorDescription {
+    pub name: String,
+    pub description: String,
+    pub materials: Vec<Material>,
+    pub shaft: Vec<ShaftSection>,
+    pub layers: Vec<Layer>,
+    pub disks: Vec<Disk>,
+    pub stations: Stations,
+    /// Longest element of the mesh [m]; intervals between required nodes are split evenly.
+    pub max_element_length: f64,
+}
+
+impl RotorDescription {
+    /// Total shaft length [m].
+    pub fn length(&self) -> f64 {
+        self.shaft.iter().map(|s| s.length).sum()
+    }
+
+    /// Reads and validates a rotor file.
+    pub fn from_file(path: &std::path::Path) -> Result<Self, RotorError> {
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            RotorError::Io(format!("cannot read rotor file '{}': {e}", path.display()))
+        })?;
+        Self::from_json_str(&text)
+    }
+
+    /// Parses and validates a rotor description from JSON text.
+    pub fn from_json_str(text: &str) -> Result<Self, RotorError> {
+        let value: Value = serde_json::from_str(text).map_err(|e| {
+            RotorError::Syntax(format!("line {}, column {}: {e}", e.line(), e.column()))
+        })?;
+        Self::from_json(&value)
+    }
+
+    /// Validates a parsed JSON value.
+    pub fn from_json(value: &Value) -> Result<Self, RotorError> {
+        let mut root = Obj::new(value, "")?;
+        let name = root.string("name")?;
+        let description = root.opt_string("description")?.unwrap_or_default();
+
+        let mut materials = Vec::new();
+        let mats = root.object("materials")?;
+        for (mname, mval) in mats.map {
+            let mut m = Obj::new(mval, &format!("materials.{mname}"))?;
+            let density = m.positive("density")?;
+            let youngs_modulus = m.opt_number("youngs_modulus")?;
+            let poisson_ratio = m.opt_number("poisson_ratio")?;
+            m.finish()?;
+            let poisson_ratio = match (youngs_modulus, poisson_ratio) {
+                (Some(e), Some(nu)) => {
+                    if e <= 0.0 {
+                        return Err(m.invalid("youngs_modulus", "must be positive"));
+                    }
+                    if !(0.0..0.5).contains(&nu) {
+                        return Err(m.invalid("poisson_ratio", "must be in [0, 0.5)"));
+                    }
+                    nu
+                }
+                (Some(_), None) => return Err(RotorError::missing(&m.key("poisson_ratio"))),
+                (None, Some(_)) => {
+                    return Err(m.invalid("poisson_ratio", "given without youngs_modulus"))
+                }
+                (None, None) => 0.0,
+            };
+            materials.push(Material {
+                name: mname.clone(),
+                density,
+                youngs_modulus,
+                poisson_ratio,
+            });
+        }
+        let material_index = |o: &Obj, key: &str, name: &str| -> Result<usize, RotorError> {
+            materials
+                .iter()
+                .position(|m| m.name == name)
+                .ok_or_else(|| o.invalid(key, &format!("unknown material '{name}'")))
+        };
+
+        let mut shaft = Vec::new();
+        for (i, v) in root.array("shaft")?.iter().enumerate() {
+            let mut s = Obj::new(v, &format!("shaft[{i}]"))?;
+            let length = s.positive("length")?;
+            let outer_diameter = s.positive("outer_diameter")?;
+            let inner_diameter = s.non_negative("inner_diameter")?;
+            let mname = s.string("material")?;
+            s.finish()?;
+            if inner_diameter >= outer_diameter {
+                return Err(s.invalid("inner_diameter", "must be smaller than outer_diameter"));
+            }
+            let material = material_index(&s, "material", &mname)?;
+            if materials[material].youngs_modulus.is_none() {
+                return Err(s.invalid(
+                    "material",
+                    &format!("'{mname}' has no youngs_modulus: a shaft section needs stiffness"),
+                ));
+            }
+            shaft.push(ShaftSection {
+                length,
+                outer_diameter,
+                inner_diameter,
+                material,
+            });
+        }
+        if shaft.is_empty() {
+            return Err(RotorError::Invalid {
+                key: "shaft".into(),
+                reason: "needs at least one section".into(),
+            });
+        }
+        let length: f64 = shaft.iter().map(|s| s.length).sum();
+        let inside = |o: &Obj, key: &str, z: f64| -> Result<(), RotorError> {
+            if z < 0.0 || z > length * (1.0 + 1e-12) {
+                Err(o.invalid(key, &format!("{z} m is outside the shaft [0, {length}] m")))
+            } else {
+                Ok(())
+            }
+        };
+
+        let mut layers = Vec::new();
+        if let Some(arr) = root.opt_array("layers")? {
+            for (i, v) in arr.iter().enumerate() {
+                let mut l = Obj::new(v, &format!("layers[{i}]"))?;
+                let lname = l
+                    .opt_string("name")?
+                    .unwrap_or_else(|| format!("layer {i}"));
+                let start = l.non_negative("start")?;
+                let end = l.positive("end")?;
+                let outer_diameter = l.positive("outer_diameter")?;
+                let inner_diameter = l.non_negative("inner_diameter")?;
+                let mname = l.string("material")?;
+                l.finish()?;
+                inside(&l, "start", start)?;
+                inside(&l, "end", end)?;
+                if end <= start {
+                    return Err(l.invalid("end", "must be greater than start"));
+                }
+                if inner_diameter >= outer_diameter {
+                    return Err(l.invalid("inner_diameter", "must be smaller than outer_diameter"));
+                }
+                let material = material_index(&l, "material", &mname)?;
+                layers.push(Layer {
+                    name: lname,
+                    start,
+                    end,
+                    outer_diameter,
+                    inner_diameter,
+                    material,
+                });
+            }
+        }
+
+        let mut disks = Vec::new();
+        if let Some(arr) = root.opt_array("disks")? {
+            for (i, v) in arr.iter().enumerate() {
+                let mut d = Obj::new(v, &format!("disks[{i}]"))?;
+                let dname = d.opt_string("name")?.unwrap_or_else(|| format!("disk {i}"));
+                let position = d.non_negative("position")?;
+                let mass = d.non_negative("mass")?;
+                let polar_inertia = d.non_negative("polar_inertia")?;
+                let diametral_inertia = d.non_negative("diametral_inertia")?;
+                d.finish()?;
+                inside(&d, "position", position)?;
+                disks.push(Disk {
+                    name: dname,
+                    position,
+                    mass,
+                    polar_inertia,
+                    diametral_inertia,
+                });
+            }
+        }
+
+        let mut st = root.object("stations")?;
+        let mut get = |key: &str| -> Result<f64, RotorError> {
+            let z = st.non_negative(key)?;
+            inside(&st, key, z)?;
+            Ok(z)
+        };
+        let stations = Stations {
+            amb1: get("amb1")?,
+            amb2: get("amb2")?,
+            rb1: get("rb1")?,
+            rb2: get("rb2")?,
+            sensor1: get("sensor1")?,
+            sensor2: get("sensor2")?,
+            unbalance: get("unbalance")?,
+        };
+        st.finish()?;
+
+        let max_element_length = match root.opt_object("mesh")? {
+            Some(mut m) => {
+                let v = m.positive("max_element_length")?;
+                m.finish()?;
+                v
+            }
+            None => length / 14.0,
+        };
+        root.finish()?;
+        Ok(RotorDescription {
+            name,
+            description,
+            materials,
+            shaft,
+            layers,
+            disks,
+            stations,
+            max_element_length,
+        })
+    }
+}
+
+/// A JSON object being read: remembers its path and which keys were used, so that an unknown key
+/// is reported by [`Obj::finish`].
+struct Obj<'a> {
+    path: String,
+    map: &'a Map<String, Value>,
+    used: Vec<&'a str>,
+}
+
+impl<'a> Obj<'a> {
+    fn new(value: &'a Value, path: &str) -> Result<Self, RotorError> {
+        match value {
+            Value::Object(map) => Ok(Self {
+                path: path.to_string(),
+                map,
+                used: Vec::new(),
+            }),
+            _ => Err(RotorError::Invalid {
+                key: if path.is_empty() {
+                    "(top level)".into()
+                } else {
+                    path.into()
+                },
+                reason: "must be a JSON object".into(),
+            }),
+        }
+    }
+
+    fn key(&self, key: &str) -> String {
+        if self.path.is_empty() {
+            key.to_string()
+        } else {
+            format!("{}.{key}", self.path)
+        }
+    }
+
+    fn invalid(&self, key: &str, reason: &str) -> RotorError {
+        RotorError::Invalid {
+            key: self.key(key),
+            reason: reason.to_string(),
+        }
+    }
+
+    fn get(&mut self, key: &str) -> Option<&'a Value> {
+        let (k, v) = self.map.get_key_value(key)?;
+        self.used.push(k.as_str());
+        Some(v)
+    }
+
+    fn required(&mut self, key: &str) -> Result<&'a Value, RotorError> {
+        self.get(key)
+            .ok_or_else(|| RotorError::missing(&self.key(key)))
+    }
+
+    fn opt_number(&mut self, key: &str) -> Result<Option<f64>, RotorError> {
+        match self.get(key) {
+            None => Ok(None),
+            Some(Value::Number(n)) => {
+                let x = n.as_f64().unwrap_or(f64::NAN);
+                if x.is_finite() {
+                    Ok(Some(x))
+                } else {
+                    Err(self.invalid(key, "must be a finite number"))
+                }
+            }
+            Some(_) => Err(self.invalid(key, "must be a number")),
+        }
+    }
+
+    fn number(&mut self, key: &str) -> Result<f64, RotorError> {
+        self.required(key)?;
+        self.opt_number(key)?
+            .ok_or_else(|| RotorError::missing(&self.key(key)))
+    }
+
+    fn positive(&mut self, key: &str) -> Result<f64, RotorError> {
+        let x = self.number(key)?;
+        if x > 0.0 {
+            Ok(x)
+        } else {
+            Err(self.invalid(key, &format!("must be positive, got {x}")))
+        }
+    }
+
+    fn non_negative(&mut self, key: &str) -> Result<f64, RotorError> {
+        let x = self.number(key)?;
+        if x >= 0.0 {
+            Ok(x)
+        } else {
+            Err(self.invalid(key, &format!("must not be negative, got {x}")))
+        }
+    }
+
+    fn opt_string(&mut self, key: &str) -> Result<Option<String>, RotorError> {
+        match self.get(key) {
+            None => Ok(None),
+            Some(Value::String(s)) => Ok(Some(s.clone())),
+            Some(_) => Err(self.invalid(key, "must be a string")),
+        }
+    }
+
+    fn string(&mut self, key: &str) -> Result<String, RotorError> {
+        self.required(key)?;
+        self.opt_string(key)?
+            .ok_or_else(|| RotorError::missing(&self.key(key)))
+    }
+
+    fn opt_array(&mut self, key: &str) -> Result<Option<&'a Vec<Value>>, RotorError> {
+        match self.get(key) {
+            None => Ok(None),
+            Some(Value::Array(a)) => Ok(Some(a)),
+            Some(_) => Err(self.invalid(key, "must be an array")),
+        }
+    }
+
+    fn array(&mut self, key: &str) -> Result<&'a Vec<Value>, RotorError> {
+        self.required(key)?;
+        self.opt_array(key)?
+            .ok_or_else(|| RotorError::missing(&self.key(key)))
+    }
+
+    fn opt_object(&mut self, key: &str) -> Result<Option<Obj<'a>>, RotorError> {
+        let path = self.key(key);
+        match self.get(key) {
+            None => Ok(None),
+            Some(v) => Obj::new(v, &path).map(Some),
+        }
+    }
+
+    fn object(&mut self, key: &str) -> Result<Obj<'a>, RotorError> {
+        self.required(key)?;
+        self.opt_object(key)?
+            .ok_or_else(|| RotorError::missing(&self.key(key)))
+    }
+
+    /// Errors on the first key that was never read.
+    fn finish(&self) -> Result<(), RotorError> {
+        match self.map.keys().find(|k| !self.used.contains(&k.as_str())) {
+            Some(k) => Err(RotorError::UnknownKey(self.key(k))),
+            None => Ok(()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    fn valid() -> Value {
+        json!({
+            "name": "t",
+            "materials": { "steel": { "density": 7800, "youngs_modulus": 2.1e11, "poisson_ratio": 0.3 },
+                           "lam": { "density": 7600 } },
+            "shaft": [ { "length": 0.5, "outer_diameter": 0.08, "inner_diameter": 0.0, "material": "steel" },
+                       { "length": 0.5, "outer_diameter": 0.07, "inner_diameter": 0.02, "material": "steel" } ],
+            "layers": [ { "start": 0.2, "end": 0.4, "outer_diameter": 0.15, "inner_diameter": 0.08, "material": "lam" } ],
+            "disks": [ { "position": 0.0, "mass": 2.8, "polar_inertia": 0.0075, "diametral_inertia": 0.005 } ],
+            "stations": { "amb1": 0.3, "amb2": 0.7, "rb1": 0.1, "rb2": 0.9, "sensor1": 0.35,
+                          "sensor2": 0.65, "unbalance": 0.5 },
+            "mesh": { "max_element_length": 0.05 }
+        })
+    }
+
+    fn err_of(v: Value) -> String {
+        RotorDescription::from_json(&v).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn valid_file_is_read() {
+        let d = RotorDescription::from_json(&valid()).unwrap();
+        assert_eq!(d.shaft.len(), 2);
+        assert!((d.length() - 1.0).abs() < 1e-15);
+        assert_eq!(
+            d.materials
+                .iter()
+                .find(|m| m.name == "lam")
+                .unwrap()
+                .youngs_modulus,
+            None
+        );
+    }
+
+    #[test]
+    fn unknown_key_is_named_with_its_path() {
+        let mut v = valid();
+        v["shaft"][1]["colour"] = json!("red");
+        let e = err_of(v);
+        assert!(e.contains("shaft[1].colour"), "{e}");
+        let mut v = valid();
+        v["stations"]["amb3"] = json!(0.2);
+        assert!(err_of(v).contains("stations.amb3"));
+    }
+
+    #[test]
+    fn missing_key_is_named() {
+        let mut v = valid();
+        v["stations"].as_object_mut().unwrap().remove("rb2");
+        let e = err_of(v);
+        assert!(e.contains("stations.rb2") && e.contains("missing"), "{e}");
+        let mut v = valid();
+        v["shaft"][0]
+            .as_object_mut()
+            .unwrap()
+            .remove("outer_diameter");
+        assert!(err_of(v).contains("shaft[0].outer_diameter"));
+    }
+
+    #[test]
+    fn negative_length_is_rejected_with_the_key() {
+        let mut v = valid();
+        v["shaft"][1]["length"] = json!(-0.5);
+        let e = err_of(v);
+        assert!(
+            e.contains("shaft[1].length") && e.contains("positive"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn inner_diameter_not_below_outer_is_rejected() {
+        let mut v = valid();
+        v["shaft"][0]["inner_diameter"] = json!(0.08);
+        assert!(err_of(v).contains("shaft[0].inner_diameter"));
+        let mut v = valid();
+        v["layers"][0]["inner_diameter"] = json!(0.2);
+        assert!(err_of(v).contains("layers[0].inner_diameter"));
+    }
+
+    #[test]
+    fn station_outside_the_shaft_is_rejected() {
+        let mut v = valid();
+        v["stations"]["rb2"] = json!(1.2);
+        let e = err_of(v);
+        assert!(e.contains("stations.rb2") && e.contains("outside"), "{e}");
+        let mut v = valid();
+        v["disks"][0]["position"] = json!(1.5);
+        assert!(err_of(v).contains("disks[0].position"));
+    }
+
+    #[test]
+    fn malformed_file_gives_line_and_column() {
+        let e = RotorDescription::from_json_str("{\n  \"name\": \"x\",\n  \"shaft\": [1, 2,\n}")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line 4"), "{e}");
+        assert!(e.contains("column"), "{e}");
+    }
+
+    #[test]
+    fn wrong_types_and_materials_are_named() {
+        let mut v = valid();
+        v["shaft"][0]["length"] = json!("long");
+        assert!(err_of(v).contains("shaft[0].length"));
+        let mut v = valid();
+        v["shaft"][0]["material"] = json!("lam");
+        let e = err_of(v);
+        assert!(
+            e.contains("shaft[0].material") && e.contains("youngs_modulus"),
+            "{e}"
+        );
+        let mut v = valid();
+        v["layers"][0]["material"] = json!("unobtainium");
+        assert!(err_of(v).contains("layers[0].material"));
+        let mut v = valid();
+        v["materials"]["steel"]["poisson_ratio"] = json!(0.7);
+        assert!(err_of(v).contains("materials.steel.poisson_ratio"));
+    }
+}

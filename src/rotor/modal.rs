@@ -1,0 +1,391 @@
+//! Free–free modal reduction (component mode synthesis, paper Eq. 3; DESIGN §2).
+//!
+//! The undamped non-rotating free–free problem `K φ = ω² M φ` is solved for one bending plane
+//! (the rotor is axisymmetric) and mirrored to the other, which gives clean plane-separated pairs.
+//! The two rigid-body modes of a plane (translation, tilt about the centre of mass) are built
+//! exactly and always kept; the flexible modes come from the symmetric eigenproblem of
+//! `L⁻¹ K L⁻ᵀ` (`M = L Lᵀ`, Cholesky). Modes are mass-normalised, so `ΦᵀMΦ = I`,
+//! `ΦᵀKΦ = diag(ω²)`.
+//!
+//! # Modal coordinates
+//! A plane mode `φ_k` (2 DOF per node) gives the XZ-plane mode `(x, θy) = (φ_w, φ_w′)` and the
+//! YZ-plane mode `(y, θx) = (φ_w, −φ_w′)`. The modal vector is ordered `[p_x; p_y]`: the `n` modes
+//! of the XZ plane (translation, tilt, flexible 1, 2, …), then the same `n` of the YZ plane. A
+//! station's displacement is then `x = u·p_x`, `y = u·p_y` with one row `u_k = φ_k(w at the node)`
+//! shared by both planes, and a force `(F_x, F_y)` at the station adds `u F_x` and `u F_y` to the
+//! modal forces. The modal gyroscopic matrix `ΦᵀGΦ = [[0, B], [−Bᵀ, 0]]` couples the planes only;
+//! `B = φᵀ N φ` from the plane gyroscopic coupling `N`.
+//!
+//! Modal damping `2ζ_k ω_k` uses the measured ratios of Table 3 for the first four bending pairs
+//! (0.164, 0.055, 0.064, 0.116 %) and, above them, the last one (0.116 %): a choice, since nothing
+//! is measured there; rigid-body modes are undamped.
+
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
+
+use super::model::RotorModel;
+use super::RotorError;
+
+/// Modal damping ratios of the first four free–free bending pairs, Table 3 (measured) [-].
+pub const TABLE3_DAMPING: [f64; 4] = [0.00164, 0.00055, 0.00064, 0.00116];
+
+/// Damping ratio of bending pair `k` (0-based).
+pub fn damping_ratio(pair: usize) -> f64 {
+    TABLE3_DAMPING[pair.min(TABLE3_DAMPING.len() - 1)]
+}
+
+/// Solves `K φ = λ M φ` for symmetric K and positive definite M by Cholesky reduction to the
+/// symmetric problem `L⁻¹ K L⁻ᵀ v = λ v`. Returns the eigenvalues ascending and the M-orthonormal
+/// eigenvectors as columns in the same order.
+pub fn generalized_eigen(
+    k: &DMatrix<f64>,
+    m: &DMatrix<f64>,
+) -> Result<(Vec<f64>, DMatrix<f64>), RotorError> {
+    let n = m.nrows();
+    let not_pd = RotorError::NotPositiveDefinite {
+        what: "mass matrix",
+    };
+    let chol = m.clone().cholesky().ok_or(not_pd.clone())?;
+    let l = chol.l();
+    let li_k = l.solve_lower_triangular(k).ok_or(not_pd.clone())?;
+    let a_t = l
+        .solve_lower_triangular(&li_k.transpose())
+        .ok_or(not_pd.clone())?;
+    let a = (&a_t + a_t.transpose()) * 0.5;
+    let eig = SymmetricEigen::new(a);
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+    let values = order.iter().map(|&i| eig.eigenvalues[i]).collect();
+    let lt = l.transpose();
+    let mut vectors = DMatrix::zeros(n, n);
+    for (c, &i) in order.iter().enumerate() {
+        let v = eig.eigenvectors.column(i).into_owned();
+        let phi = lt.solve_upper_triangular(&v).ok_or(not_pd.clone())?;
+        vectors.set_column(c, &phi);
+    }
+    Ok((values, vectors))
+}
+
+/// The free–free eigen-solution of one plane: every mode of the mesh.
+#[derive(Debug, Clone)]
+pub struct PlaneModes {
+    /// Circular frequencies [rad/s], ascending; the first two are the rigid-body modes (exactly 0).
+    pub omega: Vec<f64>,
+    /// Mass-normalised mode shapes (columns), plane coordinates `(w, w′)` per node.
+    pub shapes: DMatrix<f64>,
+    /// The eigenvalues ω² of the unconstrained problem as the solver found them, ascending
+    /// (for checking that exactly two rigid-body modes come out near zero).
+    pub raw_eigenvalues: Vec<f64>,
+}
+
+impl PlaneModes {
+    /// Solves the free–free problem of one plane.
+    pub fn solve(model: &RotorModel) -> Result<Self, RotorError> {
+        let m = &model.plane_mass;
+        let k = &model.plane_stiffness;
+        let n2 = m.nrows();
+        let (raw_eigenvalues, vectors) = generalized_eigen(k, m)?;
+
+        // Exact rigid-body modes, M-orthonormal: translation, then tilt about the centre of mass.
+        let nodes = &model.nodes;
+        let zc = model.mass_properties.center_of_mass;
+        let mut t = DVector::zeros(n2);
+        let mut r = DVector::zeros(n2);
+        for (i, &z) in nodes.iter().enumerate() {
+            t[2 * i] = 1.0;
+            r[2 * i] = z - zc;
+            r[2 * i + 1] = 1.0;
+        }
+        let mnorm = |v: &DVector<f64>| (v.transpose() * m * v)[0].sqrt();
+        t /= mnorm(&t);
+        let proj = (t.transpose() * m * &r)[0];
+        r -= &t * proj;
+        r /= mnorm(&r);
+
+        let mut shapes = DMatrix::zeros(n2, n2);
+        shapes.set_column(0, &t);
+        shapes.set_column(1, &r);
+        let mut omega = vec![0.0, 0.0];
+        for c in 2..n2 {
+            let mut phi = vectors.column(c).into_owned();
+            // Remove the (round-off) rigid-body content and re-normalise.
+            for rb in [&t, &r] {
+                let p = (rb.transpose() * m * &phi)[0];
+                phi -= rb * p;
+            }
+            phi /= mnorm(&phi);
+            // Sign convention: the largest translation component positive (deterministic output).
+            let mut best = 0.0f64;
+            for node in 0..nodes.len() {
+                if phi[2 * node].abs() > best.abs() {
+                    best = phi[2 * node];
+                }
+            }
+            if best < 0.0 {
+                phi = -phi;
+            }
+            let lambda = (phi.transpose() * k * &phi)[0];
+            omega.push(lambda.max(0.0).sqrt());
+            shapes.set_column(c, &phi);
+        }
+        Ok(PlaneModes {
+            omega,
+            shapes,
+            raw_eigenvalues,
+        })
+    }
+
+    /// Free–free bending frequencies [Hz], rigid-body modes excluded, one per bending pair.
+    pub fn bending_frequencies_hz(&self) -> Vec<f64> {
+        self.omega[2..]
+            .iter()
+            .map(|w| w / (2.0 * std::f64::consts::PI))
+            .collect()
+    }
+}
+
+/// The reduced (modal) rotor for the time loop: rigid-body modes plus the selected flexible modes,
+/// with the mode-shape rows at the stations.
+#[derive(Debug, Clone)]
+pub struct ModalRotor {
+    /// Modes per plane `n` = 2 rigid-body + flexible pairs kept.
+    pub modes_per_plane: usize,
+    /// Circular frequency of each plane mode [rad/s] (length n; 0 for rigid-body modes).
+    pub omega: Vec<f64>,
+    /// Modal damping coefficient `2ζω` of each plane mode [1/s] (length n).
+    pub damping: Vec<f64>,
+    /// Plane gyroscopic block `B = φᵀNφ` (n×n, row-major): the modal G is `[[0, B], [−Bᵀ, 0]]`.
+    pub gyro: Vec<f64>,
+    /// Kept plane mode shapes (2N × n), for post-processing.
+    pub shapes: DMatrix<f64>,
+    /// Modal load of unit gravity (per m/s², along −Y) on each YZ-plane mode [(kg) per plane mode].
+    pub gravity: Vec<f64>,
+}
+
+impl ModalRotor {
+    /// Keeps the 4 rigid-body modes and `flexible` flexible modes counted over both planes (even:
+    /// `flexible/2` bending pairs). Errors when the mesh has fewer or the count is odd.
+    pub fn new(
+        model: &RotorModel,
+        modes: &PlaneModes,
+        flexible: usize,
+    ) -> Result<Self, RotorError> {
+        let available = 2 * (modes.omega.len() - 2);
+        if flexible % 2 != 0 {
+            return Err(RotorError::Modes(format!(
+                "modes.flexible = {flexible} must be even (bending modes come in pairs, one per plane)"
+            )));
+        }
+        if flexible > available {
+            return Err(RotorError::Modes(format!(
+                "modes.flexible = {flexible} exceeds the {available} flexible modes of the mesh ({} nodes)",
+                model.node_count()
+            )));
+        }
+        let n = 2 + flexible / 2;
+        let shapes = modes.shapes.columns(0, n).into_owned();
+        let omega = modes.omega[..n].to_vec();
+        let damping = (0..n)
+            .map(|k| {
+                if k < 2 {
+                    0.0
+                } else {
+                    2.0 * damping_ratio(k - 2) * omega[k]
+                }
+            })
+            .collect();
+        let b = shapes.transpose() * &model.plane_gyro * &shapes;
+        let mut gyro = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                gyro[i * n + j] = b[(i, j)];
+            }
+        }
+        // Gravity: modal load −g φᵀ M t on the YZ modes (t = unit translation).
+        let mut t = DVector::zeros(model.plane_mass.nrows());
+        for i in 0..model.node_count() {
+            t[2 * i] = 1.0;
+        }
+        let mt = &model.plane_mass * t;
+        let gravity = (0..n).map(|k| -(shapes.column(k).dot(&mt))).collect();
+        Ok(ModalRotor {
+            modes_per_plane: n,
+            omega,
+            damping,
+            gyro,
+            shapes,
+            gravity,
+        })
+    }
+
+    /// Row of translation mode-shape values at a node: `u_k = φ_k(w at node)`.
+    pub fn row(&self, node: usize) -> Vec<f64> {
+        (0..self.modes_per_plane)
+            .map(|k| self.shapes[(2 * node, k)])
+            .collect()
+    }
+
+    /// Row of rotation values `φ_k(w′ at node)` (slope in the XZ plane).
+    pub fn slope_row(&self, node: usize) -> Vec<f64> {
+        (0..self.modes_per_plane)
+            .map(|k| self.shapes[(2 * node + 1, k)])
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::model::tests::uniform_tube;
+    use super::*;
+
+    const EB_BETA_L: [f64; 4] = [4.730_040_7, 7.853_204_6, 10.995_607_8, 14.137_165_5];
+
+    fn eb_free_free_hz(len: f64, d: f64, k: usize) -> f64 {
+        // Euler–Bernoulli free–free beam: ω = (βL)²/L² √(EI/ρA); solid section r_g = d/4.
+        let c = (2.1e11f64 / 7800.0).sqrt() * d / 4.0;
+        EB_BETA_L[k].powi(2) / (len * len) * c / (2.0 * std::f64::consts::PI)
+    }
+
+    #[test]
+    fn uniform_slender_free_free_beam_matches_euler_bernoulli_within_0_3_percent() {
+        // L/d = 200: the Timoshenko correction (shear and rotary inertia) of mode n is about
+        // −½(β_nL·r_g/L)²(1 + E/κG); for mode 4 ≈ −½(14.14·0.00125)²·3.9 ≈ −0.06 %, well inside
+        // the 0.3 % tolerance; 200 elements make the discretisation error negligible (< 1e-5).
+        let (len, d) = (2.0, 0.01);
+        let model = RotorModel::new(&uniform_tube(len, d, 0.0, len / 200.0), 1).unwrap();
+        let modes = PlaneModes::solve(&model).unwrap();
+        let f = modes.bending_frequencies_hz();
+        for k in 0..4 {
+            let eb = eb_free_free_hz(len, d, k);
+            let rel = (f[k] - eb) / eb;
+            assert!(
+                rel.abs() < 3e-3,
+                "mode {}: {} Hz vs EB {eb} Hz ({rel:e})",
+                k + 1,
+                f[k]
+            );
+            assert!(rel < 0.0, "Timoshenko must lie below Euler-Bernoulli");
+        }
+    }
+
+    #[test]
+    fn exactly_four_rigid_body_modes_below_1e_minus_3_hz() {
+        // Two per plane; the solver's own eigenvalues, before the exact rigid modes replace them.
+        let model = RotorModel::new(&uniform_tube(1.3, 0.08, 0.0, 1.3 / 14.0), 1).unwrap();
+        let modes = PlaneModes::solve(&model).unwrap();
+        let hz = |lam: f64| lam.abs().sqrt() / (2.0 * std::f64::consts::PI);
+        let below = modes
+            .raw_eigenvalues
+            .iter()
+            .filter(|&&l| hz(l) < 1e-3)
+            .count();
+        assert_eq!(
+            2 * below,
+            4,
+            "raw eigenvalues {:?}",
+            &modes.raw_eigenvalues[..4]
+        );
+        assert!(hz(modes.raw_eigenvalues[2]) > 10.0);
+    }
+
+    #[test]
+    fn modes_are_mass_normalised_and_diagonalise_k_to_1e_9() {
+        let model = RotorModel::new(&uniform_tube(1.3, 0.08, 0.03, 0.05), 1).unwrap();
+        let modes = PlaneModes::solve(&model).unwrap();
+        let p = &modes.shapes;
+        let mm = p.transpose() * &model.plane_mass * p;
+        let kk = p.transpose() * &model.plane_stiffness * p;
+        let n = mm.nrows();
+        let wmax2 = modes.omega.last().unwrap().powi(2);
+        for i in 0..n {
+            for j in 0..n {
+                let id = if i == j { 1.0 } else { 0.0 };
+                assert!(
+                    (mm[(i, j)] - id).abs() < 1e-9,
+                    "M[{i},{j}] = {}",
+                    mm[(i, j)]
+                );
+                let w2 = if i == j { modes.omega[i].powi(2) } else { 0.0 };
+                // Relative to the largest eigenvalue: the scale of K's entries in this basis.
+                assert!((kk[(i, j)] - w2).abs() < 1e-9 * wmax2, "K[{i},{j}]");
+            }
+        }
+    }
+
+    #[test]
+    fn thick_pinned_beam_matches_exact_timoshenko_and_lies_below_euler_bernoulli_by_the_same_amount(
+    ) {
+        // Independent result: the exact Timoshenko frequencies of a simply supported uniform beam
+        // (Timoshenko 1921; e.g. Han, Benaroya & Wei, J. Sound Vib. 225 (1999) 935–988, Eq. 59):
+        // with k = nπ/L the determinant of (ρAω² − κGAk²)(ρIω² − EIk² − κGA) − (κGAk)² = 0 is a
+        // quadratic in ω², whose lower root is the bending frequency. L/d = 5 makes shear and
+        // rotary inertia matter (several % for mode 1, tens of % for mode 3).
+        let (len, d) = (1.0, 0.2);
+        let model = RotorModel::new(&uniform_tube(len, d, 0.0, len / 120.0), 1).unwrap();
+        let nn = model.node_count();
+        // Pin both ends: drop the translation DOFs of the end nodes.
+        let keep: Vec<usize> = (0..2 * nn)
+            .filter(|&a| a != 0 && a != 2 * (nn - 1))
+            .collect();
+        let k = model
+            .plane_stiffness
+            .select_rows(&keep)
+            .select_columns(&keep);
+        let m = model.plane_mass.select_rows(&keep).select_columns(&keep);
+        let (lam, _) = generalized_eigen(&k, &m).unwrap();
+        let sec = crate::rotor::element::Section {
+            outer_diameter: d,
+            inner_diameter: 0.0,
+        };
+        let (e, rho, nu) = (2.1e11, 7800.0, 0.3);
+        let (a, i) = (sec.area(), sec.second_moment());
+        let kga = sec.cowper_shear_coefficient(nu) * e / (2.0 * (1.0 + nu)) * a;
+        for n in 1..=3 {
+            let kw = n as f64 * std::f64::consts::PI / len;
+            let qa = rho * a * rho * i;
+            let qb = -(rho * a * (e * i * kw * kw + kga) + kga * kw * kw * rho * i);
+            let qc = kga * e * i * kw.powi(4);
+            let exact = ((-qb - (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa)).sqrt();
+            let eb = kw * kw * (e * i / (rho * a)).sqrt();
+            let fe = lam[n - 1].sqrt();
+            // 120 elements: discretisation error of the first three modes < 1e-5; 1e-3 is ample.
+            assert!(
+                (fe - exact).abs() < 1e-3 * exact,
+                "mode {n}: FE {fe}, exact {exact}"
+            );
+            let (drop_fe, drop_exact) = (1.0 - fe / eb, 1.0 - exact / eb);
+            assert!(
+                drop_exact > 0.02,
+                "the beam must be thick enough to test shear: {drop_exact}"
+            );
+            assert!(
+                (drop_fe - drop_exact).abs() < 1e-3,
+                "mode {n}: {drop_fe} vs {drop_exact}"
+            );
+        }
+    }
+
+    #[test]
+    fn mesh_refinement_converges_monotonically_from_above() {
+        // Consistent-mass FE is a Rayleigh–Ritz method on nested meshes: every frequency is an
+        // upper bound that decreases as the mesh doubles, and the differences shrink.
+        let desc = uniform_tube(1.3, 0.08, 0.02, 1.3 / 6.0);
+        let f: Vec<Vec<f64>> = [1, 2, 4, 8]
+            .iter()
+            .map(|&r| {
+                let m = RotorModel::new(&desc, r).unwrap();
+                PlaneModes::solve(&m).unwrap().bending_frequencies_hz()
+            })
+            .collect();
+        for mode in 0..4 {
+            for w in f.windows(3) {
+                let (a, b, c) = (w[0][mode], w[1][mode], w[2][mode]);
+                assert!(a > b && b > c, "mode {}: {a} {b} {c}", mode + 1);
+                assert!(
+                    b - c < a - b,
+                    "mode {}: differences do not shrink",
+                    mode + 1
+                );
+            }
+        }
+    }
+}
