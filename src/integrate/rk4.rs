@@ -1,0 +1,635 @@
+//! Classic fourth-order Runge–Kutta with a fixed step on a global time grid (the paper's method,
+//! Δt = 1.5e-5 s; DESIGN §5).
+//!
+//! Tableau (Kutta 1901; Hairer, Nørsett & Wanner, *Solving ODEs I*, Table II.1.2):
+//! `c = (0, ½, ½, 1)`, `a₂₁ = a₃₂ = ½`, `a₄₃ = 1`, `b = (⅙, ⅓, ⅓, ⅙)`.
+//!
+//! **Global grid.** Steps run between grid points `t_k = t_origin + k·h` with `k` an integer
+//! counter (never an accumulated sum), so advancing `0 → T` in one call or in many calls whose end
+//! times lie on the grid gives bit-identical results. A grid step always uses the step `h` itself and
+//! starts at the recomputed `t_k`, whatever the caller's `t` holds within the snap tolerance.
+//! When `t_end` falls strictly between grid points, the last step is shortened to land on `t_end`,
+//! and the next call first takes a short step from there to the next grid point, then continues on
+//! the grid. The grid origin is the start time of the first `advance` after construction or
+//! `reset` (or set explicitly with [`Rk4::set_origin`]).
+//!
+//! **Snap tolerance.** A time within `1e-9·h + 4ε·|t|` (ε = `f64::EPSILON`) of a grid point counts as
+//! being on that grid point, and a remaining interval of at most that length counts as arrived:
+//! `*t` is set to `t_end` without a sliver step (a time shift ≤ 1e-9·h, far below the method's
+//! error; the `4ε·|t|` term covers the rounding of a caller's `t_end` computed as a sum of
+//! communication steps).
+//!
+//! **Stability.** For `y' = λy` one step multiplies by `R(z) = 1 + z + z²/2 + z³/6 + z⁴/24`,
+//! `z = λh`. On the imaginary axis (undamped modes) `|R(iy)|² = 1 − y⁶/72 + y⁸/576`, so the step is
+//! stable exactly for `|y| ≤ 2√2 ≈ 2.828` ([`rk4_stability_limit`]). The number 2.785 quoted in
+//! DESIGN §5 is the *negative real axis* limit (root of `x³ − 4x² + 12x − 24 = 0`,
+//! [`rk4_real_axis_limit`]); it is conservative for lightly damped modes, but not the imaginary-axis
+//! value. For a damped mode use [`rk4_max_stable_step`].
+
+use super::{check_call, first_non_finite, IntegrationError, OdeSystem, Stats, INTERNAL_STATE_LEN};
+
+/// Relative (to h) snap tolerance of the time grid; see the module docs.
+const GRID_SNAP_REL: f64 = 1e-9;
+
+/// Stability limit of classic RK4 on the imaginary axis: `|R(iωh)| ≤ 1` iff `ω·h ≤ 2√2`
+/// (≈ 2.8284271). Use it for undamped modes: the largest stable step for a mode of angular
+/// frequency ω [rad/s] is `2√2/ω`.
+pub fn rk4_stability_limit() -> f64 {
+    2.0 * std::f64::consts::SQRT_2
+}
+
+/// Stability limit of classic RK4 on the negative real axis: `|R(−x)| ≤ 1` iff `x ≤ 2.7852935634…`,
+/// the real root of `x³ − 4x² + 12x − 24 = 0` (the "2.78" of DESIGN §5).
+pub fn rk4_real_axis_limit() -> f64 {
+    2.785_293_563_405_282
+}
+
+/// `|R(z)|` of classic RK4 at `z = re + i·im` (the one-step amplification of `y' = λy`, `z = λh`).
+pub fn rk4_amplification(re: f64, im: f64) -> f64 {
+    // R(z) = 1 + z(1 + z/2(1 + z/3(1 + z/4))), in complex arithmetic on (re, im) pairs.
+    let mul = |(a, b): (f64, f64), (c, d): (f64, f64)| (a * c - b * d, a * d + b * c);
+    let z = (re, im);
+    let mut p = (1.0 + re / 4.0, im / 4.0);
+    let q = mul(z, p);
+    p = (1.0 + q.0 / 3.0, q.1 / 3.0);
+    let q = mul(z, p);
+    p = (1.0 + q.0 / 2.0, q.1 / 2.0);
+    let q = mul(z, p);
+    (1.0 + q.0).hypot(q.1)
+}
+
+/// Largest RK4 step [s] that is stable for a linear mode `ẍ + 2ζωẋ + ω²x = 0` of angular frequency
+/// `omega` [rad/s] and damping ratio `zeta` ≥ 0 (eigenvalues `λ = ω(−ζ ± i√(1−ζ²))`, or real for
+/// ζ > 1). Returns `+∞` for ω = 0 and NaN for negative or non-finite arguments.
+///
+/// ζ = 0 gives exactly `2√2/ω`. Otherwise the first crossing of `|R(λh)| = 1` along the ray of λ
+/// is found by a scan in steps of 1e-3 in `|λ|h` followed by bisection to full precision
+/// (deterministic, about 4000 evaluations of `R`: call it at set-up, not per step).
+pub fn rk4_max_stable_step(omega: f64, zeta: f64) -> f64 {
+    if !(omega.is_finite() && zeta.is_finite()) || omega < 0.0 || zeta < 0.0 {
+        return f64::NAN;
+    }
+    if omega == 0.0 {
+        return f64::INFINITY;
+    }
+    if zeta == 0.0 {
+        return rk4_stability_limit() / omega;
+    }
+    if zeta >= 1.0 {
+        // Real eigenvalues; the fastest is −ω(ζ + √(ζ²−1)).
+        let fastest = omega * (zeta + (zeta * zeta - 1.0).sqrt());
+        return rk4_real_axis_limit() / fastest;
+    }
+    // Unit direction of λ/|λ| (|λ| = ω for an underdamped mode).
+    let (dr, di) = (-zeta, (1.0 - zeta * zeta).sqrt());
+    let unstable = |r: f64| rk4_amplification(r * dr, r * di) > 1.0;
+    let scan = 1e-3;
+    let mut lo = 0.0;
+    let mut hi = scan;
+    while !unstable(hi) {
+        lo = hi;
+        hi += scan;
+        if hi > 10.0 {
+            // The RK4 region lies inside |z| < 3; cannot happen, kept as a guard.
+            return f64::NAN;
+        }
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if unstable(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    lo / omega
+}
+
+/// Fixed-step classic RK4 on a global grid `t_k = t_origin + k·h`. Work buffers are allocated once
+/// here for the given dimension.
+#[derive(Debug, Clone)]
+pub struct Rk4 {
+    /// Step h [s].
+    h: f64,
+    /// Grid origin t_origin [s]; `None` until the first `advance` fixes it at its start time.
+    origin: Option<f64>,
+    k1: Vec<f64>,
+    k2: Vec<f64>,
+    k3: Vec<f64>,
+    k4: Vec<f64>,
+    ytmp: Vec<f64>,
+    ynew: Vec<f64>,
+    stats: Stats,
+}
+
+impl Rk4 {
+    /// An RK4 integrator for `dim` states with step `h` [s] (> 0, finite).
+    pub fn new(dim: usize, h: f64) -> Result<Self, IntegrationError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(IntegrationError::InvalidSettings {
+                what: "RK4 step size must be positive and finite",
+            });
+        }
+        Ok(Rk4 {
+            h,
+            origin: None,
+            k1: vec![0.0; dim],
+            k2: vec![0.0; dim],
+            k3: vec![0.0; dim],
+            k4: vec![0.0; dim],
+            ytmp: vec![0.0; dim],
+            ynew: vec![0.0; dim],
+            stats: Stats::default(),
+        })
+    }
+
+    /// State dimension.
+    pub fn dim(&self) -> usize {
+        self.k1.len()
+    }
+
+    /// The fixed step h [s].
+    pub fn step_size(&self) -> f64 {
+        self.h
+    }
+
+    /// The grid origin [s], if fixed.
+    pub fn origin(&self) -> Option<f64> {
+        self.origin
+    }
+
+    /// Fix the grid origin [s] (`None`: the next `advance` fixes it at its start time).
+    pub fn set_origin(&mut self, origin: Option<f64>) -> Result<(), IntegrationError> {
+        if matches!(origin, Some(o) if !o.is_finite()) {
+            return Err(IntegrationError::InvalidSettings {
+                what: "RK4 grid origin must be finite",
+            });
+        }
+        self.origin = origin;
+        Ok(())
+    }
+
+    /// Work counters since construction or the last `reset`.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// Forget the grid origin and zero the statistics.
+    pub fn reset(&mut self) {
+        self.origin = None;
+        self.stats = Stats::default();
+    }
+
+    /// `[grid origin [s] (NaN = not yet fixed), step h [s]]`. The step is included only so that
+    /// [`Rk4::set_internal_state`] can refuse a state saved with a different step.
+    pub fn internal_state(&self) -> [f64; INTERNAL_STATE_LEN] {
+        [self.origin.unwrap_or(f64::NAN), self.h]
+    }
+
+    /// Restore [`Rk4::internal_state`]; fails if it was saved with a different step.
+    pub fn set_internal_state(
+        &mut self,
+        s: [f64; INTERNAL_STATE_LEN],
+    ) -> Result<(), IntegrationError> {
+        if s[1] != self.h {
+            return Err(IntegrationError::InvalidSettings {
+                what: "RK4 internal state was saved with a different step size",
+            });
+        }
+        if s[0].is_infinite() {
+            return Err(IntegrationError::InvalidSettings {
+                what: "RK4 grid origin must be finite",
+            });
+        }
+        self.origin = if s[0].is_nan() { None } else { Some(s[0]) };
+        Ok(())
+    }
+
+    /// Grid point `t_k = t_origin + k·h`: the one expression used everywhere, so that a grid time
+    /// is bit-identical however it is reached.
+    #[inline]
+    fn grid(&self, origin: f64, k: i64) -> f64 {
+        origin + k as f64 * self.h
+    }
+
+    /// Snap tolerance at time `t`, see the module docs.
+    #[inline]
+    fn snap(&self, t: f64) -> f64 {
+        GRID_SNAP_REL * self.h + 4.0 * f64::EPSILON * t.abs()
+    }
+
+    /// `(k, on_grid)`: on grid point k (within the snap tolerance), or strictly between k and k+1.
+    fn locate(&self, origin: f64, t: f64) -> (i64, bool) {
+        let x = (t - origin) / self.h;
+        let kr = x.round() as i64;
+        if (t - self.grid(origin, kr)).abs() <= self.snap(t) {
+            return (kr, true);
+        }
+        let mut k = x.floor() as i64;
+        while self.grid(origin, k + 1) <= t {
+            k += 1;
+        }
+        while self.grid(origin, k) > t {
+            k -= 1;
+        }
+        (k, false)
+    }
+
+    /// Advance `y` from `*t` to `t_end` on the grid; on success `*t == t_end` exactly.
+    /// On error `*t` and `y` hold the start of the failing step.
+    pub fn advance<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t: &mut f64,
+        y: &mut [f64],
+        t_end: f64,
+    ) -> Result<(), IntegrationError> {
+        check_call(self.dim(), sys, *t, y, t_end)?;
+        let h = self.h;
+        let origin = *self.origin.get_or_insert(*t);
+        let snap = self.snap(t_end);
+        if t_end - *t <= snap {
+            *t = t_end;
+            return Ok(());
+        }
+        let (mut k, mut on_grid) = self.locate(origin, *t);
+        loop {
+            // On the grid, start from the recomputed t_k (not the caller's t, which may differ by
+            // up to the snap tolerance) so the arithmetic is the same however t_k was reached.
+            let t_start = if on_grid { self.grid(origin, k) } else { *t };
+            let t_next = self.grid(origin, k + 1);
+            if t_next <= t_end + snap {
+                let hs = if on_grid { h } else { t_next - t_start };
+                self.step(sys, *t, t_start, hs, y)?;
+                k += 1;
+                on_grid = true;
+                if t_end - t_next <= snap {
+                    *t = t_end;
+                    return Ok(());
+                }
+                *t = t_next;
+            } else {
+                // t_end strictly inside (t_start, t_next): a short step onto it.
+                self.step(sys, *t, t_start, t_end - t_start, y)?;
+                *t = t_end;
+                return Ok(());
+            }
+        }
+    }
+
+    /// One RK4 step of size `hs` from `(t0, y)`, written back into `y` only if everything is
+    /// finite. `t_report` is the caller's current time, named in a failure.
+    fn step<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t_report: f64,
+        t0: f64,
+        hs: f64,
+        y: &mut [f64],
+    ) -> Result<(), IntegrationError> {
+        let half = 0.5 * hs;
+        let fail = |index: usize, what: &'static str| IntegrationError::NonFinite {
+            time: t_report,
+            index,
+            what,
+        };
+
+        self.stats.rhs_evals += 1;
+        sys.rhs(t0, y, &mut self.k1);
+        if let Some(i) = first_non_finite(&self.k1) {
+            return Err(fail(i, "derivative"));
+        }
+        for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k1) {
+            *yt = yi + half * ki;
+        }
+        self.stats.rhs_evals += 1;
+        sys.rhs(t0 + half, &self.ytmp, &mut self.k2);
+        if let Some(i) = first_non_finite(&self.k2) {
+            return Err(fail(i, "derivative"));
+        }
+        for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k2) {
+            *yt = yi + half * ki;
+        }
+        self.stats.rhs_evals += 1;
+        sys.rhs(t0 + half, &self.ytmp, &mut self.k3);
+        if let Some(i) = first_non_finite(&self.k3) {
+            return Err(fail(i, "derivative"));
+        }
+        for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k3) {
+            *yt = yi + hs * ki;
+        }
+        self.stats.rhs_evals += 1;
+        sys.rhs(t0 + hs, &self.ytmp, &mut self.k4);
+        if let Some(i) = first_non_finite(&self.k4) {
+            return Err(fail(i, "derivative"));
+        }
+        let h6 = hs / 6.0;
+        let stages = self.k1.iter().zip(&self.k2).zip(&self.k3).zip(&self.k4);
+        for ((yn, &yi), (((&a, &b), &c), &d)) in self.ynew.iter_mut().zip(y.iter()).zip(stages) {
+            *yn = yi + h6 * (a + 2.0 * (b + c) + d);
+        }
+        if let Some(i) = first_non_finite(&self.ynew) {
+            return Err(fail(i, "state"));
+        }
+        y.copy_from_slice(&self.ynew);
+        self.stats.steps += 1;
+        self.stats.last_step = hs;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::test_problems::{max_err, DampedOscillator, GyroPair};
+    use super::*;
+
+    /// Global error at `t_end` of RK4 with `n` steps from 0 on `sys` against `exact`.
+    fn rk4_error<S: OdeSystem>(sys: &mut S, y0: &[f64], exact: &[f64], t_end: f64, n: u32) -> f64 {
+        let mut m = Rk4::new(y0.len(), t_end / n as f64).unwrap();
+        let mut y = y0.to_vec();
+        let mut t = 0.0;
+        m.advance(sys, &mut t, &mut y, t_end).unwrap();
+        assert_eq!(t, t_end);
+        assert_eq!(m.stats().steps, n as u64);
+        max_err(&y, exact)
+    }
+
+    // Fourth order: e(h) ≈ C·h⁴, so e(h)/e(h/2) → 16. At ω·h ≤ 0.19 the h⁶ term of the error
+    // expansion is below (0.19)²/… ≈ 1 % of the leading one, and the errors (≥ 1e-7) are far
+    // above rounding (~1e-15·steps), so ±20 % is a wide but honest band.
+    #[test]
+    fn rk4_error_falls_16x_per_halving_on_damped_oscillator() {
+        let mut sys = DampedOscillator {
+            omega: 2.0 * std::f64::consts::PI,
+            zeta: 0.05,
+        };
+        let y0 = [1.0, 0.5];
+        let t_end = 3.0;
+        let exact = sys.exact(y0, t_end);
+        let e: Vec<f64> = [100, 200, 400]
+            .iter()
+            .map(|&n| rk4_error(&mut sys, &y0, &exact, t_end, n))
+            .collect();
+        let (r1, r2) = (e[0] / e[1], e[1] / e[2]);
+        println!("damped oscillator RK4 errors {e:?}, ratios {r1:.3} {r2:.3}");
+        for r in [r1, r2] {
+            assert!((12.8..=19.2).contains(&r), "ratio {r}");
+        }
+    }
+
+    #[test]
+    fn rk4_error_falls_16x_per_halving_on_gyroscopic_pair() {
+        let mut sys = GyroPair {
+            omega: 2.0 * std::f64::consts::PI,
+            spin: std::f64::consts::PI,
+        };
+        let y0 = [1.0, 0.0, 0.0, 2.0];
+        let t_end = 3.0;
+        let exact = sys.exact(y0, t_end);
+        let e: Vec<f64> = [100, 200, 400]
+            .iter()
+            .map(|&n| rk4_error(&mut sys, &y0, &exact, t_end, n))
+            .collect();
+        let (r1, r2) = (e[0] / e[1], e[1] / e[2]);
+        println!("gyroscopic pair RK4 errors {e:?}, ratios {r1:.3} {r2:.3}");
+        for r in [r1, r2] {
+            assert!((12.8..=19.2).contains(&r), "ratio {r}");
+        }
+    }
+
+    #[test]
+    fn gyroscopic_pair_exact_solution_satisfies_its_ode() {
+        // Guards the test oracle itself: central difference of the exact solution vs the rhs.
+        let mut sys = GyroPair {
+            omega: 3.0,
+            spin: 1.7,
+        };
+        let y0 = [0.3, -0.2, 1.1, 0.4];
+        assert!(max_err(&sys.exact(y0, 0.0), &y0) < 1e-14);
+        let (t, d) = (0.77, 1e-5);
+        let yp = sys.exact(y0, t + d);
+        let ym = sys.exact(y0, t - d);
+        let y = sys.exact(y0, t);
+        let mut f = [0.0; 4];
+        sys.rhs(t, &y, &mut f);
+        let fd: Vec<f64> = (0..4).map(|i| (yp[i] - ym[i]) / (2.0 * d)).collect();
+        // Central difference error ~ d²·|y'''|/6 ≈ 1e-10·30.
+        assert!(max_err(&fd, &f) < 1e-8, "{fd:?} vs {f:?}");
+    }
+
+    fn gyro() -> GyroPair {
+        GyroPair {
+            omega: 2.0 * std::f64::consts::PI,
+            spin: 1.3,
+        }
+    }
+
+    #[test]
+    fn rk4_one_call_and_seven_irregular_on_grid_calls_are_bit_identical() {
+        let h = 1e-3;
+        let t0 = 0.3;
+        let y0 = [1.0, 0.0, 0.0, 2.0];
+        let mut sys = gyro();
+
+        let mut m = Rk4::new(4, h).unwrap();
+        let (mut t_a, mut y_a) = (t0, y0.to_vec());
+        let t_end = t0 + 500.0 * h;
+        m.advance(&mut sys, &mut t_a, &mut y_a, t_end).unwrap();
+        assert_eq!(m.stats().steps, 500);
+
+        // Ends as a caller would compute them: accumulated communication steps (rounding drift of
+        // a few ulps) and some deliberately off by ±1e-11·h, all within the snap tolerance.
+        let mut m = Rk4::new(4, h).unwrap();
+        let (mut t_b, mut y_b) = (t0, y0.to_vec());
+        let mut t_comm = t0;
+        let chunks = [37, 1, 82, 1, 129, 83, 167];
+        assert_eq!(chunks.iter().sum::<i32>(), 500);
+        for (j, &c) in chunks.iter().enumerate() {
+            t_comm += c as f64 * h;
+            let jitter = [0.0, 1e-11, -1e-11][j % 3] * h;
+            let end = if j + 1 == chunks.len() {
+                t_end
+            } else {
+                t_comm + jitter
+            };
+            m.advance(&mut sys, &mut t_b, &mut y_b, end).unwrap();
+            assert_eq!(t_b, end);
+        }
+        assert_eq!(m.stats().steps, 500);
+        for (a, b) in y_a.iter().zip(&y_b) {
+            assert_eq!(a.to_bits(), b.to_bits());
+        }
+    }
+
+    #[test]
+    fn rk4_lands_exactly_on_an_off_grid_end_and_then_rejoins_the_grid() {
+        let h = 1e-3;
+        let y0 = [1.0, 0.0, 0.0, 2.0];
+        let mut sys = gyro();
+
+        let mut m = Rk4::new(4, h).unwrap();
+        let (mut t_a, mut y_a) = (0.0, y0.to_vec());
+        m.advance(&mut sys, &mut t_a, &mut y_a, 0.5).unwrap();
+
+        let mut m = Rk4::new(4, h).unwrap();
+        let (mut t_b, mut y_b) = (0.0, y0.to_vec());
+        let mid = 0.123_456_7; // between grid points 123 and 124
+        m.advance(&mut sys, &mut t_b, &mut y_b, mid).unwrap();
+        assert_eq!(t_b, mid);
+        assert_eq!(m.stats().steps, 124);
+        assert!((m.stats().last_step - 0.456_7e-3).abs() < 1e-15);
+        m.advance(&mut sys, &mut t_b, &mut y_b, 0.5).unwrap();
+        assert_eq!(t_b, 0.5);
+        // One extra step: 123 grid steps, 2 short ones around `mid`, 376 grid steps.
+        assert_eq!(m.stats().steps, 501);
+        assert!((m.stats().last_step - h).abs() < 1e-18);
+        // Splitting one step into two changes the result by a local error, O((ωh)⁵) ≈ 1e-13
+        // relative; with |y| ≈ 13 a bound of 1e-11 is generous yet far below the global error.
+        let d = max_err(&y_a, &y_b);
+        println!("off-grid split changes the state by {d:e}");
+        assert!(d > 0.0 && d < 1e-11, "{d}");
+    }
+
+    #[test]
+    fn rk4_stability_limit_is_two_sqrt_two_on_the_imaginary_axis() {
+        let lim = rk4_stability_limit();
+        assert!((lim - 8f64.sqrt()).abs() < 1e-15);
+        assert!(rk4_amplification(0.0, lim * (1.0 - 1e-6)) <= 1.0);
+        assert!(rk4_amplification(0.0, lim * (1.0 + 1e-6)) > 1.0);
+        // |R(iy)|² = 1 − y⁶/72 + y⁸/576: check the closed form at an arbitrary point.
+        let y: f64 = 2.1;
+        let closed = (1.0 - y.powi(6) / 72.0 + y.powi(8) / 576.0).sqrt();
+        assert!((rk4_amplification(0.0, y) - closed).abs() < 1e-14);
+        // DESIGN's 2.78 is the real-axis limit; on the imaginary axis it is stable with margin.
+        let real = rk4_real_axis_limit();
+        assert!(rk4_amplification(-real * (1.0 - 1e-9), 0.0) <= 1.0);
+        assert!(rk4_amplification(-real * (1.0 + 1e-9), 0.0) > 1.0);
+        assert!(rk4_amplification(0.0, 2.78) < 0.9);
+    }
+
+    #[test]
+    fn rk4_max_stable_step_brackets_the_stability_boundary_for_damped_modes() {
+        let omega = 2.0 * std::f64::consts::PI * 5000.0;
+        assert_eq!(
+            rk4_max_stable_step(omega, 0.0),
+            rk4_stability_limit() / omega
+        );
+        for zeta in [0.001, 0.02, 0.1, 0.5, 0.99, 2.0] {
+            let h = rk4_max_stable_step(omega, zeta);
+            let lam = |h: f64| {
+                if zeta < 1.0 {
+                    (-zeta * omega * h, omega * (1.0 - zeta * zeta).sqrt() * h)
+                } else {
+                    (-omega * (zeta + (zeta * zeta - 1.0).sqrt()) * h, 0.0)
+                }
+            };
+            let (a, b) = lam(h * (1.0 - 1e-6));
+            let (c, d) = lam(h * (1.0 + 1e-6));
+            println!("zeta {zeta}: omega*h_max = {:.6}", omega * h);
+            assert!(rk4_amplification(a, b) <= 1.0, "zeta {zeta}");
+            assert!(rk4_amplification(c, d) > 1.0, "zeta {zeta}");
+        }
+        assert_eq!(rk4_max_stable_step(0.0, 0.1), f64::INFINITY);
+        assert!(rk4_max_stable_step(-1.0, 0.1).is_nan());
+    }
+
+    #[test]
+    fn rk4_undamped_mode_amplitude_follows_r_to_the_n_across_the_limit() {
+        // In the coordinates (x, v/ω) the oscillator matrix is ω·[[0,1],[−1,0]] (normal), so after
+        // N steps the amplitude is exactly |R(iωh)|^N times the initial one (to rounding).
+        let omega = 1.0;
+        let n = 2000;
+        for wh in [2.80, 2.86] {
+            let mut sys = DampedOscillator { omega, zeta: 0.0 };
+            let mut m = Rk4::new(2, wh / omega).unwrap();
+            let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+            m.advance(&mut sys, &mut t, &mut y, n as f64 * wh / omega)
+                .unwrap();
+            let amp = y[0].hypot(y[1] / omega);
+            let expect = rk4_amplification(0.0, wh).powi(n);
+            println!("omega*h = {wh}: amplitude after {n} steps {amp:e} (|R|^N = {expect:e})");
+            assert!((amp / expect - 1.0).abs() < 1e-9, "{amp} vs {expect}");
+            assert_eq!(amp < 1.0, wh < rk4_stability_limit());
+        }
+    }
+
+    /// rhs that returns NaN in component 1 for t ≥ t_bad.
+    struct NanAfter {
+        inner: DampedOscillator,
+        t_bad: f64,
+    }
+    impl OdeSystem for NanAfter {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+            self.inner.rhs(t, y, dy);
+            if t >= self.t_bad {
+                dy[1] = f64::NAN;
+            }
+        }
+    }
+
+    #[test]
+    fn rk4_reports_non_finite_derivative_with_step_start_time_and_keeps_last_good_state() {
+        let h = 0.01;
+        let mut sys = NanAfter {
+            inner: DampedOscillator {
+                omega: 3.0,
+                zeta: 0.1,
+            },
+            t_bad: 0.505,
+        };
+        let mut m = Rk4::new(2, h).unwrap();
+        let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+        let err = m.advance(&mut sys, &mut t, &mut y, 1.0).unwrap_err();
+        // The step from t_50 = 0.50 evaluates its midpoint stages at 0.505.
+        let t50 = 50.0 * h;
+        assert_eq!(
+            err,
+            IntegrationError::NonFinite {
+                time: t50,
+                index: 1,
+                what: "derivative"
+            }
+        );
+        assert_eq!(t, t50);
+        // The state is the clean solution at 0.50, bit for bit.
+        let mut clean = Rk4::new(2, h).unwrap();
+        let (mut tc, mut yc) = (0.0, vec![1.0, 0.0]);
+        clean
+            .advance(&mut sys.inner, &mut tc, &mut yc, t50)
+            .unwrap();
+        assert_eq!(y, yc);
+        println!("{err}");
+    }
+
+    #[test]
+    fn rk4_rejects_bad_settings_and_arguments() {
+        assert!(Rk4::new(2, 0.0).is_err());
+        assert!(Rk4::new(2, f64::NAN).is_err());
+        let mut m = Rk4::new(2, 0.1).unwrap();
+        let mut sys = DampedOscillator {
+            omega: 1.0,
+            zeta: 0.0,
+        };
+        let mut t = 1.0;
+        let mut y = vec![1.0, 0.0];
+        assert!(matches!(
+            m.advance(&mut sys, &mut t, &mut y, 0.5),
+            Err(IntegrationError::InvalidSettings { .. })
+        ));
+        let mut short = vec![1.0];
+        assert!(m.advance(&mut sys, &mut t, &mut short, 2.0).is_err());
+        let mut bad = vec![f64::NAN, 0.0];
+        assert_eq!(
+            m.advance(&mut sys, &mut t, &mut bad, 2.0),
+            Err(IntegrationError::NonFinite {
+                time: 1.0,
+                index: 0,
+                what: "state"
+            })
+        );
+        assert_eq!(t, 1.0);
+    }
+}
