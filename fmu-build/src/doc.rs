@@ -1,0 +1,123 @@
+//! `documentation/index.html`: what the model is, how to run it with fmpy, and the variables,
+//! generated from the same table as modelDescription.xml.
+
+use rotordrop::fmi::model_description::{escape, guid, real, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME};
+use rotordrop::fmi::variables::{variables, Causality, FmiType, Start};
+use rotordrop::sim::vars::ENUM_TYPES;
+
+fn start_text(v: &rotordrop::fmi::variables::Variable) -> String {
+    match (&v.start, v.ty) {
+        (Some(Start::Integer(i)), FmiType::Enumeration(ty)) => {
+            format!("{} ({i})", ty.item(*i).unwrap_or("?"))
+        }
+        (Some(Start::Real(x)), _) => real(*x),
+        (Some(Start::Integer(i)), _) => i.to_string(),
+        (Some(Start::Boolean(b)), _) => b.to_string(),
+        (Some(Start::String(s)), _) => s.to_string(),
+        (None, _) => String::new(),
+    }
+}
+
+pub fn index_html() -> String {
+    let mut rows = String::new();
+    for group in [
+        Causality::Parameter,
+        Causality::CalculatedParameter,
+        Causality::Input,
+        Causality::Output,
+    ] {
+        rows.push_str(&format!(
+            "<tr><th colspan=\"6\" class=\"group\">{}</th></tr>\n",
+            group.as_str()
+        ));
+        for v in variables().iter().filter(|v| v.causality == group) {
+            let ty = match v.ty {
+                FmiType::Enumeration(t) => t.name.to_string(),
+                t => t.element().to_string(),
+            };
+            let unit = if v.display_unit.is_empty() {
+                v.unit.to_string()
+            } else {
+                format!("{} (shown in {})", v.unit, v.display_unit)
+            };
+            rows.push_str(&format!(
+                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                escape(v.name),
+                v.value_reference,
+                escape(&ty),
+                escape(&unit),
+                escape(&start_text(v)),
+                escape(v.description)
+            ));
+        }
+    }
+    let mut enums = String::new();
+    for t in ENUM_TYPES {
+        enums.push_str(&format!("<h3>{}</h3>\n<ol>\n", escape(t.name)));
+        for (name, desc) in t.items {
+            enums.push_str(&format!(
+                "<li><code>{}</code>: {}</li>\n",
+                escape(name),
+                escape(desc)
+            ));
+        }
+        enums.push_str("</ol>\n");
+    }
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>RotorDrop FMU</title>
+<style>
+body {{ font-family: sans-serif; max-width: 72em; margin: 2em auto; line-height: 1.4; }}
+table {{ border-collapse: collapse; font-size: 90%; }}
+td, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; vertical-align: top; text-align: left; }}
+th.group {{ background: #eee; }}
+pre {{ background: #f6f6f6; padding: 0.8em; }}
+</style>
+</head>
+<body>
+<h1>RotorDrop</h1>
+<p>An FMI 2.0 co-simulation FMU of a flexible rotor levitated by active magnetic bearings (AMBs)
+that drops onto its retainer ball bearings when the AMBs fail, after Kärkkäinen, Sopanen and
+Mikkola, <i>Dynamic simulation of a flexible rotor during drop on retainer bearings</i>,
+J. Sound Vib. 306 (2007) 601–617. The rotor is a Timoshenko-beam finite-element model reduced to
+its rigid-body and first free–free flexible modes; each retainer bearing is a ball bearing with
+Hertzian ball contacts and lubricant film on a flexibly supported housing; the rotor–inner-ring
+contact has Hertzian stiffness, damping and friction; the rotor spins down under aerodynamic
+drag.</p>
+<p>With the default parameters and no inputs the FMU runs the paper's scenario: the rotor is held
+centred at 15 000 rpm until <code>drop.time</code>, then falls onto the bearings. With
+<code>amb.mode = forceInputs</code> an external controller supplies the AMB forces through the
+inputs until the Boolean input <code>drop</code> becomes true.</p>
+
+<h2>Running it</h2>
+<pre>import fmpy
+result = fmpy.simulate_fmu('RotorDrop.fmu', stop_time={stop}, output_interval={step},
+                           start_values={{'friction.mu': 0.1}},
+                           output=['rb2.rotor.x', 'rb2.rotor.y', 'rb2.contact.force'])
+print(result['rb2.contact.force'].max())</pre>
+<p>Capabilities: variable communication step size, get/set and serialize FMU state. Inputs are held
+constant over a communication step. Platform: <code>linux64</code>. GUID
+<code>{guid}</code>.</p>
+
+<h2>Variables</h2>
+<p>Value references are unique across types; enumerations are read and written as Integers (item
+index from 1). All parameters are fixed: set them before <code>fmi2ExitInitializationMode</code>.
+Calculated parameters (rotor mass, inertias, free–free frequencies) can be read in
+initialization mode, before any simulation.</p>
+<table>
+<tr><th>name</th><th>vr</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>
+{rows}</table>
+
+<h2>Enumerations</h2>
+{enums}
+</body>
+</html>
+"#,
+        stop = real(DEFAULT_STOP_TIME),
+        step = real(DEFAULT_STEP_SIZE),
+        guid = escape(guid()),
+    )
+}

@@ -1,0 +1,584 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{e479950f-ebcc-ad06-bcf4-7413a5aa6f37}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="um" factor="1000000"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m2/s">
+      <BaseUnit m="2" s="-1"/>
+      <DisplayUnit name="cSt" factor="1000000"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+      <DisplayUnit name="us" factor="1000000"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="s/m">
+      <BaseUnit m="-1" s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="g" factor="1000"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m1.5">
+    </Unit>
+    <Unit name="1/Pa">
+      <BaseUnit kg="-1" m="1" s="2"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="FrictionModel">
+      <Enumeration>
+        <Item name="coulomb" value="1" description="Coulomb friction, constant coefficient, regularised near zero slip"/>
+        <Item name="combined" value="2" description="combined Coulomb-Stribeck-static friction (paper Fig. 4)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ContactDamping">
+      <Enumeration>
+        <Item name="linear" value="1" description="Hertz plus linear damping: K d^1.5 + C dd/dt, C in N s/m"/>
+        <Item name="huntCrossley" value="2" description="Hunt-Crossley: K d^1.5 (1 + 1.5 C dd/dt), C in s/m"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ClearanceClass">
+      <Enumeration>
+        <Item name="value" value="1" description="diametral clearance given by bearing.clearance"/>
+        <Item name="zero" value="2" description="zero radial clearance"/>
+        <Item name="C2" value="3" description="ISO 5753-1 group 2 (mid-range)"/>
+        <Item name="normal" value="4" description="ISO 5753-1 group N (mid-range)"/>
+        <Item name="C3" value="5" description="ISO 5753-1 group 3 (mid-range)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="rk4" value="1" description="classic 4th-order Runge-Kutta at the fixed step solver.step (the paper&apos;s method)"/>
+        <Item name="adaptive" value="2" description="Dormand-Prince 5(4) with error control at solver.tolerance"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AmbMode">
+      <Enumeration>
+        <Item name="idealHold" value="1" description="rotor held centred and spinning without vibration until the drop (paper §3.2)"/>
+        <Item name="forceInputs" value="2" description="AMB forces from the inputs amb1.Fx ... amb2.Fy act until the drop"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="model events: drop, model built, reset, FMU state restored"/>
+    <Category name="logStatusWarning" description="calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="calls that returned fmi2Discard (partial step, status not available)"/>
+    <Category name="logStatusError" description="calls that returned fmi2Error, with the cause (on by default)"/>
+    <Category name="logStatusFatal" description="calls that returned fmi2Fatal (on by default)"/>
+    <Category name="logCalls" description="every FMI function call"/>
+    <Category name="logAll" description="selects all categories in fmi2SetDebugLogging"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.0001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="rotor.file" valueReference="0" description="rotor description (JSON): a file name in the FMU&apos;s resources folder or an absolute path" causality="parameter" variability="fixed" initial="exact">
+      <String start="rotor_default.json"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="modes.flexible" valueReference="1" description="number of free-free flexible modes kept, counted over both bending planes (even); the 4 rigid-body modes are always kept" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="32"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="speed.initial" valueReference="2" description="rotor speed at the start and, with the ideal hold, until the drop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" start="1570.7963267948967"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="drop.time" valueReference="3" description="time at which the AMBs fail (standalone); the Boolean input drop triggers it earlier" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="drop.decayTime" valueReference="4" description="time constant of the AMB force decay after the drop; 0 cuts the forces at once (the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="ms" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="amb.mode" valueReference="5" description="what holds the rotor before the drop: the ideal hold or the AMB force inputs" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="AmbMode" start="1"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="unbalance.mass" valueReference="6" description="unbalance mass (paper §3.2: 1 g)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="g" min="0" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="unbalance.radius" valueReference="7" description="unbalance eccentricity (paper §3.2: 42.5 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0425"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="unbalance.angle" valueReference="8" description="angle of the unbalance from +X at rotor angle 0 (paper: 90 deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="support.stiffness" valueReference="9" description="stiffness Ks of each bearing housing to ground, per direction (paper §3.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="3e8"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="support.damping" valueReference="10" description="damping Cs of each bearing housing to ground, per direction (paper §3.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="5000"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="housing.mass" valueReference="11" description="mass of each retainer-bearing housing with its outer ring (not in the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="5"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="contact.airGap" valueReference="12" description="radial air gap c_r between rotor journal and retainer inner ring, Eq. (22), Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="0.0003"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="contact.stiffness" valueReference="13" description="Hertz stiffness K of the rotor-ring contact, Eq. (19), Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m1.5" min="0" start="5e8"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="contact.dampingModel" valueReference="14" description="reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ContactDamping" start="1"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="contact.damping" valueReference="15" description="contact damping C for the linear reading, Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="1000"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="16" description="contact damping C for the Hunt-Crossley reading" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" min="0" start="1000"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="friction.model" valueReference="17" description="friction between rotor and inner ring (paper §2.3)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrictionModel" start="1"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="friction.mu" valueReference="18" description="dynamic (sliding) friction coefficient between rotor and inner ring" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="friction.staticIncrease" valueReference="19" description="static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="friction.stribeckVelocity" valueReference="20" description="Stribeck velocity of the combined model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="friction.regularisationVelocity" valueReference="21" description="slip velocity over which friction is regularised through zero" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="bearing.clearanceClass" valueReference="22" description="radial clearance class of both retainer bearings (paper §3.2.4)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ClearanceClass" start="1"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="bearing.clearance" valueReference="23" description="diametral clearance of both retainer bearings when the class is &apos;value&apos; (Table 2: 15 um)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="bearing.damping" valueReference="24" description="bearing damping Cb on the relative ring velocity (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="250"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="bearing.f0" valueReference="25" description="viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="bearing.CT" valueReference="26" description="load friction factor C_T of Eq. (16) (paper: 0.0003)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.0003"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="bearing.seals" valueReference="27" description="number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="lubricant.film" valueReference="28" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="lubricant.viscosity" valueReference="29" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s" displayUnit="cSt" min="0" start="2.5e-5"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="lubricant.density" valueReference="30" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" start="870"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="lubricant.pressureViscosity" valueReference="31" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/Pa" min="0" start="2e-8"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="aero.deceleration" valueReference="32" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="gravity" valueReference="33" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="solver.method" valueReference="34" description="time integration method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="solver.step" valueReference="35" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="us" min="0" start="1.5e-5"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="solver.tolerance" valueReference="36" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="1e-6"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="rotor.mass" valueReference="37" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="rotor.Ip" valueReference="38" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="rotor.Id" valueReference="39" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="rotor.freeFree.f1" valueReference="40" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="rotor.freeFree.f2" valueReference="41" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="rotor.freeFree.f3" valueReference="42" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="rotor.freeFree.f4" valueReference="43" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="rotor.freeFree.f5" valueReference="44" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="rotor.freeFree.f6" valueReference="45" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="rotor.freeFree.f7" valueReference="46" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="rotor.freeFree.f8" valueReference="47" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="modes.highestFrequency" valueReference="48" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="amb1.Fx" valueReference="49" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="amb1.Fy" valueReference="50" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="amb2.Fx" valueReference="51" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="amb2.Fy" valueReference="52" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="drop" valueReference="53" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="rb1.rotor.x" valueReference="54" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="rb1.rotor.y" valueReference="55" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="rb1.rotor.vx" valueReference="56" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="rb1.rotor.vy" valueReference="57" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="rb2.rotor.x" valueReference="58" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="rb2.rotor.y" valueReference="59" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="rb2.rotor.vx" valueReference="60" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="rb2.rotor.vy" valueReference="61" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="amb1.sensor.x" valueReference="62" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="amb1.sensor.y" valueReference="63" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="amb1.sensor.vx" valueReference="64" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="amb1.sensor.vy" valueReference="65" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="amb2.sensor.x" valueReference="66" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="amb2.sensor.y" valueReference="67" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="amb2.sensor.vx" valueReference="68" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="amb2.sensor.vy" valueReference="69" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="rb1.housing.x" valueReference="70" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="rb1.housing.y" valueReference="71" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="rb2.housing.x" valueReference="72" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="rb2.housing.y" valueReference="73" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="rb1.innerRing.x" valueReference="74" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="rb1.innerRing.y" valueReference="75" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="rb2.innerRing.x" valueReference="76" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="rb2.innerRing.y" valueReference="77" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="rb1.innerRing.speed" valueReference="78" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="rb2.innerRing.speed" valueReference="79" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="rotor.speed" valueReference="80" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="rotor.angle" valueReference="81" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="rb1.contact.force" valueReference="82" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="rb1.contact.Fx" valueReference="83" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="rb1.contact.Fy" valueReference="84" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="rb1.contact.penetration" valueReference="85" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="86" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="rb2.contact.force" valueReference="87" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="rb2.contact.Fx" valueReference="88" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="rb2.contact.Fy" valueReference="89" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="rb2.contact.penetration" valueReference="90" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="91" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="dropped" valueReference="92" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,314 @@
+//! FMU states (`fmi2GetFMUstate` …) and their serialization.
+//!
+//! A state is a boxed copy of the instance's values (mode, parameters, inputs, experiment,
+//! the model's state vector from `Simulation::save_state`): no pointers, so a serialized state
+//! can be read by another process. The serialized form is
+//!
+//! ```text
+//! magic "RDFMUST\0" | format version u32 LE | payload length u64 LE | payload
+//! payload: GUID string | mode u8 | start f64 | stop opt f64 | tolerance opt f64 |
+//!          last successful time f64 | terminated u8 | last step status u32 |
+//!          inputs [f64] | parameters [tagged value] | calculated opt [f64] | model opt [f64]
+//! ```
+//! with strings and arrays prefixed by their u32 length, all little-endian. Deserialization
+//! checks the magic, the version, the length against the buffer size, the GUID, and each
+//! parameter through `ParamValues::set_index`.
+
+use super::guard::{FmiError, FmiResult};
+use super::instance::Values;
+use super::model_description::guid;
+use super::state::Mode;
+use crate::sim::vars::{ParamValues, Value, INPUTS, PARAMETERS};
+
+/// Marks a live FmuState (checked before a pointer from the importer is used).
+const STATE_MAGIC: u64 = 0x5244_4653_5441_5445; // "RDFSTATE"
+const HEADER_MAGIC: &[u8; 8] = b"RDFMUST\0";
+/// Version of the serialized format; bump on any layout change.
+pub const FORMAT_VERSION: u32 = 1;
+const HEADER_LEN: usize = 8 + 4 + 8;
+
+/// A copy of an instance's values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FmuState {
+    magic: u64,
+    pub mode: Mode,
+    pub values: Values,
+    /// `Simulation::save_state`, if the model was built.
+    pub sim: Option<Vec<f64>>,
+}
+
+impl FmuState {
+    pub fn new(mode: Mode, values: Values, sim: Option<Vec<f64>>) -> Self {
+        Self {
+            magic: STATE_MAGIC,
+            mode,
+            values,
+            sim,
+        }
+    }
+
+    /// Does this look like a live state of ours?
+    pub fn is_valid(&self) -> bool {
+        self.magic == STATE_MAGIC
+    }
+
+    /// Marks the state as freed (a later use of the dangling pointer is more likely caught).
+    pub fn invalidate(&mut self) {
+        self.magic = 0;
+    }
+
+    /// The serialized bytes.
+    pub fn serialize(&self) -> Vec<u8> {
+        let mut p = Writer::default();
+        p.string(guid());
+        p.u8(self.mode as u8);
+        let v = &self.values;
+        p.f64(v.start_time);
+        p.opt_f64(v.stop_time);
+        p.opt_f64(v.tolerance);
+        p.f64(v.last_successful_time);
+        p.u8(v.terminated as u8);
+        p.u32(v.last_step_status);
+        p.f64s(&v.inputs);
+        p.u32(PARAMETERS.len() as u32);
+        for i in 0..PARAMETERS.len() {
+            match v.params.value(i) {
+                Value::Real(x) => {
+                    p.u8(0);
+                    p.f64(*x)
+                }
+                Value::Integer(k) => {
+                    p.u8(1);
+                    p.u32(*k as u32)
+                }
+                Value::Boolean(b) => {
+                    p.u8(2);
+                    p.u8(*b as u8)
+                }
+                Value::String(s) => {
+                    p.u8(3);
+                    p.string(s)
+                }
+            }
+        }
+        p.opt_f64s(v.calculated.as_deref());
+        p.opt_f64s(self.sim.as_deref());
+        let payload = p.0;
+        let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
+        out.extend_from_slice(HEADER_MAGIC);
+        out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        out.extend_from_slice(&payload);
+        out
+    }
+
+    /// Reads a serialized state, checking everything.
+    pub fn deserialize(bytes: &[u8]) -> FmiResult<FmuState> {
+        let bad = |m: String| FmiError::usage(format!("serialized FMU state rejected: {m}"));
+        if bytes.len() < HEADER_LEN {
+            return Err(bad(format!(
+                "{} bytes is shorter than the {HEADER_LEN}-byte header",
+                bytes.len()
+            )));
+        }
+        if &bytes[..8] != HEADER_MAGIC {
+            return Err(bad("not a RotorDrop FMU state (wrong magic)".into()));
+        }
+        let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
+        if version != FORMAT_VERSION {
+            return Err(bad(format!(
+                "format version {version}, this binary reads {FORMAT_VERSION}"
+            )));
+        }
+        let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
+        if len != (bytes.len() - HEADER_LEN) as u64 {
+            return Err(bad(format!(
+                "header says {len} payload bytes, the buffer holds {}",
+                bytes.len() - HEADER_LEN
+            )));
+        }
+        let mut r = Reader {
+            b: &bytes[HEADER_LEN..],
+            pos: 0,
+        };
+        let parse = |r: &mut Reader| -> Result<FmuState, String> {
+            let g = r.string()?;
+            if g != guid() {
+                return Err(format!(
+                    "written by a model with GUID {g}, this is {}",
+                    guid()
+                ));
+            }
+            let mode = Mode::from_u8(r.u8()?).ok_or("unknown mode")?;
+            let mut v = Values {
+                start_time: r.f64()?,
+                stop_time: r.opt_f64()?,
+                tolerance: r.opt_f64()?,
+                last_successful_time: r.f64()?,
+                terminated: r.u8()? != 0,
+                last_step_status: r.u32()?,
+                ..Values::default()
+            };
+            v.inputs = r.f64s()?;
+            if v.inputs.len() != INPUTS.len() {
+                return Err(format!(
+                    "{} inputs, the model has {}",
+                    v.inputs.len(),
+                    INPUTS.len()
+                ));
+            }
+            let n = r.u32()? as usize;
+            if n != PARAMETERS.len() {
+                return Err(format!(
+                    "{n} parameters, the model has {}",
+                    PARAMETERS.len()
+                ));
+            }
+            let mut params = ParamValues::default();
+            for i in 0..n {
+                let value = match r.u8()? {
+                    0 => Value::Real(r.f64()?),
+                    1 => Value::Integer(r.u32()? as i32),
+                    2 => Value::Boolean(r.u8()? != 0),
+                    3 => Value::String(r.string()?),
+                    t => return Err(format!("unknown value tag {t}")),
+                };
+                params.set_index(i, value).map_err(|e| e.0)?;
+            }
+            v.params = params;
+            v.calculated = r.opt_f64s()?;
+            let sim = r.opt_f64s()?;
+            if r.pos != r.b.len() {
+                return Err(format!("{} trailing bytes", r.b.len() - r.pos));
+            }
+            Ok(FmuState::new(mode, v, sim))
+        };
+        parse(&mut r).map_err(bad)
+    }
+}
+
+#[derive(Default)]
+struct Writer(Vec<u8>);
+
+impl Writer {
+    fn u8(&mut self, x: u8) {
+        self.0.push(x);
+    }
+    fn u32(&mut self, x: u32) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn f64(&mut self, x: f64) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn opt_f64(&mut self, x: Option<f64>) {
+        self.u8(x.is_some() as u8);
+        self.f64(x.unwrap_or(0.0));
+    }
+    fn string(&mut self, s: &str) {
+        self.u32(s.len() as u32);
+        self.0.extend_from_slice(s.as_bytes());
+    }
+    fn f64s(&mut self, v: &[f64]) {
+        self.u32(v.len() as u32);
+        for &x in v {
+            self.f64(x);
+        }
+    }
+    fn opt_f64s(&mut self, v: Option<&[f64]>) {
+        self.u8(v.is_some() as u8);
+        self.f64s(v.unwrap_or(&[]));
+    }
+}
+
+struct Reader<'a> {
+    b: &'a [u8],
+    pos: usize,
+}
+
+impl Reader<'_> {
+    fn take(&mut self, n: usize) -> Result<&[u8], String> {
+        let end = self
+            .pos
+            .checked_add(n)
+            .filter(|&e| e <= self.b.len())
+            .ok_or("truncated")?;
+        let s = &self.b[self.pos..end];
+        self.pos = end;
+        Ok(s)
+    }
+    fn u8(&mut self) -> Result<u8, String> {
+        Ok(self.take(1)?[0])
+    }
+    fn u32(&mut self) -> Result<u32, String> {
+        Ok(u32::from_le_bytes(
+            self.take(4)?.try_into().expect("4 bytes"),
+        ))
+    }
+    fn f64(&mut self) -> Result<f64, String> {
+        Ok(f64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
+    }
+    fn opt_f64(&mut self) -> Result<Option<f64>, String> {
+        let some = self.u8()? != 0;
+        let x = self.f64()?;
+        Ok(some.then_some(x))
+    }
+    fn string(&mut self) -> Result<String, String> {
+        let n = self.u32()? as usize;
+        String::from_utf8(self.take(n)?.to_vec()).map_err(|_| "string is not UTF-8".to_string())
+    }
+    fn f64s(&mut self) -> Result<Vec<f64>, String> {
+        let n = self.u32()? as usize;
+        if n > self.b.len() / 8 {
+            return Err("array longer than the buffer".into());
+        }
+        (0..n).map(|_| self.f64()).collect()
+    }
+    fn opt_f64s(&mut self) -> Result<Option<Vec<f64>>, String> {
+        let some = self.u8()? != 0;
+        let v = self.f64s()?;
+        Ok(some.then_some(v))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> FmuState {
+        let mut v = Values::default();
+        v.params.set("friction.mu", Value::Real(0.2)).unwrap();
+        v.params
+            .set("rotor.file", Value::String("räd ö.json".into()))
+            .unwrap();
+        v.inputs[0] = 12.5;
+        v.stop_time = Some(0.1);
+        FmuState::new(Mode::StepComplete, v, Some(vec![0.1, -2.0, 3e-9]))
+    }
+
+    #[test]
+    fn serialization_round_trips_to_an_equal_state() {
+        let s = sample();
+        assert_eq!(FmuState::deserialize(&s.serialize()).unwrap(), s);
+    }
+
+    #[test]
+    fn wrong_sizes_versions_and_magic_are_rejected() {
+        let b = sample().serialize();
+        assert!(FmuState::deserialize(&b[..b.len() - 1]).is_err());
+        let mut longer = b.clone();
+        longer.push(0);
+        assert!(FmuState::deserialize(&longer).is_err());
+        let mut v2 = b.clone();
+        v2[8] = 2;
+        assert!(FmuState::deserialize(&v2)
+            .unwrap_err()
+            .message
+            .contains("version"));
+        let mut m = b.clone();
+        m[0] = b'X';
+        assert!(FmuState::deserialize(&m).is_err());
+        assert!(FmuState::deserialize(&[]).is_err());
+    }
+}

@@ -1,0 +1,227 @@
+//! The one guard every exported function goes through: null and instance checks, the
+//! state-machine table ([`super::state`]), `catch_unwind`, and `Result<(), FmiError>` →
+//! `fmi2Status` with a log line for every error. Also the raw-pointer helpers, so that
+//! [`super::instance`] sees only slices and references.
+
+#![allow(non_upper_case_globals)]
+
+use std::any::Any;
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use fmi_sys::fmi2::*;
+
+use super::instance::Instance;
+use super::state::{Func, Mode};
+use super::Category;
+
+/// Why a call did not return `fmi2OK`. The message names the cause; the guard prefixes the
+/// function name and logs it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FmiError {
+    pub status: fmi2Status,
+    pub message: String,
+    /// The mode the instance enters (`None`: unchanged).
+    pub next: Option<Mode>,
+}
+
+impl FmiError {
+    /// A wrong argument or call (unknown value reference, non-settable variable, h ≤ 0, wrong
+    /// communication point, NaN input…): `fmi2Error`, the instance is unchanged and usable.
+    pub fn usage(message: impl Into<String>) -> Self {
+        Self {
+            status: fmi2Status_fmi2Error,
+            message: message.into(),
+            next: None,
+        }
+    }
+    /// The model failed (cannot be built, non-finite result): `fmi2Error` and the error mode,
+    /// from which `fmi2SetFMUstate`, `fmi2Reset` or `fmi2FreeInstance` recover.
+    pub fn failed(message: impl Into<String>) -> Self {
+        Self {
+            status: fmi2Status_fmi2Error,
+            message: message.into(),
+            next: Some(Mode::Error),
+        }
+    }
+    /// `fmi2Discard` (partial step, status kind not available).
+    pub fn discard(message: impl Into<String>, next: Option<Mode>) -> Self {
+        Self {
+            status: fmi2Status_fmi2Discard,
+            message: message.into(),
+            next,
+        }
+    }
+}
+
+pub type FmiResult<T = ()> = Result<T, FmiError>;
+
+fn panic_message(payload: &(dyn Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".to_string()
+    }
+}
+
+/// Logs `e` and applies its mode change; returns its status.
+fn report(inst: &mut Instance, func: Func, e: FmiError) -> fmi2Status {
+    let category = match e.status {
+        fmi2Status_fmi2Discard => Category::StatusDiscard,
+        fmi2Status_fmi2Warning => Category::StatusWarning,
+        fmi2Status_fmi2Fatal => Category::StatusFatal,
+        _ => Category::StatusError,
+    };
+    inst.log(
+        e.status,
+        category,
+        &format!("{}: {}", func.name(), e.message),
+    );
+    if let Some(m) = e.next {
+        inst.mode = m;
+    }
+    e.status
+}
+
+/// Runs `f` on the instance behind `c` if `func` is allowed in its mode; every failure is
+/// logged and mapped to its status here, panics included (→ `fmi2Error`, error mode).
+pub fn guard(
+    c: fmi2Component,
+    func: Func,
+    f: impl FnOnce(&mut Instance) -> FmiResult,
+) -> fmi2Status {
+    // SAFETY: `c` is NULL or a pointer returned by fmi2Instantiate and not yet freed (the
+    // importer's obligation); from_ptr also checks a magic number.
+    let Some(inst) = (unsafe { Instance::from_ptr(c) }) else {
+        return fmi2Status_fmi2Error;
+    };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        inst.log(fmi2Status_fmi2OK, Category::Calls, func.name());
+        if !func.allowed_in(inst.mode) {
+            return Err(FmiError::usage(format!(
+                "illegal call sequence: not allowed in state {:?}",
+                inst.mode
+            )));
+        }
+        f(&mut *inst)
+    }));
+    match outcome {
+        Ok(Ok(())) => fmi2Status_fmi2OK,
+        Ok(Err(e)) => report(inst, func, e),
+        Err(payload) => {
+            let msg = format!(
+                "internal error (panic caught): {}",
+                panic_message(&*payload)
+            );
+            report(inst, func, FmiError::failed(msg))
+        }
+    }
+}
+
+/// `fmi2Instantiate`: NULL with a logged reason on any failure, panics included.
+///
+/// # Safety
+/// The pointers are those of `fmi2Instantiate`: NULL or valid for the duration of the call.
+pub unsafe fn instantiate(
+    name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: non-null, valid during this call; copied here.
+    let functions = unsafe { *functions };
+    let name = unsafe { opt_str(name) };
+    let guid = unsafe { opt_str(guid) };
+    let resource = unsafe { opt_str(resource_location) };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        Instance::instantiate(name, fmu_type, guid, resource, &functions, logging_on != 0)
+    }));
+    match outcome {
+        Ok(Ok(inst)) => Box::into_raw(inst) as fmi2Component,
+        Ok(Err(())) => std::ptr::null_mut(),
+        Err(payload) => {
+            Instance::log_without_instance(
+                &functions,
+                name,
+                &format!(
+                    "fmi2Instantiate: internal error (panic caught): {}",
+                    panic_message(&*payload)
+                ),
+            );
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// `fmi2FreeInstance`: NULL does nothing.
+pub fn free_instance(c: fmi2Component) {
+    // SAFETY: as in `guard`.
+    if let Some(inst) = unsafe { Instance::from_ptr(c) } {
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            inst.log(fmi2Status_fmi2OK, Category::Calls, "fmi2FreeInstance");
+            inst.magic = 0;
+            // SAFETY: `c` came from Box::into_raw in `instantiate` and is freed once.
+            drop(unsafe { Box::from_raw(c as *mut Instance) });
+        }));
+    }
+}
+
+/// A C string argument as UTF-8 (invalid UTF-8 is replaced); NULL → None.
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string valid for `'a`.
+pub unsafe fn opt_str<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: see above.
+        let c = unsafe { CStr::from_ptr(p) };
+        Some(c.to_str().unwrap_or("<invalid UTF-8>"))
+    }
+}
+
+/// `n` elements at `p` (n = 0: empty, whatever `p`); NULL with n > 0 is an error naming `what`.
+///
+/// # Safety
+/// `p` points to `n` valid elements when non-null.
+pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
+    if n == 0 {
+        Ok(&[])
+    } else if p.is_null() {
+        Err(FmiError::usage(format!("{what} is NULL with {n} elements")))
+    } else {
+        // SAFETY: see above.
+        Ok(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// Mutable variant of [`slice`].
+///
+/// # Safety
+/// As [`slice`], and the elements are not aliased.
+pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if p.is_null() {
+        Err(FmiError::usage(format!("{what} is NULL with {n} elements")))
+    } else {
+        // SAFETY: see above.
+        Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+/// A single output argument; NULL is an error naming `what`.
+///
+/// # Safety
+/// `p` is NULL or valid for writes.
+pub unsafe fn out<'a, T>(p: *mut T, what: &str) -> FmiResult<&'a mut T> {
+    // SAFETY: see above.
+    unsafe { p.as_mut() }.ok_or_else(|| FmiError::usage(format!("{what} is NULL")))
+}

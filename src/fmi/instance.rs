@@ -1,0 +1,759 @@
+//! One FMU instance in safe Rust: the copied callbacks and log settings, the parameter values
+//! (`sim::vars::ParamValues`), the inputs, the mode, and the `sim::Simulation` built from them.
+//!
+//! Lifecycle: values are set while instantiated or in initialization mode; the model is built
+//! lazily when an output is read in initialization mode, and at the latest at
+//! `fmi2ExitInitializationMode` (a parameter set afterwards in initialization mode discards it).
+//! Calculated parameters are computed with `sim::calculated_parameters` and cached.
+//! `fmi2Reset` replaces everything but the callbacks and log settings by a fresh instantiation.
+
+use std::ffi::CString;
+use std::path::{Path, PathBuf};
+
+use fmi_sys::fmi2::*;
+
+use super::guard::{FmiError, FmiResult};
+use super::model_description::guid;
+use super::state::Mode;
+use super::variables::{by_value_reference, Access, Causality, Source, Variable};
+use super::{uri, Category, LOG_CATEGORIES, N_CATEGORIES, TIME_TOLERANCE};
+use crate::sim::vars::{self, ParamValues, Value, CALCULATED, INPUTS, OUTPUTS};
+use crate::sim::{calculated_parameters, SimError, Simulation};
+
+const MAGIC: u64 = 0x524f_544f_5244_524f; // "ROTORDRO"
+
+/// The FMI layer hands the instance pointer from thread to thread (one thread at a time, the
+/// importer's obligation), so everything in it must be `Send`.
+const _: fn() = || {
+    fn assert_send<T: Send>() {}
+    assert_send::<Simulation>();
+    assert_send::<ParamValues>();
+};
+
+/// The logger callback with what it needs, copied from `fmi2CallbackFunctions`.
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    name: CString,
+    enabled: [bool; N_CATEGORIES],
+}
+
+impl Logger {
+    fn new(functions: &fmi2CallbackFunctions, name: &str, logging_on: bool) -> Self {
+        let mut enabled = [logging_on; N_CATEGORIES];
+        // errors are reported unless a category list switches them off explicitly
+        enabled[Category::StatusError as usize] = true;
+        enabled[Category::StatusFatal as usize] = true;
+        Self {
+            callback: functions.logger,
+            environment: functions.componentEnvironment,
+            name: c_string(name),
+            enabled,
+        }
+    }
+
+    fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        if !self.enabled[category as usize] {
+            return;
+        }
+        if let Some(cb) = self.callback {
+            let msg = c_string(message);
+            let cat = c_string(category.name());
+            // SAFETY: the importer's logger, called printf-style with "%s" and one string.
+            unsafe {
+                cb(
+                    self.environment,
+                    self.name.as_ptr(),
+                    status,
+                    cat.as_ptr(),
+                    c"%s".as_ptr(),
+                    msg.as_ptr(),
+                )
+            };
+        }
+    }
+}
+
+fn c_string(s: &str) -> CString {
+    CString::new(s.replace('\0', "\\0")).expect("NULs replaced")
+}
+
+/// Everything that a reset restores and an FMU state copies (values only, no pointers).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Values {
+    pub params: ParamValues,
+    /// Indexed like [`INPUTS`]; the Boolean input as 0/1.
+    pub inputs: Vec<f64>,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    /// Cached calculated parameters (`None`: not computed for the current parameters).
+    pub calculated: Option<Vec<f64>>,
+    pub last_successful_time: f64,
+    pub terminated: bool,
+    pub last_step_status: fmi2Status,
+}
+
+impl Default for Values {
+    fn default() -> Self {
+        Self {
+            params: ParamValues::default(),
+            inputs: vec![0.0; INPUTS.len()],
+            start_time: 0.0,
+            stop_time: None,
+            tolerance: None,
+            calculated: None,
+            last_successful_time: 0.0,
+            terminated: false,
+            last_step_status: fmi2Status_fmi2OK,
+        }
+    }
+}
+
+/// One FMU instance.
+pub struct Instance {
+    pub(crate) magic: u64,
+    logger: Logger,
+    resource_dir: Option<PathBuf>,
+    pub(crate) mode: Mode,
+    pub(crate) values: Values,
+    sim: Option<Simulation>,
+    /// Outputs of `sim` at its current state (`None`: to be recomputed).
+    outputs: Option<Vec<f64>>,
+    /// Strings returned by the last fmi2GetString (valid until the next call).
+    strings: Vec<CString>,
+}
+
+impl Instance {
+    /// The instance behind an `fmi2Component`, if it looks like one of ours.
+    ///
+    /// # Safety
+    /// `c` is NULL or a pointer from `fmi2Instantiate` not yet freed.
+    pub unsafe fn from_ptr<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+        // SAFETY: see above.
+        let inst = unsafe { (c as *mut Instance).as_mut() }?;
+        (inst.magic == MAGIC).then_some(inst)
+    }
+
+    /// Logs through the importer's logger if the category is enabled.
+    pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        self.logger.log(status, category, message);
+    }
+
+    fn event(&self, message: &str) {
+        self.log(fmi2Status_fmi2OK, Category::Events, message);
+    }
+
+    /// Logs an instantiation failure (before an instance exists).
+    pub fn log_without_instance(
+        functions: &fmi2CallbackFunctions,
+        name: Option<&str>,
+        message: &str,
+    ) {
+        Logger::new(functions, name.unwrap_or("(null)"), false).log(
+            fmi2Status_fmi2Error,
+            Category::StatusError,
+            message,
+        );
+    }
+
+    /// `fmi2Instantiate`: checks the type, the GUID and the resource location.
+    pub fn instantiate(
+        name: Option<&str>,
+        fmu_type: fmi2Type,
+        fmu_guid: Option<&str>,
+        resource_location: Option<&str>,
+        functions: &fmi2CallbackFunctions,
+        logging_on: bool,
+    ) -> Result<Box<Instance>, ()> {
+        let fail = |msg: String| {
+            Self::log_without_instance(functions, name, &format!("fmi2Instantiate: {msg}"));
+            Err(())
+        };
+        let Some(name) = name.filter(|n| !n.is_empty()) else {
+            return fail("instanceName is NULL or empty".into());
+        };
+        if fmu_type != fmi2Type_fmi2CoSimulation {
+            return fail(format!(
+                "fmuType {fmu_type} is not supported: RotorDrop is a co-simulation FMU only (fmi2CoSimulation = 1)"
+            ));
+        }
+        match fmu_guid {
+            Some(g) if g == guid() => {}
+            Some(g) => {
+                return fail(format!(
+                    "GUID '{g}' does not match this binary's '{}' (modelDescription.xml and binary from different builds?)",
+                    guid()
+                ))
+            }
+            None => return fail("fmuGUID is NULL".into()),
+        }
+        let resource_dir = match resource_location {
+            None | Some("") => None,
+            Some(u) => match uri::file_uri_to_path(u) {
+                Ok(p) => Some(p),
+                Err(e) => return fail(e),
+            },
+        };
+        let inst = Box::new(Instance {
+            magic: MAGIC,
+            logger: Logger::new(functions, name, logging_on),
+            resource_dir,
+            mode: Mode::Instantiated,
+            values: Values::default(),
+            sim: None,
+            outputs: None,
+            strings: Vec::new(),
+        });
+        inst.event(&format!(
+            "instantiated; resources at {}",
+            inst.resource_dir
+                .as_deref()
+                .map(|p| p.display().to_string())
+                .unwrap_or_else(|| "(none given)".into())
+        ));
+        Ok(inst)
+    }
+
+    /// `fmi2SetDebugLogging`.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> FmiResult {
+        if categories.is_empty() {
+            self.logger.enabled = [on; N_CATEGORIES];
+            if !on {
+                self.logger.enabled[Category::StatusError as usize] = true;
+                self.logger.enabled[Category::StatusFatal as usize] = true;
+            }
+            return Ok(());
+        }
+        let mut enabled = self.logger.enabled;
+        for c in categories {
+            match c {
+                Some("logAll") => enabled = [on; N_CATEGORIES],
+                Some(name) => match LOG_CATEGORIES[..N_CATEGORIES]
+                    .iter()
+                    .position(|(n, _)| n == name)
+                {
+                    Some(i) => enabled[i] = on,
+                    None => {
+                        return Err(FmiError::usage(format!(
+                            "unknown log category '{name}' (see <LogCategories>)"
+                        )))
+                    }
+                },
+                None => return Err(FmiError::usage("a category is NULL")),
+            }
+        }
+        self.logger.enabled = enabled;
+        Ok(())
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> FmiResult {
+        if !start.is_finite() {
+            return Err(FmiError::usage(format!(
+                "startTime must be finite, got {start}"
+            )));
+        }
+        if let Some(stop) = stop {
+            if !stop.is_finite() || stop < start {
+                return Err(FmiError::usage(format!(
+                    "stopTime {stop} must be finite and not before startTime {start}"
+                )));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return Err(FmiError::usage(format!(
+                    "tolerance must be finite and > 0, got {tol}"
+                )));
+            }
+        }
+        self.values.start_time = start;
+        self.values.stop_time = stop;
+        self.values.tolerance = tolerance;
+        self.values.last_successful_time = start;
+        Ok(())
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> FmiResult {
+        self.mode = Mode::InitializationMode;
+        Ok(())
+    }
+
+    /// `fmi2ExitInitializationMode`: builds the model (if not yet built for these parameters).
+    pub fn exit_initialization_mode(&mut self) -> FmiResult {
+        self.ensure_sim().map_err(|e| FmiError::failed(e.message))?;
+        let calc = self.sim.as_ref().map(|s| s.calculated());
+        self.values.calculated = calc;
+        self.mode = Mode::StepComplete;
+        Ok(())
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> FmiResult {
+        self.mode = Mode::Terminated;
+        Ok(())
+    }
+
+    /// `fmi2Reset`: as freshly instantiated (parameters at their start values, time 0, no
+    /// model); callbacks, resource location and log settings are kept.
+    pub fn reset(&mut self) -> FmiResult {
+        self.mode = Mode::Instantiated;
+        self.values = Values::default();
+        self.sim = None;
+        self.outputs = None;
+        self.strings.clear();
+        self.event("reset: back to the state after instantiation");
+        Ok(())
+    }
+
+    fn resource_dir(&self) -> Option<&Path> {
+        self.resource_dir.as_deref()
+    }
+
+    /// Builds the model from the current parameters if there is none, and pushes the inputs.
+    fn ensure_sim(&mut self) -> FmiResult {
+        if self.sim.is_some() {
+            return Ok(());
+        }
+        let mut sim = Simulation::new(
+            &self.values.params,
+            self.resource_dir(),
+            self.values.start_time,
+        )
+        .map_err(|e| FmiError::usage(format!("the model cannot be built: {e}")))?;
+        for (i, spec) in INPUTS.iter().enumerate() {
+            let x = self.values.inputs[i];
+            if spec.boolean {
+                sim.set_drop(x != 0.0);
+            } else {
+                sim.set_input(i, x)
+                    .map_err(|e| FmiError::usage(format!("input '{}': {e}", spec.name)))?;
+            }
+        }
+        self.event(&format!("model built at t = {} s", self.values.start_time));
+        self.sim = Some(sim);
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// Parameters changed: the model and the cached calculated parameters are stale.
+    fn invalidate_model(&mut self) {
+        self.sim = None;
+        self.outputs = None;
+        self.values.calculated = None;
+    }
+
+    fn calculated(&mut self) -> FmiResult<&[f64]> {
+        if self.values.calculated.is_none() {
+            let c = match &self.sim {
+                Some(sim) => sim.calculated(),
+                None => calculated_parameters(&self.values.params, self.resource_dir())
+                    .map_err(|e| FmiError::usage(format!("calculated parameters: {e}")))?,
+            };
+            if c.len() != CALCULATED.len() {
+                return Err(FmiError::failed(format!(
+                    "the model returned {} calculated parameters, expected {}",
+                    c.len(),
+                    CALCULATED.len()
+                )));
+            }
+            self.values.calculated = Some(c);
+        }
+        Ok(self.values.calculated.as_deref().unwrap_or(&[]))
+    }
+
+    fn outputs(&mut self) -> FmiResult<&[f64]> {
+        if self.outputs.is_none() {
+            self.ensure_sim()?;
+            let mut out = vec![0.0; OUTPUTS.len()];
+            if let Some(sim) = &self.sim {
+                sim.outputs(&mut out);
+            }
+            self.outputs = Some(out);
+        }
+        Ok(self.outputs.as_deref().unwrap_or(&[]))
+    }
+
+    fn lookup(vr: u32, access: Access) -> FmiResult<&'static Variable> {
+        let v = by_value_reference(vr)
+            .ok_or_else(|| FmiError::usage(format!("unknown value reference {vr}")))?;
+        if v.ty.access() != access {
+            return Err(FmiError::usage(format!(
+                "value reference {vr} ('{}') is of type {}, not {access:?}",
+                v.name,
+                v.ty.element()
+            )));
+        }
+        Ok(v)
+    }
+
+    /// The value of a Real variable (finite, or an error naming it).
+    fn real_value(&mut self, v: &Variable) -> FmiResult<f64> {
+        let x = match v.source {
+            Source::Parameter(i) => match self.values.params.value(i) {
+                Value::Real(x) => *x,
+                other => return Err(FmiError::failed(format!("'{}' holds {other:?}", v.name))),
+            },
+            Source::Calculated(i) => self.calculated()?[i],
+            Source::Input(i) => self.values.inputs[i],
+            Source::Output(i) => self.outputs()?[i],
+        };
+        if !x.is_finite() {
+            return Err(FmiError::failed(format!(
+                "'{}' is not finite ({x})",
+                v.name
+            )));
+        }
+        Ok(x)
+    }
+
+    /// `fmi2GetReal`.
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> FmiResult {
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = Self::lookup(vr, Access::Real)?;
+            out[k] = self.real_value(v)?;
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetInteger` (Integer and Enumeration variables).
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> FmiResult {
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = Self::lookup(vr, Access::Integer)?;
+            out[k] = match v.source_value(&self.values) {
+                Some(Value::Integer(i)) => *i,
+                _ => {
+                    return Err(FmiError::failed(format!(
+                        "'{}' has no Integer value",
+                        v.name
+                    )))
+                }
+            };
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetBoolean`.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [fmi2Boolean]) -> FmiResult {
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = Self::lookup(vr, Access::Boolean)?;
+            let b = match v.source {
+                Source::Parameter(i) => match self.values.params.value(i) {
+                    Value::Boolean(b) => *b,
+                    other => return Err(FmiError::failed(format!("'{}' holds {other:?}", v.name))),
+                },
+                Source::Input(i) => self.values.inputs[i] != 0.0,
+                Source::Output(i) => self.outputs()?[i] != 0.0,
+                Source::Calculated(_) => {
+                    return Err(FmiError::failed(format!("'{}' is not Boolean", v.name)))
+                }
+            };
+            out[k] = b as fmi2Boolean;
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetString`: the pointers stay valid until the next fmi2GetString on this instance.
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [fmi2String]) -> FmiResult {
+        let mut strings = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let v = Self::lookup(vr, Access::String)?;
+            match v.source_value(&self.values) {
+                Some(Value::String(s)) => strings.push(c_string(s)),
+                _ => {
+                    return Err(FmiError::failed(format!(
+                        "'{}' has no String value",
+                        v.name
+                    )))
+                }
+            }
+        }
+        self.strings = strings;
+        for (k, s) in self.strings.iter().enumerate() {
+            out[k] = s.as_ptr();
+        }
+        Ok(())
+    }
+
+    /// May `v` be set in the current mode? (FMI 2.0 §2.2.7: fixed parameters before
+    /// initialization ends, inputs also at communication points, calculated parameters and
+    /// outputs never.)
+    fn check_settable(&self, v: &Variable) -> FmiResult {
+        let ok = match v.causality {
+            Causality::Parameter => {
+                matches!(self.mode, Mode::Instantiated | Mode::InitializationMode)
+            }
+            Causality::Input => matches!(
+                self.mode,
+                Mode::Instantiated | Mode::InitializationMode | Mode::StepComplete
+            ),
+            Causality::CalculatedParameter | Causality::Output => {
+                return Err(FmiError::usage(format!(
+                    "'{}' is a {} and cannot be set",
+                    v.name,
+                    v.causality.as_str()
+                )))
+            }
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(FmiError::usage(format!(
+                "'{}' is a fixed {} and cannot be set in state {:?}",
+                v.name,
+                v.causality.as_str(),
+                self.mode
+            )))
+        }
+    }
+
+    /// Sets several variables at once, atomically: all are checked (value reference, type,
+    /// settable now, finite, parameter range via `ParamValues::set_index`) before any changes.
+    fn set_values(&mut self, access: Access, items: Vec<(u32, Value)>) -> FmiResult {
+        let mut params: Option<ParamValues> = None;
+        let mut inputs = self.values.inputs.clone();
+        let mut touched_inputs = Vec::new();
+        for (vr, value) in items {
+            let v = Self::lookup(vr, access)?;
+            self.check_settable(v)?;
+            match v.source {
+                Source::Parameter(i) => {
+                    let p = params.get_or_insert_with(|| self.values.params.clone());
+                    p.set_index(i, value).map_err(|e| FmiError::usage(e.0))?;
+                }
+                Source::Input(i) => {
+                    let x = match value {
+                        Value::Real(x) if x.is_finite() => x,
+                        Value::Real(x) => {
+                            return Err(FmiError::usage(format!(
+                                "input '{}' must be finite, got {x}",
+                                v.name
+                            )))
+                        }
+                        Value::Boolean(b) => b as u8 as f64,
+                        other => {
+                            return Err(FmiError::usage(format!(
+                                "input '{}' got {other:?}",
+                                v.name
+                            )))
+                        }
+                    };
+                    inputs[i] = x;
+                    touched_inputs.push(i);
+                }
+                Source::Calculated(_) | Source::Output(_) => {
+                    unreachable!("checked by check_settable")
+                }
+            }
+        }
+        if let Some(p) = params {
+            if p != self.values.params {
+                self.values.params = p;
+                self.invalidate_model();
+            }
+        }
+        if let Some(sim) = &mut self.sim {
+            for &i in &touched_inputs {
+                if INPUTS[i].boolean {
+                    if inputs[i] != 0.0 && i == vars::input::DROP {
+                        sim.set_drop(true);
+                    }
+                } else {
+                    sim.set_input(i, inputs[i])
+                        .map_err(|e| FmiError::usage(format!("input '{}': {e}", INPUTS[i].name)))?;
+                }
+            }
+            if !touched_inputs.is_empty() {
+                self.outputs = None;
+            }
+        }
+        self.values.inputs = inputs;
+        Ok(())
+    }
+
+    /// `fmi2SetReal`.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
+        let items = vrs
+            .iter()
+            .zip(values)
+            .map(|(&vr, &x)| (vr, Value::Real(x)))
+            .collect();
+        self.set_values(Access::Real, items)
+    }
+
+    /// `fmi2SetInteger`.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
+        let items = vrs
+            .iter()
+            .zip(values)
+            .map(|(&vr, &x)| (vr, Value::Integer(x)))
+            .collect();
+        self.set_values(Access::Integer, items)
+    }
+
+    /// `fmi2SetBoolean`.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[fmi2Boolean]) -> FmiResult {
+        let items = vrs
+            .iter()
+            .zip(values)
+            .map(|(&vr, &x)| (vr, Value::Boolean(x != 0)))
+            .collect();
+        self.set_values(Access::Boolean, items)
+    }
+
+    /// `fmi2SetString` (`None`: a NULL string, rejected).
+    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> FmiResult {
+        let mut items = Vec::with_capacity(vrs.len());
+        for (&vr, s) in vrs.iter().zip(values) {
+            let s = s.ok_or_else(|| {
+                FmiError::usage(format!("value for value reference {vr} is NULL"))
+            })?;
+            items.push((vr, Value::String(s.to_string())));
+        }
+        self.set_values(Access::String, items)
+    }
+
+    /// Current time of the model [s].
+    pub fn time(&self) -> f64 {
+        self.sim
+            .as_ref()
+            .map(|s| s.time())
+            .unwrap_or(self.values.start_time)
+    }
+
+    /// `fmi2DoStep`: from `t` (within [`TIME_TOLERANCE`] of the FMU's time) to exactly `t + h`.
+    pub fn do_step(&mut self, t: f64, h: f64) -> FmiResult {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(FmiError::usage(format!(
+                "communicationStepSize must be > 0 and finite, got {h}"
+            )));
+        }
+        let now = self.time();
+        if !t.is_finite() || (t - now).abs() > TIME_TOLERANCE {
+            return Err(FmiError::usage(format!(
+                "currentCommunicationPoint {t} does not match the FMU's time {now} (tolerance {TIME_TOLERANCE} s)"
+            )));
+        }
+        let mut target = t + h;
+        if let Some(stop) = self.values.stop_time {
+            if target > stop + TIME_TOLERANCE {
+                return Err(FmiError::usage(format!(
+                    "step to {target} s would pass the stop time {stop} s"
+                )));
+            }
+            target = target.min(stop.max(now));
+        }
+        let target = target.max(now);
+        let was_dropped = self
+            .outputs
+            .as_ref()
+            .map(|o| o[vars::Output::DROPPED as usize] != 0.0);
+        let sim = self
+            .sim
+            .as_mut()
+            .ok_or_else(|| FmiError::failed("no model (internal)"))?;
+        self.outputs = None;
+        match sim.step_to(target) {
+            Ok(()) => {
+                self.values.last_successful_time = sim.time();
+                self.values.last_step_status = fmi2Status_fmi2OK;
+            }
+            Err(SimError::Integration { time, cause }) => {
+                self.values.last_successful_time = sim.time();
+                self.values.terminated = true;
+                self.values.last_step_status = fmi2Status_fmi2Discard;
+                return Err(FmiError::discard(
+                    format!(
+                        "integration failed at t = {time} s ({cause}); last successful time {} s",
+                        sim.time()
+                    ),
+                    Some(Mode::StepFailed),
+                ));
+            }
+            Err(e) => {
+                self.values.last_step_status = fmi2Status_fmi2Error;
+                return Err(FmiError::failed(format!("step to {target} s failed: {e}")));
+            }
+        }
+        let out = self.outputs()?.to_vec();
+        if let Some((i, x)) = out.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            self.values.last_step_status = fmi2Status_fmi2Error;
+            return Err(FmiError::failed(format!(
+                "output '{}' is {x} at t = {target} s",
+                OUTPUTS[i].name
+            )));
+        }
+        if was_dropped == Some(false) && out[vars::Output::DROPPED as usize] != 0.0 {
+            self.event(&format!("drop: the AMBs failed before t = {target} s"));
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetStatus(fmi2DoStepStatus)`.
+    pub fn do_step_status(&self) -> fmi2Status {
+        self.values.last_step_status
+    }
+
+    /// The whole instance as values (an FMU state).
+    pub fn snapshot(&self) -> super::fmu_state::FmuState {
+        super::fmu_state::FmuState::new(
+            self.mode,
+            self.values.clone(),
+            self.sim.as_ref().map(|s| s.save_state()),
+        )
+    }
+
+    /// Restores a snapshot (rebuilding the model if it was built with other parameters).
+    pub fn restore(&mut self, s: &super::fmu_state::FmuState) -> FmiResult {
+        match &s.sim {
+            None => self.sim = None,
+            Some(state) => {
+                let reuse = self
+                    .sim
+                    .as_ref()
+                    .is_some_and(|sim| *sim.params() == s.values.params);
+                if !reuse {
+                    let sim =
+                        Simulation::new(&s.values.params, self.resource_dir(), s.values.start_time)
+                            .map_err(|e| {
+                                FmiError::failed(format!(
+                                    "FMU state: the model cannot be rebuilt: {e}"
+                                ))
+                            })?;
+                    self.sim = Some(sim);
+                }
+                if let Some(sim) = &mut self.sim {
+                    sim.restore_state(state).map_err(|e| {
+                        FmiError::failed(format!("FMU state does not fit the model: {e}"))
+                    })?;
+                }
+            }
+        }
+        self.values = s.values.clone();
+        self.mode = s.mode;
+        self.outputs = None;
+        self.event(&format!(
+            "FMU state restored (state {:?}, t = {} s)",
+            self.mode,
+            self.time()
+        ));
+        Ok(())
+    }
+}
+
+impl Variable {
+    /// The stored value of a parameter (what fmi2GetInteger/String read).
+    fn source_value<'a>(&self, values: &'a Values) -> Option<&'a Value> {
+        match self.source {
+            Source::Parameter(i) => Some(values.params.value(i)),
+            _ => None,
+        }
+    }
+}

@@ -1,0 +1,76 @@
+//! The FMI 2.0 co-simulation C API: thin glue over [`crate::sim`] (DESIGN §7).
+//!
+//! Layers, each using only the ones below it:
+//! - `export`: the 34 `#[no_mangle] extern "C"` functions, one line each, signatures checked at
+//!   compile time against fmi-sys's `fmi2…TYPE` aliases;
+//! - `guard`: the one place that checks the instance pointer and the state-machine table
+//!   ([`state`]), catches panics, maps `Result<(), FmiError>` to `fmi2Status` and logs every
+//!   error;
+//! - [`instance`]: safe Rust — parameters as `sim::vars::ParamValues`, inputs, the
+//!   `sim::Simulation`, the mode; [`fmu_state`]: FMU state copies and their serialization;
+//! - [`variables`]: the variable table derived from `sim::vars`; [`model_description`]: the XML
+//!   and the GUID generated from it; [`uri`]: the resource-location URI.
+//!
+//! No global mutable state: every instance owns everything it uses; the only statics are the
+//! variable table and the GUID, computed once and immutable.
+
+mod export;
+pub mod fmu_state;
+mod guard;
+pub mod instance;
+pub mod model_description;
+pub mod state;
+pub mod uri;
+pub mod variables;
+
+/// `modelIdentifier`: the name of the shared library in `binaries/linux64/` and of the FMU.
+pub const MODEL_IDENTIFIER: &str = "RotorDrop";
+
+/// A log category of `<LogCategories>`; the index into [`LOG_CATEGORIES`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(usize)]
+pub enum Category {
+    Events = 0,
+    StatusWarning = 1,
+    StatusDiscard = 2,
+    StatusError = 3,
+    StatusFatal = 4,
+    Calls = 5,
+}
+
+/// Number of categories the FMU logs to (`logAll` is only a selector).
+pub const N_CATEGORIES: usize = 6;
+
+/// `<LogCategories>`, in [`Category`] order, then the selector `logAll`.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logEvents",
+        "model events: drop, model built, reset, FMU state restored",
+    ),
+    ("logStatusWarning", "calls that returned fmi2Warning"),
+    (
+        "logStatusDiscard",
+        "calls that returned fmi2Discard (partial step, status not available)",
+    ),
+    (
+        "logStatusError",
+        "calls that returned fmi2Error, with the cause (on by default)",
+    ),
+    (
+        "logStatusFatal",
+        "calls that returned fmi2Fatal (on by default)",
+    ),
+    ("logCalls", "every FMI function call"),
+    ("logAll", "selects all categories in fmi2SetDebugLogging"),
+];
+
+impl Category {
+    pub fn name(self) -> &'static str {
+        LOG_CATEGORIES[self as usize].0
+    }
+}
+
+/// Tolerance on the communication point of `fmi2DoStep` and on the stop time [s]: the master's
+/// `currentCommunicationPoint` must be within this of the FMU's time. 1 ns is a thousandth of
+/// the shortest sensible communication step (1 µs) and far above the drift of summing steps.
+pub const TIME_TOLERANCE: f64 = 1e-9;

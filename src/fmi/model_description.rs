@@ -1,0 +1,331 @@
+//! `modelDescription.xml` generated from the variable table ([`super::variables`]), and the GUID
+//! as a hash of that text.
+//!
+//! The text is deterministic (fixed `generationDateAndTime`, table order), so the committed copy
+//! at `modelDescription/modelDescription.xml` can be compared with a fresh generation by a test.
+//! The GUID is a 128-bit FNV-1a hash of the description generated with an empty `guid`: any
+//! change of a name, unit, start value, type or order yields a new GUID, which the binary checks
+//! in `fmi2Instantiate`.
+//!
+//! Reals are written in Rust's shortest round-trip form (at most 17 significant digits, parsed
+//! back to the same `f64`); non-finite values are never written (none exist in the tables: a
+//! unit test checks the starts, and `min`/`max` are `Option`s of finite bounds).
+
+use std::fmt::Write;
+use std::sync::OnceLock;
+
+use super::variables::{
+    display_unit, variables, Causality, FmiType, Initial, Start, Variable, DISPLAY_UNITS, UNITS,
+};
+use super::{LOG_CATEGORIES, MODEL_IDENTIFIER};
+use crate::sim::vars::ENUM_TYPES;
+
+/// `generationDateAndTime`: fixed, so that the committed file is stable. Bump it by hand when
+/// the interface changes meaningfully (the GUID changes by itself).
+pub const GENERATION_DATE_AND_TIME: &str = "2026-01-01T00:00:00Z";
+
+/// `<DefaultExperiment>`: the paper's drop, 0.1 s; a 100 µs communication step (the paper's
+/// figures resolve the bounces at that rate; the solver sub-steps at `solver.step` inside it).
+pub const DEFAULT_START_TIME: f64 = 0.0;
+pub const DEFAULT_STOP_TIME: f64 = 0.1;
+pub const DEFAULT_STEP_SIZE: f64 = 1e-4;
+
+/// Escapes text for an XML attribute value.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\n' => out.push_str("&#10;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// A finite double in shortest round-trip form; panics on a non-finite value (a table bug that
+/// the unit tests catch before any file is written).
+pub fn real(x: f64) -> String {
+    assert!(x.is_finite(), "non-finite value {x} in the variable table");
+    if x == 0.0 {
+        "0".to_string()
+    } else if (1e-4..1e7).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+fn variable_xml(out: &mut String, v: &Variable) {
+    let _ = write!(
+        out,
+        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
+        escape(v.name),
+        v.value_reference,
+        escape(v.description),
+        v.causality.as_str(),
+        v.variability.as_str()
+    );
+    if let Some(initial) = v.initial {
+        let _ = write!(out, " initial=\"{}\"", initial.as_str());
+    }
+    out.push_str(">\n      <");
+    out.push_str(v.ty.element());
+    if let FmiType::Enumeration(ty) = v.ty {
+        let _ = write!(out, " declaredType=\"{}\"", escape(ty.name));
+    }
+    if !v.unit.is_empty() {
+        let _ = write!(out, " unit=\"{}\"", escape(v.unit));
+    }
+    if !v.display_unit.is_empty() {
+        let _ = write!(out, " displayUnit=\"{}\"", escape(v.display_unit));
+    }
+    let bound = |x: f64| match v.ty {
+        FmiType::Integer => format!("{}", x as i64),
+        _ => real(x),
+    };
+    if let Some(min) = v.min {
+        let _ = write!(out, " min=\"{}\"", bound(min));
+    }
+    if let Some(max) = v.max {
+        let _ = write!(out, " max=\"{}\"", bound(max));
+    }
+    match &v.start {
+        Some(Start::Real(x)) => {
+            let _ = write!(out, " start=\"{}\"", real(*x));
+        }
+        Some(Start::Integer(i)) => {
+            let _ = write!(out, " start=\"{i}\"");
+        }
+        Some(Start::Boolean(b)) => {
+            let _ = write!(out, " start=\"{b}\"");
+        }
+        Some(Start::String(s)) => {
+            let _ = write!(out, " start=\"{}\"", escape(s));
+        }
+        None => {}
+    }
+    out.push_str("/>\n    </ScalarVariable>\n");
+}
+
+/// The full modelDescription.xml text with the given GUID.
+fn generate_with_guid(guid: &str) -> String {
+    let vars = variables();
+    let mut out = String::new();
+    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        out,
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{MODEL_IDENTIFIER}\" guid=\"{guid}\" description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" generationDateAndTime=\"{GENERATION_DATE_AND_TIME}\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
+        escape("Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)"),
+        env!("CARGO_PKG_VERSION"),
+        env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        out,
+        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>"
+    );
+
+    // Units: those used, in the order of UNITS; display units used under each.
+    out.push_str("  <UnitDefinitions>\n");
+    for u in UNITS {
+        if !vars.iter().any(|v| v.unit == u.name) {
+            continue;
+        }
+        let _ = writeln!(out, "    <Unit name=\"{}\">", escape(u.name));
+        if let Some(b) = u.base {
+            out.push_str("      <BaseUnit");
+            for (name, e) in [("kg", b.kg), ("m", b.m), ("s", b.s), ("rad", b.rad)] {
+                if e != 0 {
+                    let _ = write!(out, " {name}=\"{e}\"");
+                }
+            }
+            out.push_str("/>\n");
+        }
+        for d in DISPLAY_UNITS.iter().filter(|d| d.unit == u.name) {
+            if !vars
+                .iter()
+                .any(|v| v.unit == u.name && v.display_unit == d.name)
+            {
+                continue;
+            }
+            let _ = write!(
+                out,
+                "      <DisplayUnit name=\"{}\" factor=\"{}\"",
+                escape(d.name),
+                real(d.factor)
+            );
+            if d.offset != 0.0 {
+                let _ = write!(out, " offset=\"{}\"", real(d.offset));
+            }
+            out.push_str("/>\n");
+        }
+        out.push_str("    </Unit>\n");
+    }
+    out.push_str("  </UnitDefinitions>\n");
+
+    out.push_str("  <TypeDefinitions>\n");
+    for ty in ENUM_TYPES {
+        let _ = writeln!(out, "    <SimpleType name=\"{}\">", escape(ty.name));
+        out.push_str("      <Enumeration>\n");
+        for (i, (name, desc)) in ty.items.iter().enumerate() {
+            let _ = writeln!(
+                out,
+                "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
+                escape(name),
+                i + 1,
+                escape(desc)
+            );
+        }
+        out.push_str("      </Enumeration>\n    </SimpleType>\n");
+    }
+    out.push_str("  </TypeDefinitions>\n");
+
+    out.push_str("  <LogCategories>\n");
+    for (name, desc) in LOG_CATEGORIES {
+        let _ = writeln!(
+            out,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(desc)
+        );
+    }
+    out.push_str("  </LogCategories>\n");
+
+    let _ = writeln!(
+        out,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        real(DEFAULT_START_TIME),
+        real(DEFAULT_STOP_TIME),
+        real(DEFAULT_STEP_SIZE)
+    );
+
+    out.push_str("  <ModelVariables>\n");
+    for (i, v) in vars.iter().enumerate() {
+        let _ = writeln!(out, "    <!-- index {} -->", i + 1);
+        variable_xml(&mut out, v);
+    }
+    out.push_str("  </ModelVariables>\n");
+
+    out.push_str("  <ModelStructure>\n    <Outputs>\n");
+    for v in outputs() {
+        let _ = writeln!(out, "      <Unknown index=\"{}\"/>", v.index());
+    }
+    out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    for v in initial_unknowns() {
+        let _ = writeln!(out, "      <Unknown index=\"{}\"/>", v.index());
+    }
+    out.push_str("    </InitialUnknowns>\n  </ModelStructure>\n");
+    out.push_str("</fmiModelDescription>\n");
+    out
+}
+
+/// `<ModelStructure><Outputs>`: exactly the outputs, by index.
+pub fn outputs() -> Vec<&'static Variable> {
+    variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect()
+}
+
+/// `<ModelStructure><InitialUnknowns>` for co-simulation: the outputs with initial approx or
+/// calculated, and all calculated parameters, sorted by index.
+pub fn initial_unknowns() -> Vec<&'static Variable> {
+    let mut v: Vec<&Variable> = variables()
+        .iter()
+        .filter(|v| match v.causality {
+            Causality::Output => v.initial == Some(Initial::Calculated),
+            Causality::CalculatedParameter => true,
+            _ => false,
+        })
+        .collect();
+    v.sort_by_key(|v| v.index());
+    v
+}
+
+/// 128-bit FNV-1a.
+fn fnv1a_128(bytes: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
+    const PRIME: u128 = 0x0000000001000000000000000000013B;
+    let mut h = OFFSET;
+    for &byte in bytes {
+        h ^= byte as u128;
+        h = h.wrapping_mul(PRIME);
+    }
+    h
+}
+
+/// The GUID: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from the hash of the description
+/// generated with an empty GUID.
+pub fn guid() -> &'static str {
+    static GUID: OnceLock<String> = OnceLock::new();
+    GUID.get_or_init(|| {
+        let h = fnv1a_128(generate_with_guid("").as_bytes());
+        let x = format!("{h:032x}");
+        format!(
+            "{{{}-{}-{}-{}-{}}}",
+            &x[0..8],
+            &x[8..12],
+            &x[12..16],
+            &x[16..20],
+            &x[20..32]
+        )
+    })
+}
+
+/// The modelDescription.xml text (what `fmu-build` writes and the committed file must equal).
+pub fn model_description() -> String {
+    generate_with_guid(guid())
+}
+
+/// Unused-display-unit guard for the generator: each display unit referenced is defined.
+pub fn undefined_display_units() -> Vec<String> {
+    variables()
+        .iter()
+        .filter(|v| !v.display_unit.is_empty() && display_unit(v.unit, v.display_unit).is_none())
+        .map(|v| format!("{}: {} under {}", v.name, v.display_unit, v.unit))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reals_are_written_in_round_trip_form() {
+        for x in [
+            0.0,
+            1.5e-5,
+            crate::sim::vars::PAPER_SPEED,
+            30.0 / std::f64::consts::PI,
+            9.81,
+            3e8,
+            -2.5e-12,
+            1e6,
+        ] {
+            assert_eq!(real(x).parse::<f64>().unwrap(), x, "{}", real(x));
+        }
+    }
+
+    #[test]
+    fn description_has_no_non_finite_number_and_a_stable_guid() {
+        let xml = model_description();
+        for bad in ["NaN", "inf\"", "INF"] {
+            assert!(!xml.contains(bad), "{bad} in modelDescription.xml");
+        }
+        assert_eq!(guid().len(), 38);
+        assert!(xml.contains(guid()));
+        assert!(undefined_display_units().is_empty());
+    }
+
+    #[test]
+    fn initial_unknowns_are_outputs_plus_calculated_parameters_sorted() {
+        let iu = initial_unknowns();
+        let n_out = outputs().len();
+        let n_calc = crate::sim::vars::CALCULATED.len();
+        assert_eq!(iu.len(), n_out + n_calc);
+        assert!(iu.windows(2).all(|w| w[0].index() < w[1].index()));
+    }
+}

@@ -1,0 +1,467 @@
+//! The FMI variable table, derived from the model vocabulary in [`crate::sim::vars`] and nothing
+//! else: value references, FMI type, causality, variability, initial, start, unit, display unit
+//! and description of every variable, plus the unit and display-unit definitions.
+//!
+//! The C getters and setters ([`super::instance`]), `modelDescription.xml` and the GUID
+//! ([`super::model_description`]) all read this table. Value reference = position in the table
+//! (0-based, unique across types); the `<ModelVariables>` index is position + 1.
+//!
+//! Order: parameters, calculated parameters, inputs, outputs (each in the order of its table in
+//! `sim::vars`). All parameters are `fixed`: the model is built from them at
+//! `fmi2ExitInitializationMode` and `Simulation` has no way to change one during a run.
+
+use std::sync::OnceLock;
+
+use crate::sim::vars::{self, EnumType, Kind, CALCULATED, INPUTS, OUTPUTS, PARAMETERS};
+
+/// FMI 2.0 base type of a variable (enumerations are read and written with `fmi2Get/SetInteger`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FmiType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration(&'static EnumType),
+}
+
+impl FmiType {
+    /// Name used in log messages and as the XML element name.
+    pub fn element(self) -> &'static str {
+        match self {
+            FmiType::Real => "Real",
+            FmiType::Integer => "Integer",
+            FmiType::Boolean => "Boolean",
+            FmiType::String => "String",
+            FmiType::Enumeration(_) => "Enumeration",
+        }
+    }
+    /// The `fmi2Get/Set…` family that accesses this type.
+    pub fn access(self) -> Access {
+        match self {
+            FmiType::Real => Access::Real,
+            FmiType::Integer | FmiType::Enumeration(_) => Access::Integer,
+            FmiType::Boolean => Access::Boolean,
+            FmiType::String => Access::String,
+        }
+    }
+}
+
+/// Which `fmi2Get/Set…` function family a call belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Access {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// The `initial` attribute (absent for inputs, whose start is required and initial not allowed).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Calculated,
+}
+
+impl Initial {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// Where the value of a variable lives: an index into one of the `sim::vars` tables.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Source {
+    Parameter(usize),
+    Calculated(usize),
+    Input(usize),
+    Output(usize),
+}
+
+/// A start value as written to modelDescription.xml.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+}
+
+/// One row of the variable table.
+#[derive(Debug, Clone)]
+pub struct Variable {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub ty: FmiType,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None`: attribute absent (inputs; outputs use the default `calculated`, written explicitly).
+    pub initial: Option<Initial>,
+    pub start: Option<Start>,
+    pub unit: &'static str,
+    pub display_unit: &'static str,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+    pub source: Source,
+}
+
+impl Variable {
+    /// 1-based index in `<ModelVariables>`.
+    pub fn index(&self) -> usize {
+        self.value_reference as usize + 1
+    }
+}
+
+fn build() -> Vec<Variable> {
+    let mut v: Vec<Variable> = Vec::new();
+    let mut push = |mut var: Variable| {
+        var.value_reference = v.len() as u32;
+        v.push(var);
+    };
+    for (i, p) in PARAMETERS.iter().enumerate() {
+        let (ty, start) = match (p.kind, p.default) {
+            (Kind::Real, vars::Default::Real(x)) => (FmiType::Real, Start::Real(x)),
+            (Kind::Integer, vars::Default::Integer(x)) => (FmiType::Integer, Start::Integer(x)),
+            (Kind::Boolean, vars::Default::Boolean(b)) => (FmiType::Boolean, Start::Boolean(b)),
+            (Kind::String, vars::Default::String(s)) => (FmiType::String, Start::String(s)),
+            (Kind::Enum(ty), vars::Default::Enum(item)) => (
+                FmiType::Enumeration(ty),
+                Start::Integer(ty.index_of(item).unwrap_or(1)),
+            ),
+            (kind, default) => {
+                unreachable!(
+                    "parameter {}: default {default:?} does not fit {kind:?}",
+                    p.name
+                )
+            }
+        };
+        let numeric = matches!(ty, FmiType::Real | FmiType::Integer);
+        push(Variable {
+            name: p.name,
+            value_reference: 0,
+            ty,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Some(start),
+            unit: if ty == FmiType::Real { p.unit } else { "" },
+            display_unit: if ty == FmiType::Real {
+                p.display_unit
+            } else {
+                ""
+            },
+            min: if numeric { p.min } else { None },
+            max: if numeric { p.max } else { None },
+            description: p.description,
+            source: Source::Parameter(i),
+        });
+    }
+    for (i, c) in CALCULATED.iter().enumerate() {
+        push(Variable {
+            name: c.name,
+            value_reference: 0,
+            ty: FmiType::Real,
+            causality: Causality::CalculatedParameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Calculated),
+            start: None,
+            unit: c.unit,
+            display_unit: c.display_unit,
+            min: None,
+            max: None,
+            description: c.description,
+            source: Source::Calculated(i),
+        });
+    }
+    for (i, s) in INPUTS.iter().enumerate() {
+        let (ty, variability, start) = if s.boolean {
+            (
+                FmiType::Boolean,
+                Variability::Discrete,
+                Start::Boolean(false),
+            )
+        } else {
+            (FmiType::Real, Variability::Continuous, Start::Real(0.0))
+        };
+        push(Variable {
+            name: s.name,
+            value_reference: 0,
+            ty,
+            causality: Causality::Input,
+            variability,
+            initial: None,
+            start: Some(start),
+            unit: s.unit,
+            display_unit: s.display_unit,
+            min: None,
+            max: None,
+            description: s.description,
+            source: Source::Input(i),
+        });
+    }
+    for (i, s) in OUTPUTS.iter().enumerate() {
+        let (ty, variability) = if s.boolean {
+            (FmiType::Boolean, Variability::Discrete)
+        } else {
+            (FmiType::Real, Variability::Continuous)
+        };
+        push(Variable {
+            name: s.name,
+            value_reference: 0,
+            ty,
+            causality: Causality::Output,
+            variability,
+            initial: Some(Initial::Calculated),
+            start: None,
+            unit: s.unit,
+            display_unit: s.display_unit,
+            min: None,
+            max: None,
+            description: s.description,
+            source: Source::Output(i),
+        });
+    }
+    v
+}
+
+/// The variable table (built once per process from the immutable `sim::vars` tables).
+pub fn variables() -> &'static [Variable] {
+    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+/// The variable with value reference `vr`.
+pub fn by_value_reference(vr: u32) -> Option<&'static Variable> {
+    variables().get(vr as usize)
+}
+
+/// The variable called `name`.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    variables().iter().find(|v| v.name == name)
+}
+
+/// Base-unit exponents of an SI unit (FMI 2.0 `<BaseUnit>`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct BaseUnit {
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub rad: i32,
+}
+
+/// A unit used by a variable: its name and base-unit exponents (`None`: not expressible with
+/// integer exponents, e.g. the Hertz contact stiffness N/m^1.5).
+pub struct UnitDef {
+    pub name: &'static str,
+    pub base: Option<BaseUnit>,
+}
+
+const fn b(kg: i32, m: i32, s: i32, rad: i32) -> Option<BaseUnit> {
+    Some(BaseUnit { kg, m, s, rad })
+}
+
+/// Every unit a variable may use. A unit test checks that each unit in `sim::vars` is here.
+pub static UNITS: &[UnitDef] = &[
+    UnitDef {
+        name: "m",
+        base: b(0, 1, 0, 0),
+    },
+    UnitDef {
+        name: "m/s",
+        base: b(0, 1, -1, 0),
+    },
+    UnitDef {
+        name: "m/s2",
+        base: b(0, 1, -2, 0),
+    },
+    UnitDef {
+        name: "m2/s",
+        base: b(0, 2, -1, 0),
+    },
+    UnitDef {
+        name: "s",
+        base: b(0, 0, 1, 0),
+    },
+    UnitDef {
+        name: "1/s",
+        base: b(0, 0, -1, 0),
+    },
+    UnitDef {
+        name: "Hz",
+        base: b(0, 0, -1, 0),
+    },
+    UnitDef {
+        name: "s/m",
+        base: b(0, -1, 1, 0),
+    },
+    UnitDef {
+        name: "kg",
+        base: b(1, 0, 0, 0),
+    },
+    UnitDef {
+        name: "kg/m3",
+        base: b(1, -3, 0, 0),
+    },
+    UnitDef {
+        name: "kg.m2",
+        base: b(1, 2, 0, 0),
+    },
+    UnitDef {
+        name: "rad",
+        base: b(0, 0, 0, 1),
+    },
+    UnitDef {
+        name: "rad/s",
+        base: b(0, 0, -1, 1),
+    },
+    UnitDef {
+        name: "N",
+        base: b(1, 1, -2, 0),
+    },
+    UnitDef {
+        name: "N/m",
+        base: b(1, 0, -2, 0),
+    },
+    UnitDef {
+        name: "N.s/m",
+        base: b(1, 0, -1, 0),
+    },
+    UnitDef {
+        name: "N/m1.5",
+        base: None,
+    },
+    UnitDef {
+        name: "1/Pa",
+        base: b(-1, 1, 2, 0),
+    },
+];
+
+/// A display unit: `display = factor * value + offset` (FMI 2.0 `<DisplayUnit>`).
+pub struct DisplayUnitDef {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+const fn du(name: &'static str, unit: &'static str, factor: f64) -> DisplayUnitDef {
+    DisplayUnitDef {
+        name,
+        unit,
+        factor,
+        offset: 0.0,
+    }
+}
+
+/// Every display unit a variable may use, under its unit.
+pub static DISPLAY_UNITS: &[DisplayUnitDef] = &[
+    du("um", "m", 1e6),
+    du("mm", "m", 1e3),
+    du("mm/s", "m/s", 1e3),
+    du("ms", "s", 1e3),
+    du("us", "s", 1e6),
+    du("g", "kg", 1e3),
+    du("deg", "rad", 180.0 / std::f64::consts::PI),
+    du("rpm", "rad/s", 30.0 / std::f64::consts::PI),
+    du("kN", "N", 1e-3),
+    du("cSt", "m2/s", 1e6),
+];
+
+/// The display unit called `name` under `unit`.
+pub fn display_unit(unit: &str, name: &str) -> Option<&'static DisplayUnitDef> {
+    DISPLAY_UNITS
+        .iter()
+        .find(|d| d.unit == unit && d.name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_unit_and_display_unit_used_is_defined_under_its_unit() {
+        for v in variables() {
+            if !v.unit.is_empty() {
+                assert!(
+                    UNITS.iter().any(|u| u.name == v.unit),
+                    "{}: unit '{}' missing from fmi::variables::UNITS",
+                    v.name,
+                    v.unit
+                );
+            }
+            if !v.display_unit.is_empty() {
+                assert!(
+                    display_unit(v.unit, v.display_unit).is_some(),
+                    "{}: display unit '{}' of '{}' missing from DISPLAY_UNITS",
+                    v.name,
+                    v.display_unit,
+                    v.unit
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn table_covers_every_vocabulary_entry_once_with_vr_equal_to_position() {
+        let n = PARAMETERS.len() + CALCULATED.len() + INPUTS.len() + OUTPUTS.len();
+        assert_eq!(variables().len(), n);
+        for (i, v) in variables().iter().enumerate() {
+            assert_eq!(v.value_reference as usize, i);
+            assert_eq!(by_name(v.name).unwrap().value_reference, v.value_reference);
+        }
+    }
+
+    #[test]
+    fn non_real_variables_are_never_continuous_and_inputs_have_no_initial() {
+        for v in variables() {
+            if v.ty != FmiType::Real {
+                assert_ne!(v.variability, Variability::Continuous, "{}", v.name);
+            }
+            if v.causality == Causality::Input {
+                assert!(v.initial.is_none() && v.start.is_some(), "{}", v.name);
+            }
+            if let Some(Start::Real(x)) = v.start {
+                assert!(x.is_finite(), "{}", v.name);
+            }
+        }
+    }
+}
