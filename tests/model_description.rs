@@ -1,0 +1,80 @@
+//! The committed modelDescription.xml is the one the code generates, and the library exports
+//! the 34 FMI 2.0 co-simulation functions.
+
+mod common;
+
+use rotordrop::fmi::model_description::{guid, model_description};
+
+#[test]
+fn committed_model_description_is_current() {
+    let path = common::root().join("modelDescription/modelDescription.xml");
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        committed == model_description(),
+        "{} is stale: regenerate it with\n    cargo run -p fmu-build -- --write-model-description\nand commit it",
+        path.display()
+    );
+    assert!(committed.contains(&format!("guid=\"{}\"", guid())));
+}
+
+const FMI2_CS_FUNCTIONS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+#[test]
+fn library_exports_all_34_fmi2_functions_and_no_other_fmi2_symbol() {
+    let lib = common::library_path();
+    let out = std::process::Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&lib)
+        .output()
+        .expect("nm (binutils) is needed for this test");
+    assert!(out.status.success(), "nm failed on {}", lib.display());
+    let text = String::from_utf8_lossy(&out.stdout);
+    let exported: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .filter(|s| s.starts_with("fmi2"))
+        .collect();
+    for f in FMI2_CS_FUNCTIONS {
+        assert!(
+            exported.contains(&f),
+            "{f} not exported by {}",
+            lib.display()
+        );
+    }
+    assert_eq!(exported.len(), 34, "unexpected fmi2 symbols: {exported:?}");
+}
