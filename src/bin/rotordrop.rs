@@ -9,11 +9,13 @@
 use std::process::ExitCode;
 
 use rotordrop::rotor::{self, campbell, PlaneModes, RotorDescription, RotorModel};
+use rotordrop::sim::runner::{self, Scenario};
 
 const USAGE: &str = "usage:
   rotordrop modes [--rotor FILE] [--json]
   rotordrop campbell [--rotor FILE] [--stiffness N_PER_M] [--speeds RPM,RPM,...] [--count N] [--json]
   rotordrop critical-speed-map [--rotor FILE] [--kmin N_PER_M] [--kmax N_PER_M] [--points N] [--count N] [--json]
+  rotordrop simulate [--scenario FILE] [--set NAME=VALUE]... [--out FILE.csv] [--resources DIR]
 Without --rotor the default rotor (resources/rotors/rotor_default.json, built in) is used.";
 
 /// Parsed `--key value` options and flags.
@@ -248,12 +250,113 @@ fn critical_speed_map(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
+/// Parses `NAME=VALUE` as JSON when it is JSON (numbers, true/false, quoted strings), else as a
+/// string (enumeration items, file names).
+fn set_value(
+    scenario: &mut serde_json::Map<String, serde_json::Value>,
+    kv: &str,
+) -> Result<(), String> {
+    let (k, v) = kv
+        .split_once('=')
+        .ok_or_else(|| format!("--set expects NAME=VALUE, got '{kv}'"))?;
+    let value =
+        serde_json::from_str(v).unwrap_or_else(|_| serde_json::Value::String(v.to_string()));
+    scenario.insert(k.to_string(), value);
+    Ok(())
+}
+
+fn simulate(args: &[String]) -> Result<(), String> {
+    let mut sets = Vec::new();
+    let mut rest = Vec::new();
+    let mut i = 0;
+    while i < args.len() {
+        if args[i] == "--set" {
+            sets.push(
+                args.get(i + 1)
+                    .ok_or("option --set needs NAME=VALUE")?
+                    .clone(),
+            );
+            i += 2;
+        } else {
+            rest.push(args[i].clone());
+            i += 1;
+        }
+    }
+    let a = Args::parse(&rest, &["--quiet"], &["--scenario", "--out", "--resources"])?;
+    let mut obj = match a.value("--scenario") {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("cannot read scenario '{path}': {e}"))?;
+            match serde_json::from_str::<serde_json::Value>(&text) {
+                Ok(serde_json::Value::Object(m)) => m,
+                Ok(_) => return Err(format!("scenario '{path}' must be a JSON object")),
+                Err(e) => {
+                    return Err(format!(
+                        "scenario '{path}': line {}, column {}: {e}",
+                        e.line(),
+                        e.column()
+                    ))
+                }
+            }
+        }
+        None => serde_json::Map::new(),
+    };
+    for kv in &sets {
+        set_value(&mut obj, kv)?;
+    }
+    let scenario =
+        Scenario::from_json(&serde_json::Value::Object(obj)).map_err(|e| e.to_string())?;
+    let resources = a.value("--resources").map(std::path::PathBuf::from);
+    let start = std::time::Instant::now();
+    let quiet = a.flag("--quiet");
+    let mut last = 0.0;
+    let (sim, hist) = runner::run(&scenario, resources.as_deref(), |f| {
+        let el = start.elapsed().as_secs_f64();
+        if !quiet && el > 2.0 && el - last > 1.0 {
+            last = el;
+            eprint!("\rsimulating: {:5.1} %  ({el:.0} s)", 100.0 * f);
+        }
+    })
+    .map_err(|e| e.to_string())?;
+    let wall = start.elapsed().as_secs_f64();
+    if !quiet && last > 0.0 {
+        eprintln!();
+    }
+    for w in sim.warnings() {
+        eprintln!("warning: {w}");
+    }
+    match a.value("--out") {
+        Some(path) => {
+            let f =
+                std::fs::File::create(path).map_err(|e| format!("cannot write '{path}': {e}"))?;
+            let mut w = std::io::BufWriter::new(f);
+            hist.write_csv(&mut w)
+                .map_err(|e| format!("writing '{path}': {e}"))?;
+        }
+        None => hist
+            .write_csv(&mut std::io::stdout().lock())
+            .map_err(|e| e.to_string())?,
+    }
+    let span = scenario.run.stop_time - scenario.run.start_time;
+    if !quiet {
+        let st = sim.stats();
+        eprintln!(
+            "simulated {span} s in {wall:.3} s wall ({:.1}x real time), {} steps, {} rejected",
+            span / wall.max(1e-12),
+            st.steps,
+            st.rejected
+        );
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("modes") => modes(&args[1..]),
         Some("campbell") => campbell_cmd(&args[1..]),
         Some("critical-speed-map") => critical_speed_map(&args[1..]),
+        Some("simulate") => simulate(&args[1..]),
         Some("-h") | Some("--help") | Some("help") => {
             println!("{USAGE}");
             Ok(())

@@ -1,12 +1,17 @@
 //! The drop model composed from the rotor, the bearings and the contacts, its parameter vocabulary
 //! ([`vars`]) and the native runner. Knows nothing of FMI.
 
+pub mod build;
+pub mod model;
+pub mod runner;
 pub mod vars;
 
 use std::fmt;
 use std::path::Path;
 
-use vars::{ParamError, ParamValues, CALCULATED, INPUTS, OUTPUTS};
+use crate::integrate::{Integrator, INTERNAL_STATE_LEN};
+use model::{rb, DropModel};
+use vars::{Output, ParamError, ParamValues, INPUTS, OUTPUTS};
 
 /// Anything that stops a model from being built or advanced. The message names the cause (and,
 /// for integration failures, the time).
@@ -46,30 +51,59 @@ impl From<ParamError> for SimError {
     }
 }
 
-/// INTERIM: the API of the drop model, with a placeholder body (time only, zero outputs) so that the
-/// FMI layer can be developed against it while the dynamics are written. Replaced by the real model
-/// before anything is called done.
+/// The drop model in time: state, integrator, drop logic and outputs.
+#[derive(Debug, Clone)]
 pub struct Simulation {
     params: ParamValues,
+    model: DropModel,
+    integrator: Integrator,
+    y: Vec<f64>,
     time: f64,
-    inputs: [f64; 4],
-    drop_requested: bool,
+    /// Timed drop (parameter `drop.time`), if enabled and not yet reached.
+    timed_drop: Option<f64>,
+    calculated: Vec<f64>,
+    warnings: Vec<String>,
 }
+
+/// Relative time tolerance for "at the drop time" and "at the end time" [-].
+const TIME_EPS: f64 = 1e-12;
 
 impl Simulation {
     /// Builds the model from the parameters. `resource_dir` is where relative rotor file names are
-    /// looked up (the FMU's resources folder); `start_time` is the initial time.
+    /// looked up (the FMU's resources folder); `start_time` is the initial time [s].
     pub fn new(
         params: &ParamValues,
         resource_dir: Option<&Path>,
         start_time: f64,
     ) -> Result<Self, SimError> {
-        let _ = resource_dir;
+        if !start_time.is_finite() {
+            return Err(SimError::Usage(format!(
+                "start time must be finite, got {start_time}"
+            )));
+        }
+        let built = build::build(params, resource_dir)?;
+        let mut model = built.model;
+        let drop_time = params.real("drop.time");
+        let mut timed_drop = if drop_time >= 0.0 {
+            Some(drop_time)
+        } else {
+            None
+        };
+        if let Some(td) = timed_drop {
+            if td <= start_time * (1.0 + TIME_EPS) + TIME_EPS {
+                model.drop_time = Some(start_time);
+                timed_drop = None;
+            }
+        }
         Ok(Self {
             params: params.clone(),
+            model,
+            integrator: built.integrator,
+            y: built.initial_state,
             time: start_time,
-            inputs: [0.0; 4],
-            drop_requested: false,
+            timed_drop,
+            calculated: built.calculated,
+            warnings: built.warnings,
         })
     }
 
@@ -81,6 +115,36 @@ impl Simulation {
     /// Current time [s].
     pub fn time(&self) -> f64 {
         self.time
+    }
+
+    /// Warnings found while building (e.g. a step close to the stability limit), for the log.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The ODE system (read-only), e.g. for energy bookkeeping.
+    pub fn model(&self) -> &DropModel {
+        &self.model
+    }
+
+    /// The state vector (layout: [`model`]).
+    pub fn state(&self) -> &[f64] {
+        &self.y
+    }
+
+    /// Total mechanical energy [J] of the current state.
+    pub fn energy(&self) -> f64 {
+        self.model.energy(&self.y)
+    }
+
+    /// Integrator work counters.
+    pub fn stats(&self) -> crate::integrate::Stats {
+        self.integrator.stats()
+    }
+
+    /// Whether the AMBs have failed.
+    pub fn dropped(&self) -> bool {
+        self.model.drop_time.is_some()
     }
 
     /// Sets a Real input (index into [`INPUTS`]); held constant over the next steps.
@@ -96,58 +160,155 @@ impl Simulation {
                 INPUTS[index].name
             )));
         }
-        self.inputs[index] = value;
+        self.model.amb_inputs[index] = value;
         Ok(())
     }
 
-    /// Sets the Boolean drop trigger; once true the drop latches.
+    /// Sets the Boolean drop trigger; once true the drop latches (at the current time).
     pub fn set_drop(&mut self, value: bool) {
-        self.drop_requested |= value;
+        if value && self.model.drop_time.is_none() {
+            self.model.drop_time = Some(self.time);
+            self.timed_drop = None;
+        }
     }
 
-    /// Advances to `t_end` exactly.
+    fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
+        let mut t = self.time;
+        let r = self
+            .integrator
+            .advance(&mut self.model, &mut t, &mut self.y, t_end);
+        self.time = t;
+        r.map_err(|e| SimError::Integration {
+            time: t,
+            cause: e.to_string(),
+        })
+    }
+
+    /// Advances to `t_end` exactly. On failure the state is that of the last successful time
+    /// ([`Simulation::time`]).
     pub fn step_to(&mut self, t_end: f64) -> Result<(), SimError> {
-        if !(t_end >= self.time) {
+        if !t_end.is_finite() || t_end < self.time {
             return Err(SimError::Usage(format!(
-                "cannot step from t = {} back to {t_end}",
+                "cannot step from t = {} to {t_end}",
                 self.time
             )));
         }
-        self.time = t_end;
+        if let Some(td) = self.timed_drop {
+            if td <= t_end {
+                if td > self.time {
+                    self.advance(td)?;
+                }
+                self.model.drop_time = Some(self.time);
+                self.timed_drop = None;
+            }
+        }
+        if t_end > self.time {
+            self.advance(t_end)?;
+        }
         Ok(())
     }
 
     /// Writes all outputs, indexed like [`OUTPUTS`] (Booleans as 0.0/1.0), into `out`.
     pub fn outputs(&self, out: &mut [f64]) {
         debug_assert_eq!(out.len(), OUTPUTS.len());
-        out.fill(0.0);
-        out[vars::Output::DROPPED as usize] = if self.drop_requested { 1.0 } else { 0.0 };
+        let m = &self.model;
+        let y = &self.y;
+        let n = m.n;
+        let dot = |row: &[f64], v: &[f64]| -> f64 { row.iter().zip(v).map(|(a, b)| a * b).sum() };
+        let station = |row: &[f64], out: &mut [f64], base: Output| {
+            let b = base as usize;
+            out[b] = dot(row, &y[0..n]);
+            out[b + 1] = dot(row, &y[n..2 * n]);
+            out[b + 2] = dot(row, &y[2 * n..3 * n]);
+            out[b + 3] = dot(row, &y[3 * n..4 * n]);
+        };
+        station(&m.bearings[0].row, out, Output::RB1_ROTOR_X);
+        station(&m.bearings[1].row, out, Output::RB2_ROTOR_X);
+        station(&m.rows_sensor[0], out, Output::AMB1_SENSOR_X);
+        station(&m.rows_sensor[1], out, Output::AMB2_SENSOR_X);
+        for b in 0..2 {
+            let i = m.bearing_index(b);
+            let (hx, rx, sp, cf) = if b == 0 {
+                (
+                    Output::RB1_HOUSING_X,
+                    Output::RB1_RING_X,
+                    Output::RB1_RING_SPEED,
+                    Output::RB1_CONTACT_FORCE,
+                )
+            } else {
+                (
+                    Output::RB2_HOUSING_X,
+                    Output::RB2_RING_X,
+                    Output::RB2_RING_SPEED,
+                    Output::RB2_CONTACT_FORCE,
+                )
+            };
+            out[hx as usize] = y[i + rb::HOUSING_X];
+            out[hx as usize + 1] = y[i + rb::HOUSING_Y];
+            out[rx as usize] = y[i + rb::RING_X];
+            out[rx as usize + 1] = y[i + rb::RING_Y];
+            out[sp as usize] = y[i + rb::RING_SPEED];
+            let snap = m.bearing_snapshot(b, y);
+            let c = cf as usize;
+            out[c] = snap.contact.normal_force;
+            out[c + 1] = snap.contact.force_on_journal[0];
+            out[c + 2] = snap.contact.force_on_journal[1];
+            out[c + 3] = snap.contact.penetration;
+            out[c + 4] = snap.contact.slip_velocity;
+        }
+        out[Output::ROTOR_SPEED as usize] = y[m.speed_index()];
+        out[Output::ROTOR_ANGLE as usize] = y[m.angle_index()];
+        out[Output::DROPPED as usize] = if self.dropped() { 1.0 } else { 0.0 };
     }
 
     /// The calculated parameters, indexed like [`CALCULATED`].
     pub fn calculated(&self) -> Vec<f64> {
-        vec![0.0; CALCULATED.len()]
+        self.calculated.clone()
     }
 
-    /// The whole dynamic state as values (for FMU get/set and serialization).
+    /// Length of [`Simulation::save_state`]'s vector.
+    pub fn saved_state_len(&self) -> usize {
+        self.y.len() + 8 + INTERNAL_STATE_LEN
+    }
+
+    /// The whole dynamic state as values (for FMU get/set and serialization): time, the state
+    /// vector, the drop time (NaN: not dropped), the timed drop (NaN: none), the four AMB inputs,
+    /// and the integrator's internal state.
     pub fn save_state(&self) -> Vec<f64> {
-        let mut v = vec![self.time];
-        v.extend_from_slice(&self.inputs);
-        v.push(if self.drop_requested { 1.0 } else { 0.0 });
+        let mut v = Vec::with_capacity(self.saved_state_len());
+        v.push(self.time);
+        v.extend_from_slice(&self.y);
+        v.push(self.model.drop_time.unwrap_or(f64::NAN));
+        v.push(self.timed_drop.unwrap_or(f64::NAN));
+        v.extend_from_slice(&self.model.amb_inputs);
+        v.extend_from_slice(&self.integrator.internal_state());
         v
     }
 
     /// Restores a state from [`Simulation::save_state`] of a model built with the same parameters.
     pub fn restore_state(&mut self, s: &[f64]) -> Result<(), SimError> {
-        if s.len() != 6 {
+        if s.len() != self.saved_state_len() {
             return Err(SimError::Usage(format!(
-                "state has {} values, expected 6",
-                s.len()
+                "state has {} values, this model needs {}",
+                s.len(),
+                self.saved_state_len()
             )));
         }
+        let n = self.y.len();
+        if !s[..=n].iter().all(|x| x.is_finite()) {
+            return Err(SimError::Usage("state holds non-finite values".into()));
+        }
+        let mut internal = [0.0; INTERNAL_STATE_LEN];
+        internal.copy_from_slice(&s[n + 7..]);
+        self.integrator
+            .set_internal_state(internal)
+            .map_err(|e| SimError::Usage(format!("integrator state: {e}")))?;
         self.time = s[0];
-        self.inputs.copy_from_slice(&s[1..5]);
-        self.drop_requested = s[5] != 0.0;
+        self.y.copy_from_slice(&s[1..=n]);
+        let opt = |x: f64| if x.is_nan() { None } else { Some(x) };
+        self.model.drop_time = opt(s[n + 1]);
+        self.timed_drop = opt(s[n + 2]);
+        self.model.amb_inputs.copy_from_slice(&s[n + 3..n + 7]);
         Ok(())
     }
 }
@@ -158,5 +319,5 @@ pub fn calculated_parameters(
     params: &ParamValues,
     resource_dir: Option<&Path>,
 ) -> Result<Vec<f64>, SimError> {
-    Ok(Simulation::new(params, resource_dir, 0.0)?.calculated())
+    build::calculated_parameters(params, resource_dir)
 }

@@ -1,0 +1,364 @@
+//! From parameters to a ready model: the rotor file, the modal reduction, the bearings and
+//! contacts of Table 1–2, the friction and aerodynamic laws, the integrator with its stability
+//! check (DESIGN §5), and the initial state with rings and housings in static equilibrium.
+
+use std::path::{Path, PathBuf};
+
+use super::model::{rb, DropModel, RetainerBearing};
+use super::vars::{ParamValues, CALCULATED};
+use super::SimError;
+use crate::integrate::{rk4_stability_limit, DopriSettings, DormandPrince, Integrator, Rk4};
+use crate::physics::aero::AeroTorque;
+use crate::physics::bearing::{BallBearing, BallBearingSpec, ClearanceClass, Lubricant};
+use crate::physics::contact::{ContactDamping, ContactSpec, RingContact};
+use crate::physics::friction::FrictionModel;
+use crate::rotor::{self, ModalRotor, PlaneModes, RotorDescription, RotorModel};
+
+/// Everything [`super::Simulation::new`] needs.
+pub struct Built {
+    pub model: DropModel,
+    pub integrator: Integrator,
+    pub initial_state: Vec<f64>,
+    pub calculated: Vec<f64>,
+    pub warnings: Vec<String>,
+}
+
+fn model_err(e: impl std::fmt::Display) -> SimError {
+    SimError::Model(e.to_string())
+}
+
+/// Reads the rotor named by `rotor.file`: an absolute path, a name in `resource_dir`, or (without
+/// a resources folder) one of the built-in rotor files by name.
+pub fn load_rotor(
+    params: &ParamValues,
+    resource_dir: Option<&Path>,
+) -> Result<RotorDescription, SimError> {
+    let name = params.string("rotor.file");
+    let path = PathBuf::from(name);
+    let rotor_err = |e: rotor::RotorError| SimError::Rotor(format!("'{name}': {e}"));
+    if path.is_absolute() {
+        return RotorDescription::from_file(&path).map_err(rotor_err);
+    }
+    if let Some(dir) = resource_dir {
+        let p = dir.join(&path);
+        if p.exists() {
+            return RotorDescription::from_file(&p).map_err(rotor_err);
+        }
+    }
+    match name {
+        "rotor_default.json" => {
+            RotorDescription::from_json_str(rotor::DEFAULT_ROTOR_JSON).map_err(rotor_err)
+        }
+        "rotor_197hz.json" => {
+            RotorDescription::from_json_str(rotor::VARIANT_197HZ_ROTOR_JSON).map_err(rotor_err)
+        }
+        _ => Err(SimError::Rotor(match resource_dir {
+            Some(d) => format!("rotor file '{name}' not found in '{}'", d.display()),
+            None => format!(
+                "rotor file '{name}' not found (no resources folder; give an absolute path)"
+            ),
+        })),
+    }
+}
+
+fn flexible_count(params: &ParamValues) -> Result<usize, SimError> {
+    let k = params.integer("modes.flexible");
+    if k < 0 {
+        return Err(SimError::Model(format!(
+            "modes.flexible = {k} must not be negative"
+        )));
+    }
+    Ok(k as usize)
+}
+
+/// Calculated parameters (CALCULATED order) of a rotor and mode selection.
+fn calculated(model: &RotorModel, modes: &PlaneModes, kept: &ModalRotor) -> Vec<f64> {
+    let mp = model.mass_properties;
+    let f = modes.bending_frequencies_hz();
+    let mut v = vec![mp.mass, mp.polar_inertia, mp.diametral_inertia];
+    for i in 0..8 {
+        v.push(f.get(i).copied().unwrap_or(0.0));
+    }
+    v.push(kept.omega.last().copied().unwrap_or(0.0) / (2.0 * std::f64::consts::PI));
+    debug_assert_eq!(v.len(), CALCULATED.len());
+    v
+}
+
+/// The calculated parameters without building the time-domain model.
+pub fn calculated_parameters(
+    params: &ParamValues,
+    resource_dir: Option<&Path>,
+) -> Result<Vec<f64>, SimError> {
+    let desc = load_rotor(params, resource_dir)?;
+    let model = RotorModel::new(&desc, 1).map_err(|e| SimError::Rotor(e.to_string()))?;
+    let modes = PlaneModes::solve(&model).map_err(|e| SimError::Rotor(e.to_string()))?;
+    let kept = ModalRotor::new(&model, &modes, flexible_count(params)?)
+        .map_err(|e| SimError::Model(e.to_string()))?;
+    Ok(calculated(&model, &modes, &kept))
+}
+
+/// Bearing specification `base` with the parameters' clearance, damping and friction data.
+fn bearing_spec(params: &ParamValues, base: BallBearingSpec) -> Result<BallBearingSpec, SimError> {
+    let mut s = base;
+    s.diametral_clearance = match params.item("bearing.clearanceClass") {
+        "value" => params.real("bearing.clearance"),
+        class => {
+            let c = match class {
+                "zero" => ClearanceClass::Zero,
+                "C2" => ClearanceClass::C2,
+                "normal" => ClearanceClass::Normal,
+                _ => ClearanceClass::C3,
+            };
+            c.diametral_clearance(s.inner_diameter).map_err(model_err)?
+        }
+    };
+    s.damping = params.real("bearing.damping");
+    s.f0 = params.real("bearing.f0");
+    s.c_t = params.real("bearing.CT");
+    s.seals = params.integer("bearing.seals") as u8;
+    Ok(s)
+}
+
+/// Builds the whole model.
+pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built, SimError> {
+    let mut warnings = Vec::new();
+    let desc = load_rotor(params, resource_dir)?;
+    let rotor_model = RotorModel::new(&desc, 1).map_err(|e| SimError::Rotor(e.to_string()))?;
+    let modes = PlaneModes::solve(&rotor_model).map_err(|e| SimError::Rotor(e.to_string()))?;
+    let flexible = flexible_count(params)?;
+    let modal = ModalRotor::new(&rotor_model, &modes, flexible)
+        .map_err(|e| SimError::Model(e.to_string()))?;
+    let calculated = calculated(&rotor_model, &modes, &modal);
+    let st = rotor_model.stations;
+    let mp = rotor_model.mass_properties;
+
+    let lubricant = Lubricant {
+        kinematic_viscosity: params.real("lubricant.viscosity"),
+        density: params.real("lubricant.density"),
+        pressure_viscosity: params.real("lubricant.pressureViscosity"),
+    };
+    let film = params.boolean("lubricant.film");
+    let air_gap = params.real("contact.airGap");
+    let damping_model = match params.item("contact.dampingModel") {
+        "linear" => ContactDamping::Linear,
+        _ => ContactDamping::HuntCrossley,
+    };
+    let contact_damping = match damping_model {
+        ContactDamping::Linear => params.real("contact.damping"),
+        ContactDamping::HuntCrossley => params.real("contact.huntCrossleyDamping"),
+    };
+    let make_bearing = |base: BallBearingSpec, node: usize| -> Result<RetainerBearing, SimError> {
+        let spec = bearing_spec(params, base)?;
+        let bearing = BallBearing::new(&spec, &lubricant, film).map_err(model_err)?;
+        // Eq. (22): the journal radius is the bore radius less the air gap.
+        let journal_radius = 0.5 * spec.inner_diameter - air_gap;
+        let contact = RingContact::new(&ContactSpec {
+            stiffness: params.real("contact.stiffness"),
+            damping: contact_damping,
+            damping_model,
+            air_gap,
+            journal_radius,
+        })
+        .map_err(model_err)?;
+        Ok(RetainerBearing {
+            ring_mass: bearing.translational_mass(),
+            ring_inertia: bearing.combined_inertia(),
+            contact,
+            bearing,
+            row: modal.row(node),
+        })
+    };
+    let bearings = [
+        make_bearing(BallBearingSpec::rb1(), st.rb1)?,
+        make_bearing(BallBearingSpec::rb2(), st.rb2)?,
+    ];
+
+    let mu = params.real("friction.mu");
+    let v_reg = params.real("friction.regularisationVelocity");
+    let friction = match params.item("friction.model") {
+        "coulomb" => FrictionModel::Coulomb {
+            mu,
+            regularisation_velocity: v_reg,
+        },
+        _ => FrictionModel::Combined {
+            mu_dynamic: mu,
+            mu_static: mu + params.real("friction.staticIncrease"),
+            stribeck_velocity: params.real("friction.stribeckVelocity"),
+            regularisation_velocity: v_reg,
+        },
+    };
+    friction.validate().map_err(model_err)?;
+
+    let speed = params.real("speed.initial");
+    let a = if speed == 0.0 {
+        0.0
+    } else {
+        params.real("aero.deceleration")
+    };
+    let aero = AeroTorque::new(mp.polar_inertia, a, speed).map_err(model_err)?;
+    let gravity = params.real("gravity");
+    let mut model = DropModel::new(
+        &modal,
+        bearings,
+        [modal.row(st.amb1), modal.row(st.amb2)],
+        [modal.row(st.sensor1), modal.row(st.sensor2)],
+        modal.row(st.unbalance),
+        friction,
+        aero,
+        mp.polar_inertia,
+        gravity,
+    );
+    let housing_mass = params.real("housing.mass");
+    if housing_mass <= 0.0 {
+        return Err(SimError::Model(format!(
+            "housing.mass = {housing_mass} must be positive"
+        )));
+    }
+    model.housing_mass = housing_mass;
+    model.support_stiffness = params.real("support.stiffness");
+    model.support_damping = params.real("support.damping");
+    model.unbalance_me = params.real("unbalance.mass") * params.real("unbalance.radius");
+    model.unbalance_angle = params.real("unbalance.angle");
+    model.initial_speed = speed;
+    model.ideal_hold = params.item("amb.mode") == "idealHold";
+    model.decay_time = params.real("drop.decayTime");
+    // Static AMB forces of the held rigid rotor: F1 + F2 = m g, moments about AMB1 balance.
+    let (z1, z2) = (rotor_model.nodes[st.amb1], rotor_model.nodes[st.amb2]);
+    if (z2 - z1).abs() < 1e-9 {
+        return Err(SimError::Rotor(
+            "stations amb1 and amb2 must be at different positions".into(),
+        ));
+    }
+    let f2 = mp.mass * gravity * (mp.center_of_mass - z1) / (z2 - z1);
+    model.hold_forces = [mp.mass * gravity - f2, f2];
+
+    // Integrator and the explicit stability limit of the highest retained mode.
+    let h = params.real("solver.step");
+    if h <= 0.0 {
+        return Err(SimError::Model(format!(
+            "solver.step = {h} must be positive"
+        )));
+    }
+    let n_state = model.state_len();
+    let w_max = modal.omega.last().copied().unwrap_or(0.0);
+    let limit = rk4_stability_limit();
+    let method = params.item("solver.method");
+    let integrator = if method == "rk4" {
+        if w_max * h > limit {
+            let k = modal.modes_per_plane - 2;
+            return Err(SimError::Model(format!(
+                "solver.step = {h:e} s is unstable for RK4: flexible mode pair {k} at {:.1} Hz needs a step below {:.3e} s (omega*h <= {limit:.3}); lower solver.step or modes.flexible",
+                w_max / (2.0 * std::f64::consts::PI),
+                limit / w_max
+            )));
+        }
+        if w_max * h > 0.8 * limit {
+            warnings.push(format!(
+                "solver.step = {h:e} s is within 20 % of the RK4 stability limit of the highest mode ({:.1} Hz)",
+                w_max / (2.0 * std::f64::consts::PI)
+            ));
+        }
+        Integrator::Rk4(Rk4::new(n_state, h).map_err(model_err)?)
+    } else {
+        let atol = absolute_tolerances(&model, &modal, params.real("solver.tolerance"));
+        let settings = DopriSettings {
+            rtol: params.real("solver.tolerance"),
+            max_step: h,
+            ..DopriSettings::default()
+        };
+        Integrator::DormandPrince(DormandPrince::new(&atol, settings).map_err(model_err)?)
+    };
+
+    let initial_state = initial_state(&model, speed)?;
+    Ok(Built {
+        model,
+        integrator,
+        initial_state,
+        calculated,
+        warnings,
+    })
+}
+
+/// Absolute tolerances per state component: `tol` times a scale in that component's units —
+/// 1 µm for displacements (modal coordinates scaled by their largest station amplitude), 1 mm/s
+/// for velocities, 1 mrad for angles, 0.1 rad/s for speeds.
+fn absolute_tolerances(model: &DropModel, modal: &ModalRotor, tol: f64) -> Vec<f64> {
+    let n = model.n;
+    let (x, v, ang, spd) = (1e-6, 1e-3, 1e-3, 0.1);
+    let mut atol = vec![0.0; model.state_len()];
+    for k in 0..n {
+        let u = (0..modal.shapes.nrows() / 2)
+            .map(|node| modal.shapes[(2 * node, k)].abs())
+            .fold(0.0, f64::max)
+            .max(1e-12);
+        atol[k] = tol * x / u;
+        atol[n + k] = tol * x / u;
+        atol[2 * n + k] = tol * v / u;
+        atol[3 * n + k] = tol * v / u;
+    }
+    atol[model.angle_index()] = tol * ang * 1e3;
+    atol[model.speed_index()] = tol * spd;
+    for b in 0..2 {
+        let i = model.bearing_index(b);
+        for (o, s) in [
+            (rb::RING_X, x),
+            (rb::RING_Y, x),
+            (rb::RING_VX, v),
+            (rb::RING_VY, v),
+            (rb::RING_ANGLE, ang * 1e3),
+            (rb::RING_SPEED, spd),
+            (rb::HOUSING_X, x),
+            (rb::HOUSING_Y, x),
+            (rb::HOUSING_VX, v),
+            (rb::HOUSING_VY, v),
+        ] {
+            atol[i + o] = tol * s;
+        }
+    }
+    atol
+}
+
+/// The initial state: rotor centred, undeformed, at rest laterally, spinning at `speed`; each
+/// inner ring resting on its balls under its weight, each housing sagged on its supports under
+/// its own and the ring's weight (so nothing moves before the drop).
+fn initial_state(model: &DropModel, speed: f64) -> Result<Vec<f64>, SimError> {
+    let mut y = vec![0.0; model.state_len()];
+    y[model.speed_index()] = speed;
+    for b in 0..2 {
+        let s = &model.bearings[b];
+        let i = model.bearing_index(b);
+        let w = s.ring_mass * model.gravity;
+        // Ring on its balls: find e_y < 0 with upward ball force = w (bisection; the force is
+        // monotone in the sag). At rest the ring does not turn, so there is no film.
+        let (mut lo, mut hi) = (-1e-3, 0.0);
+        let up = |ey: f64| {
+            s.bearing
+                .ball_forces([0.0, ey], [0.0, 0.0], 0.0, 0.0)
+                .force_on_ring[1]
+        };
+        if w > 0.0 {
+            if up(lo) < w {
+                return Err(SimError::Model(
+                    "retainer bearing cannot carry its ring".into(),
+                ));
+            }
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if up(mid) >= w {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+        }
+        let ey = 0.5 * (lo + hi);
+        let housing_y = if model.support_stiffness > 0.0 {
+            -(model.housing_mass + s.ring_mass) * model.gravity / model.support_stiffness
+        } else {
+            0.0
+        };
+        y[i + rb::HOUSING_Y] = housing_y;
+        y[i + rb::RING_Y] = housing_y + ey;
+    }
+    Ok(y)
+}

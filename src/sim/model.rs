@@ -1,0 +1,406 @@
+//! The drop model's right-hand side: the modal rotor (Eq. 3 with the Ω and Ω̇ gyroscopic terms),
+//! the rotor spin, and per retainer bearing the inner ring with its balls and the housing
+//! (DESIGN §3–4).
+//!
+//! # State vector
+//! With `n` modes per plane (2 rigid-body + flexible pairs, see [`crate::rotor::modal`]):
+//! `[p_x (n), p_y (n), ṗ_x (n), ṗ_y (n), θ, Ω, bearing 1 (10), bearing 2 (10)]`, and per bearing
+//! `[ring x, ring y, ring vx, ring vy, ring angle φ, ring speed ω, housing x, housing y, housing vx,
+//! housing vy]`. Units SI; modal coordinates in m·√kg.
+//!
+//! # Equations
+//! Modal rotor, unit modal mass, `G = [[0, B], [−B, 0]]` (Eq. 3):
+//! `p̈x = f_x − 2ζω ṗx − ω² px − Ω B ṗy − Ω̇ B py`, `p̈y = f_y − 2ζω ṗy − ω² py + Ω B ṗx + Ω̇ B px`,
+//! with modal forces from gravity, unbalance `Ω²Q1 + Ω̇Q2`, AMB forces and the rotor–ring contact
+//! forces at the stations. Spin `I_p Ω̇ = M_ad + Σ M_μ` after the drop (Eqs. 24–26); before it the
+//! drive holds the speed (`Ω̇ = 0`). Ring: `m r̈ = F_contact + F_balls − m g ŷ`,
+//! `J_bb,c ω̇ = M_contact + T_fric` (Eqs. 13–18). Housing: `m_h r̈ = −F_balls − K_s r − C_s ṙ − m_h g ŷ`.
+//!
+//! # Phases
+//! Before the drop, with the ideal hold, the rotor is held centred and undeformed and spins at
+//! the initial speed without vibration (paper §3.2); with the AMB force inputs it moves freely
+//! under those forces. After the drop the AMB forces vanish at once or decay as `e^{−(t−t_d)/τ}`
+//! (with the ideal hold, the forces that decay are the static AMB forces that carried the weight).
+//! The drop time is a discrete state kept by [`super::Simulation`], which stops the integrator
+//! there so that the right-hand side is smooth within each call.
+
+use crate::integrate::OdeSystem;
+use crate::physics::aero::AeroTorque;
+use crate::physics::bearing::BallBearing;
+use crate::physics::contact::{ContactState, RingContact};
+use crate::physics::friction::FrictionModel;
+use crate::rotor::ModalRotor;
+
+/// Offsets inside one bearing's block of the state.
+pub mod rb {
+    pub const RING_X: usize = 0;
+    pub const RING_Y: usize = 1;
+    pub const RING_VX: usize = 2;
+    pub const RING_VY: usize = 3;
+    pub const RING_ANGLE: usize = 4;
+    pub const RING_SPEED: usize = 5;
+    pub const HOUSING_X: usize = 6;
+    pub const HOUSING_Y: usize = 7;
+    pub const HOUSING_VX: usize = 8;
+    pub const HOUSING_VY: usize = 9;
+    pub const LEN: usize = 10;
+}
+
+/// One retainer bearing station: the rotor–ring contact, the ball bearing and the housing.
+#[derive(Debug, Clone)]
+pub struct RetainerBearing {
+    pub contact: RingContact,
+    pub bearing: BallBearing,
+    /// Translational mass of the inner ring with its balls [kg].
+    pub ring_mass: f64,
+    /// Combined inertia of ring and balls, Eq. (18) [kg m²].
+    pub ring_inertia: f64,
+    /// Mode-shape row at the bearing station.
+    pub row: Vec<f64>,
+}
+
+/// Everything a right-hand-side evaluation reads at one bearing, for outputs and energy.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct BearingSnapshot {
+    pub journal: [f64; 2],
+    pub journal_vel: [f64; 2],
+    pub contact: ContactState,
+    pub ball_force_on_ring: [f64; 2],
+    pub radial_load: f64,
+    pub friction_torque: f64,
+}
+
+/// The drop model as an ODE system.
+#[derive(Debug, Clone)]
+pub struct DropModel {
+    /// Modes per plane.
+    pub n: usize,
+    pub omega2: Vec<f64>,
+    pub damping: Vec<f64>,
+    /// `B` (n×n, row-major).
+    pub gyro: Vec<f64>,
+    /// Modal gravity load on the YZ-plane modes [N/√kg] (already times g).
+    pub gravity_load: Vec<f64>,
+    pub rows_amb: [Vec<f64>; 2],
+    pub rows_sensor: [Vec<f64>; 2],
+    pub row_unbalance: Vec<f64>,
+    pub bearings: [RetainerBearing; 2],
+    pub friction: FrictionModel,
+    pub aero: AeroTorque,
+    /// Rotor polar inertia [kg m²].
+    pub polar_inertia: f64,
+    pub gravity: f64,
+    pub housing_mass: f64,
+    pub support_stiffness: f64,
+    pub support_damping: f64,
+    /// Unbalance m·e [kg m] and its angle at θ = 0 [rad].
+    pub unbalance_me: f64,
+    pub unbalance_angle: f64,
+    /// Rotor speed held before the drop [rad/s].
+    pub initial_speed: f64,
+    /// Ideal hold before the drop (else: AMB force inputs).
+    pub ideal_hold: bool,
+    /// Static AMB forces (y) that carry the weight, used for the decay after an ideal hold [N].
+    pub hold_forces: [f64; 2],
+    /// AMB force decay time constant [s] (0: cut at once).
+    pub decay_time: f64,
+    /// AMB force inputs `[amb1.Fx, amb1.Fy, amb2.Fx, amb2.Fy]` [N].
+    pub amb_inputs: [f64; 4],
+    /// Time of the drop, once it happened.
+    pub drop_time: Option<f64>,
+    /// Scratch: modal forces (allocated once).
+    fx: Vec<f64>,
+    fy: Vec<f64>,
+}
+
+impl DropModel {
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        modal: &ModalRotor,
+        bearings: [RetainerBearing; 2],
+        rows_amb: [Vec<f64>; 2],
+        rows_sensor: [Vec<f64>; 2],
+        row_unbalance: Vec<f64>,
+        friction: FrictionModel,
+        aero: AeroTorque,
+        polar_inertia: f64,
+        gravity: f64,
+    ) -> Self {
+        let n = modal.modes_per_plane;
+        DropModel {
+            n,
+            omega2: modal.omega.iter().map(|w| w * w).collect(),
+            damping: modal.damping.clone(),
+            gyro: modal.gyro.clone(),
+            gravity_load: modal.gravity.iter().map(|g| g * gravity).collect(),
+            rows_amb,
+            rows_sensor,
+            row_unbalance,
+            bearings,
+            friction,
+            aero,
+            polar_inertia,
+            gravity,
+            housing_mass: 1.0,
+            support_stiffness: 0.0,
+            support_damping: 0.0,
+            unbalance_me: 0.0,
+            unbalance_angle: 0.0,
+            initial_speed: 0.0,
+            ideal_hold: true,
+            hold_forces: [0.0; 2],
+            decay_time: 0.0,
+            amb_inputs: [0.0; 4],
+            drop_time: None,
+            fx: vec![0.0; n],
+            fy: vec![0.0; n],
+        }
+    }
+
+    /// Total state length.
+    pub fn state_len(&self) -> usize {
+        4 * self.n + 2 + 2 * rb::LEN
+    }
+
+    /// Index of the rotor angle θ.
+    pub fn angle_index(&self) -> usize {
+        4 * self.n
+    }
+
+    /// Index of the rotor speed Ω.
+    pub fn speed_index(&self) -> usize {
+        4 * self.n + 1
+    }
+
+    /// Start of bearing `b`'s block.
+    pub fn bearing_index(&self, b: usize) -> usize {
+        4 * self.n + 2 + b * rb::LEN
+    }
+
+    /// Whether the rotor is held (ideal hold before the drop).
+    pub fn held(&self) -> bool {
+        self.ideal_hold && self.drop_time.is_none()
+    }
+
+    /// AMB forces acting at time t: `[amb1 x, amb1 y, amb2 x, amb2 y]`.
+    pub fn amb_forces(&self, t: f64) -> [f64; 4] {
+        match self.drop_time {
+            None if self.ideal_hold => [0.0; 4],
+            None => self.amb_inputs,
+            Some(td) => {
+                if self.decay_time <= 0.0 {
+                    return [0.0; 4];
+                }
+                let s = (-(t - td).max(0.0) / self.decay_time).exp();
+                let f = if self.ideal_hold {
+                    [0.0, self.hold_forces[0], 0.0, self.hold_forces[1]]
+                } else {
+                    self.amb_inputs
+                };
+                [f[0] * s, f[1] * s, f[2] * s, f[3] * s]
+            }
+        }
+    }
+
+    fn dot(row: &[f64], v: &[f64]) -> f64 {
+        row.iter().zip(v).map(|(a, b)| a * b).sum()
+    }
+
+    /// Evaluates the contact and bearing of station `b` for state `y`.
+    pub fn bearing_snapshot(&self, b: usize, y: &[f64]) -> BearingSnapshot {
+        let n = self.n;
+        let s = &self.bearings[b];
+        let i = self.bearing_index(b);
+        let journal = [Self::dot(&s.row, &y[0..n]), Self::dot(&s.row, &y[n..2 * n])];
+        let journal_vel = [
+            Self::dot(&s.row, &y[2 * n..3 * n]),
+            Self::dot(&s.row, &y[3 * n..4 * n]),
+        ];
+        let ring = [y[i + rb::RING_X], y[i + rb::RING_Y]];
+        let ring_vel = [y[i + rb::RING_VX], y[i + rb::RING_VY]];
+        let omega_ring = y[i + rb::RING_SPEED];
+        let contact = s.contact.evaluate(
+            &self.friction,
+            journal,
+            journal_vel,
+            ring,
+            ring_vel,
+            y[self.speed_index()],
+            omega_ring,
+        );
+        let e = [
+            ring[0] - y[i + rb::HOUSING_X],
+            ring[1] - y[i + rb::HOUSING_Y],
+        ];
+        let e_dot = [
+            ring_vel[0] - y[i + rb::HOUSING_VX],
+            ring_vel[1] - y[i + rb::HOUSING_VY],
+        ];
+        let cage = s.bearing.cage_ratio() * y[i + rb::RING_ANGLE];
+        let bf = s.bearing.ball_forces(e, e_dot, cage, omega_ring);
+        let friction_torque = s.bearing.friction_torque(bf.radial_load, omega_ring);
+        BearingSnapshot {
+            journal,
+            journal_vel,
+            contact,
+            ball_force_on_ring: bf.force_on_ring,
+            radial_load: bf.radial_load,
+            friction_torque,
+        }
+    }
+
+    /// Total mechanical energy [J]: rotor lateral kinetic and elastic (modal), rotor spin, rings
+    /// (translation and combined rotation), housings, gravity, support springs, contact and ball
+    /// Hertz energies. Gravity potential is relative to y = 0.
+    pub fn energy(&self, y: &[f64]) -> f64 {
+        let n = self.n;
+        let mut e = 0.0;
+        for k in 0..n {
+            e += 0.5 * (y[2 * n + k].powi(2) + y[3 * n + k].powi(2));
+            e += 0.5 * self.omega2[k] * (y[k].powi(2) + y[n + k].powi(2));
+            // Gravity: the modal gravity load is constant, its potential −f_g·p_y.
+            e -= self.gravity_load[k] * y[n + k];
+        }
+        e += 0.5 * self.polar_inertia * y[self.speed_index()].powi(2);
+        for b in 0..2 {
+            let s = &self.bearings[b];
+            let i = self.bearing_index(b);
+            e += 0.5 * s.ring_mass * (y[i + rb::RING_VX].powi(2) + y[i + rb::RING_VY].powi(2));
+            e += 0.5 * s.ring_inertia * y[i + rb::RING_SPEED].powi(2);
+            e += s.ring_mass * self.gravity * y[i + rb::RING_Y];
+            e += 0.5
+                * self.housing_mass
+                * (y[i + rb::HOUSING_VX].powi(2) + y[i + rb::HOUSING_VY].powi(2));
+            e += self.housing_mass * self.gravity * y[i + rb::HOUSING_Y];
+            e += 0.5
+                * self.support_stiffness
+                * (y[i + rb::HOUSING_X].powi(2) + y[i + rb::HOUSING_Y].powi(2));
+            let n = self.n;
+            let journal = [Self::dot(&s.row, &y[0..n]), Self::dot(&s.row, &y[n..2 * n])];
+            e += s
+                .contact
+                .elastic_energy(journal, [y[i + rb::RING_X], y[i + rb::RING_Y]]);
+            let ecc = [
+                y[i + rb::RING_X] - y[i + rb::HOUSING_X],
+                y[i + rb::RING_Y] - y[i + rb::HOUSING_Y],
+            ];
+            e += s.bearing.elastic_energy(
+                ecc,
+                s.bearing.cage_ratio() * y[i + rb::RING_ANGLE],
+                y[i + rb::RING_SPEED],
+            );
+        }
+        e
+    }
+}
+
+impl OdeSystem for DropModel {
+    fn dim(&self) -> usize {
+        self.state_len()
+    }
+
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let n = self.n;
+        let ia = self.angle_index();
+        let iw = self.speed_index();
+        let omega = y[iw];
+        let held = self.held();
+        let dropped = self.drop_time.is_some();
+
+        // Bearings first: their contact forces and torques drive the rotor.
+        let mut rotor_torque = 0.0;
+        let mut journal_forces = [[0.0; 2]; 2];
+        for b in 0..2 {
+            let snap = self.bearing_snapshot(b, y);
+            let s = &self.bearings[b];
+            let i = self.bearing_index(b);
+            journal_forces[b] = snap.contact.force_on_journal;
+            rotor_torque += snap.contact.torque_on_rotor;
+            let fr = snap.contact.force_on_ring;
+            let fb = snap.ball_force_on_ring;
+            let m = s.ring_mass;
+            dy[i + rb::RING_X] = y[i + rb::RING_VX];
+            dy[i + rb::RING_Y] = y[i + rb::RING_VY];
+            dy[i + rb::RING_VX] = (fr[0] + fb[0]) / m;
+            dy[i + rb::RING_VY] = (fr[1] + fb[1]) / m - self.gravity;
+            dy[i + rb::RING_ANGLE] = y[i + rb::RING_SPEED];
+            dy[i + rb::RING_SPEED] =
+                (snap.contact.torque_on_ring + snap.friction_torque) / s.ring_inertia;
+            let mh = self.housing_mass;
+            let (ks, cs) = (self.support_stiffness, self.support_damping);
+            dy[i + rb::HOUSING_X] = y[i + rb::HOUSING_VX];
+            dy[i + rb::HOUSING_Y] = y[i + rb::HOUSING_VY];
+            dy[i + rb::HOUSING_VX] =
+                (-fb[0] - ks * y[i + rb::HOUSING_X] - cs * y[i + rb::HOUSING_VX]) / mh;
+            dy[i + rb::HOUSING_VY] =
+                (-fb[1] - ks * y[i + rb::HOUSING_Y] - cs * y[i + rb::HOUSING_VY]) / mh
+                    - self.gravity;
+        }
+
+        // Spin: held by the drive before the drop.
+        let omega_dot = if dropped {
+            (self.aero.torque(omega) + rotor_torque) / self.polar_inertia
+        } else {
+            0.0
+        };
+        dy[ia] = omega;
+        dy[iw] = omega_dot;
+
+        if held {
+            dy[..4 * n].fill(0.0);
+            return;
+        }
+
+        // Modal forces.
+        let amb = self.amb_forces(t);
+        let (ub_x, ub_y) = if self.unbalance_me != 0.0 {
+            let (s, c) = (y[ia] + self.unbalance_angle).sin_cos();
+            let w2 = omega * omega;
+            (
+                self.unbalance_me * (w2 * c + omega_dot * s),
+                self.unbalance_me * (w2 * s - omega_dot * c),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        for k in 0..n {
+            let mut fx = ub_x * self.row_unbalance[k];
+            let mut fy = ub_y * self.row_unbalance[k] + self.gravity_load[k];
+            fx += self.rows_amb[0][k] * amb[0] + self.rows_amb[1][k] * amb[2];
+            fy += self.rows_amb[0][k] * amb[1] + self.rows_amb[1][k] * amb[3];
+            for b in 0..2 {
+                let r = self.bearings[b].row[k];
+                fx += r * journal_forces[b][0];
+                fy += r * journal_forces[b][1];
+            }
+            self.fx[k] = fx;
+            self.fy[k] = fy;
+        }
+        let (p, rest) = y.split_at(2 * n);
+        let (px, py) = p.split_at(n);
+        let (vx, vy) = rest[..2 * n].split_at(n);
+        for k in 0..n {
+            let g = &self.gyro[k * n..(k + 1) * n];
+            let mut b_vy = 0.0;
+            let mut b_py = 0.0;
+            let mut b_vx = 0.0;
+            let mut b_px = 0.0;
+            for j in 0..n {
+                b_vy += g[j] * vy[j];
+                b_py += g[j] * py[j];
+                b_vx += g[j] * vx[j];
+                b_px += g[j] * px[j];
+            }
+            dy[k] = vx[k];
+            dy[n + k] = vy[k];
+            dy[2 * n + k] = self.fx[k]
+                - self.damping[k] * vx[k]
+                - self.omega2[k] * px[k]
+                - omega * b_vy
+                - omega_dot * b_py;
+            dy[3 * n + k] = self.fy[k] - self.damping[k] * vy[k] - self.omega2[k] * py[k]
+                + omega * b_vx
+                + omega_dot * b_px;
+        }
+    }
+}
