@@ -1,0 +1,445 @@
+//! Circle-in-circle contact of the rotor journal inside the retainer-bearing inner ring,
+//! Eqs. (19)–(24) of the paper, with the kinematics of DESIGN §3.
+//!
+//! Frame: Z along the rotor axis, X horizontal, Y up; rotation positive about +Z.
+//! - relative position `e = r_J − r_R`, `e_r = |e|` (Eq. 21), normal `n = e/e_r` (towards the
+//!   contact point), tangent `t = Z × n = (−n_y, n_x)`;
+//! - penetration `δ = e_r − c_r` (Eq. 20) with the air gap `c_r = r_i − r_r` (Eq. 22);
+//! - penetration rate `δ̇ = (v_J − v_R)·n`;
+//! - normal force (Eq. 19), in one of two readings ([`ContactDamping`]): Hertz with linear
+//!   damping `F_r = Kδ^1.5 + Cδ̇` (C in N s/m, the default), or Hunt–Crossley
+//!   `F_r = Kδ^1.5 (1 + 1.5 C δ̇)` (C in s/m, Eq. 19 as printed); in both `F_r = max(0, ·)`, so the
+//!   contact never pulls (Eq. 19's "F_r ≤ 0" case);
+//! - slip of the rotor surface over the ring surface at the contact point
+//!   `v_s = (v_J − v_R)·t + Ω r_r − ω_R r_i` with `r_i = r_r + c_r`;
+//! - friction `F_μ = μ(v_s) F_r` (Eq. 23), μ signed (see [`super::friction`]);
+//! - forces: on the journal `−F_r n − μ F_r t`, on the ring the opposite; torques about the
+//!   respective centres: `−μ F_r r_r` on the rotor (Eq. 24) and `+μ F_r r_i` on the ring.
+//!
+//! The contact acts at the station's translation only (2-D; the journal tilt is not part of it).
+
+use super::friction::FrictionModel;
+use super::{check, PhysicsError};
+
+/// How the damping term of Eq. (19) is read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ContactDamping {
+    /// Hertz plus linear damping `F_r = Kδ^1.5 + C δ̇`, C in N s/m (default: with C = 1000 N s/m a
+    /// 27 kg journal dropping through 300 µm rebounds with a restitution ≈ 0.83).
+    #[default]
+    Linear,
+    /// Hunt–Crossley `F_r = Kδ^1.5 (1 + 1.5 C δ̇)`, C in s/m (Eq. 19 as printed). With C = 1000 s/m
+    /// the impact is heavily over-damped (1.5 C v₀ ≈ 115 at v₀ = 0.077 m/s): no rebound.
+    HuntCrossley,
+}
+
+/// Parameters of one journal–inner-ring contact (Table 1, Eq. 22).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactSpec {
+    /// Hertzian contact stiffness K [N/m^1.5], Eq. (19); Table 1: 5e8.
+    pub stiffness: f64,
+    /// Damping C, Eq. (19): [N s/m] for [`ContactDamping::Linear`], [s/m] for
+    /// [`ContactDamping::HuntCrossley`]; Table 1: 1000.
+    pub damping: f64,
+    /// Reading of Eq. (19)'s damping term.
+    pub damping_model: ContactDamping,
+    /// Air gap c_r = r_i − r_r [m], Eq. (22); Table 1: 300 µm.
+    pub air_gap: f64,
+    /// Journal (rotor) radius r_r [m], Eq. (22): 37.2 mm at RB1, 34.7 mm at RB2 (DESIGN §1).
+    pub journal_radius: f64,
+}
+
+impl ContactSpec {
+    /// Table 1 contact (K = 5e8 N/m^1.5, C = 1000 N s/m linear, c_r = 300 µm) on a journal of
+    /// radius `journal_radius` [m].
+    pub fn paper(journal_radius: f64) -> Self {
+        Self {
+            stiffness: 5e8,
+            damping: 1000.0,
+            damping_model: ContactDamping::Linear,
+            air_gap: 300e-6,
+            journal_radius,
+        }
+    }
+
+    /// RB1: bore 75 mm minus twice the 300 µm gap → journal Ø 74.4 mm.
+    pub fn paper_rb1() -> Self {
+        Self::paper(0.0372)
+    }
+
+    /// RB2: bore 70 mm minus twice the 300 µm gap → journal Ø 69.4 mm.
+    pub fn paper_rb2() -> Self {
+        Self::paper(0.0347)
+    }
+}
+
+/// Everything the contact produces at one instant (SI units).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactState {
+    /// Force on the journal (rotor station) [N], (x, y).
+    pub force_on_journal: [f64; 2],
+    /// Force on the inner ring [N], (x, y) = −`force_on_journal`.
+    pub force_on_ring: [f64; 2],
+    /// Friction torque on the rotor about +Z [N m], `−μ F_r r_r` (Eq. 24).
+    pub torque_on_rotor: f64,
+    /// Friction torque on the inner ring about +Z [N m], `+μ F_r r_i`.
+    pub torque_on_ring: f64,
+    /// Normal contact force F_r ≥ 0 [N], Eq. (19).
+    pub normal_force: f64,
+    /// Penetration δ = e_r − c_r [m], Eq. (20); negative while the gap is open.
+    pub penetration: f64,
+    /// Slip velocity v_s of the rotor surface over the ring surface [m/s] (also when not in contact).
+    pub slip_velocity: f64,
+    /// Whether δ > 0 (geometric contact; the normal force may still be 0 while separating fast).
+    pub in_contact: bool,
+}
+
+/// A validated journal–inner-ring contact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RingContact {
+    spec: ContactSpec,
+    /// Inner-ring bore radius r_i = r_r + c_r [m], Eq. (22).
+    ring_radius: f64,
+}
+
+impl RingContact {
+    /// Validate `spec`: K > 0, C ≥ 0, c_r > 0 (the normal is undefined at e = 0), r_r > 0.
+    pub fn new(spec: &ContactSpec) -> Result<Self, PhysicsError> {
+        check::positive("ContactSpec.stiffness", spec.stiffness)?;
+        check::non_negative("ContactSpec.damping", spec.damping)?;
+        check::positive("ContactSpec.air_gap", spec.air_gap)?;
+        check::positive("ContactSpec.journal_radius", spec.journal_radius)?;
+        if spec.air_gap > spec.journal_radius {
+            return Err(PhysicsError::Inconsistent {
+                field: "ContactSpec.air_gap",
+                value: spec.air_gap,
+                reason: "an air gap larger than the journal radius is not a retainer-bearing gap",
+            });
+        }
+        Ok(Self {
+            spec: *spec,
+            ring_radius: spec.journal_radius + spec.air_gap,
+        })
+    }
+
+    /// The validated parameters.
+    pub fn spec(&self) -> &ContactSpec {
+        &self.spec
+    }
+
+    /// Inner-ring bore radius r_i = r_r + c_r [m], Eq. (22).
+    pub fn ring_radius(&self) -> f64 {
+        self.ring_radius
+    }
+
+    /// Evaluate the contact. Positions [m] and velocities [m/s] are (x, y) of the journal centre
+    /// and of the inner-ring centre in the same frame; `rotor_speed` Ω and `ring_speed` ω_R
+    /// [rad/s] are positive about +Z. Allocation-free; never panics.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn evaluate(
+        &self,
+        friction: &FrictionModel,
+        journal_pos: [f64; 2],
+        journal_vel: [f64; 2],
+        ring_pos: [f64; 2],
+        ring_vel: [f64; 2],
+        rotor_speed: f64,
+        ring_speed: f64,
+    ) -> ContactState {
+        let s = &self.spec;
+        let ex = journal_pos[0] - ring_pos[0];
+        let ey = journal_pos[1] - ring_pos[1];
+        let er = (ex * ex + ey * ey).sqrt();
+        let penetration = er - s.air_gap;
+        let vx = journal_vel[0] - ring_vel[0];
+        let vy = journal_vel[1] - ring_vel[1];
+        // Normal: undefined at e = 0, but then δ = −c_r < 0 and no force acts; any unit vector
+        // serves for the slip output.
+        let (nx, ny) = if er > 0.0 {
+            (ex / er, ey / er)
+        } else {
+            (1.0, 0.0)
+        };
+        let (tx, ty) = (-ny, nx);
+        let slip_velocity =
+            vx * tx + vy * ty + rotor_speed * s.journal_radius - ring_speed * self.ring_radius;
+        let mut out = ContactState {
+            penetration,
+            slip_velocity,
+            ..ContactState::default()
+        };
+        if penetration <= 0.0 {
+            return out;
+        }
+        out.in_contact = true;
+        let delta_dot = vx * nx + vy * ny;
+        let hertz = s.stiffness * penetration * penetration.sqrt();
+        let raw = match s.damping_model {
+            ContactDamping::Linear => hertz + s.damping * delta_dot,
+            ContactDamping::HuntCrossley => hertz * (1.0 + 1.5 * s.damping * delta_dot),
+        };
+        // Never pull (Eq. 19); written so that a NaN passes through to the caller's
+        // non-finite check instead of becoming 0 as with f64::max.
+        let fr = if raw < 0.0 { 0.0 } else { raw };
+        let mu = friction.coefficient(slip_velocity);
+        let ff = mu * fr;
+        let fjx = -fr * nx - ff * tx;
+        let fjy = -fr * ny - ff * ty;
+        out.normal_force = fr;
+        out.force_on_journal = [fjx, fjy];
+        out.force_on_ring = [-fjx, -fjy];
+        out.torque_on_rotor = -ff * s.journal_radius;
+        out.torque_on_ring = ff * self.ring_radius;
+        out
+    }
+
+    /// Elastic energy stored in the contact [J]: `∫₀^δ Kx^1.5 dx = 0.4 K δ^2.5` for δ > 0, else 0.
+    /// The damping and friction terms are dissipative and store nothing.
+    #[inline]
+    pub fn elastic_energy(&self, journal_pos: [f64; 2], ring_pos: [f64; 2]) -> f64 {
+        let ex = journal_pos[0] - ring_pos[0];
+        let ey = journal_pos[1] - ring_pos[1];
+        let d = (ex * ex + ey * ey).sqrt() - self.spec.air_gap;
+        if d > 0.0 {
+            0.4 * self.spec.stiffness * d * d * d.sqrt()
+        } else {
+            0.0
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn contact(model: ContactDamping) -> RingContact {
+        let mut s = ContactSpec::paper_rb2();
+        s.damping_model = model;
+        RingContact::new(&s).unwrap()
+    }
+
+    fn coulomb() -> FrictionModel {
+        FrictionModel::coulomb(0.3).unwrap()
+    }
+
+    #[test]
+    fn normal_force_never_pulls_when_separating_fast() {
+        let c = contact(ContactDamping::Linear);
+        // δ = 1 µm, separating at 0.5 m/s: Kδ^1.5 = 5e8·1e-9 = 0.5 N, Cδ̇ = −500 N → clipped to 0.
+        let st = c.evaluate(
+            &coulomb(),
+            [0.0, -301e-6],
+            [0.0, 0.5],
+            [0.0; 2],
+            [0.0; 2],
+            100.0,
+            0.0,
+        );
+        assert!(st.in_contact);
+        assert_eq!(st.normal_force, 0.0);
+        assert_eq!(st.force_on_journal, [0.0, 0.0]);
+        let c = contact(ContactDamping::HuntCrossley);
+        let st = c.evaluate(
+            &coulomb(),
+            [0.0, -301e-6],
+            [0.0, 0.5],
+            [0.0; 2],
+            [0.0; 2],
+            100.0,
+            0.0,
+        );
+        assert_eq!(st.normal_force, 0.0);
+    }
+
+    #[test]
+    fn no_force_while_gap_is_open() {
+        let c = contact(ContactDamping::Linear);
+        let st = c.evaluate(
+            &coulomb(),
+            [100e-6, -200e-6],
+            [0.3, -0.4],
+            [1e-6, 2e-6],
+            [0.0; 2],
+            1500.0,
+            0.0,
+        );
+        assert!(!st.in_contact && st.penetration < 0.0);
+        assert_eq!(st.normal_force, 0.0);
+        assert_eq!(st.force_on_journal, [0.0, 0.0]);
+        assert_eq!(st.torque_on_rotor, 0.0);
+        assert_eq!(c.elastic_energy([100e-6, -200e-6], [0.0; 2]), 0.0);
+    }
+
+    #[test]
+    fn newtons_third_law_holds_for_forces_and_torques() {
+        let c = contact(ContactDamping::Linear);
+        let st = c.evaluate(
+            &coulomb(),
+            [150e-6, -280e-6],
+            [0.02, -0.05],
+            [3e-6, -4e-6],
+            [0.001, 0.002],
+            1500.0,
+            200.0,
+        );
+        assert!(st.normal_force > 0.0);
+        for k in 0..2 {
+            // Exact negation in floating point.
+            assert_eq!(st.force_on_journal[k], -st.force_on_ring[k]);
+        }
+        // torque_rotor / r_r = −μF_r = −torque_ring / r_i, equal to rounding (1e-12 relative).
+        let a = st.torque_on_rotor / c.spec().journal_radius;
+        let b = -st.torque_on_ring / c.ring_radius();
+        assert!((a - b).abs() <= 1e-12 * a.abs(), "{a} vs {b}");
+        assert!(
+            a < 0.0,
+            "rotor faster than ring: friction must brake the rotor"
+        );
+    }
+
+    #[test]
+    fn friction_opposes_slip() {
+        let c = contact(ContactDamping::Linear);
+        let f = coulomb();
+        // Journal pressed straight down onto the ring (n = −Y, t = Z×n = +X).
+        for &(omega, omega_r) in &[(1500.0, 0.0), (0.0, 1500.0), (-800.0, 10.0)] {
+            let st = c.evaluate(
+                &f,
+                [0.0, -320e-6],
+                [0.0; 2],
+                [0.0; 2],
+                [0.0; 2],
+                omega,
+                omega_r,
+            );
+            let t = [1.0, 0.0];
+            let friction_on_journal = st.force_on_journal[0] * t[0] + st.force_on_journal[1] * t[1];
+            assert!(st.slip_velocity != 0.0);
+            // Tangential force on the journal has the opposite sign of the slip, i.e. the
+            // friction power F_t·v_s at the contact point is dissipative.
+            assert!(friction_on_journal * st.slip_velocity < 0.0);
+            // Ring torque has the sign of the slip: the ring is dragged along by the rotor.
+            assert!(st.torque_on_ring * st.slip_velocity > 0.0);
+            // Normal component pushes the journal back up (+Y): F_r = K·(20 µm)^1.5 = 44.7 N.
+            let fr = 5e8 * (20e-6f64).powf(1.5);
+            assert!((st.force_on_journal[1] - fr).abs() < 1e-9 * fr);
+        }
+    }
+
+    /// One-mass drop: 27 kg released at rest at the ring centre, falling under g through the
+    /// 300 µm gap onto a rigid, fixed ring. Returns the restitution |v_out| / v_in measured at
+    /// δ = 0, or 0 if the mass has not left the ring within 0.2 s.
+    fn drop_restitution(model: ContactDamping) -> f64 {
+        let c = contact(model);
+        let f = coulomb();
+        let m = 27.0;
+        let g = 9.81;
+        let acc = |y: f64, v: f64| -> f64 {
+            let st = c.evaluate(&f, [0.0, y], [0.0, v], [0.0; 2], [0.0; 2], 0.0, 0.0);
+            st.force_on_journal[1] / m - g
+        };
+        let dt = 1e-6;
+        let (mut y, mut v) = (0.0_f64, 0.0_f64);
+        let mut v_in = None;
+        let mut prev_in = false;
+        for _ in 0..200_000 {
+            // RK4 on (y, v).
+            let (k1y, k1v) = (v, acc(y, v));
+            let (k2y, k2v) = (
+                v + 0.5 * dt * k1v,
+                acc(y + 0.5 * dt * k1y, v + 0.5 * dt * k1v),
+            );
+            let (k3y, k3v) = (
+                v + 0.5 * dt * k2v,
+                acc(y + 0.5 * dt * k2y, v + 0.5 * dt * k2v),
+            );
+            let (k4y, k4v) = (v + dt * k3v, acc(y + dt * k3y, v + dt * k3v));
+            y += dt / 6.0 * (k1y + 2.0 * k2y + 2.0 * k3y + k4y);
+            v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+            let inside = -y > 300e-6;
+            if inside && !prev_in && v_in.is_none() {
+                v_in = Some(-v);
+            }
+            if !inside && prev_in {
+                return v / v_in.unwrap();
+            }
+            prev_in = inside;
+        }
+        0.0
+    }
+
+    #[test]
+    fn linear_damping_drop_restitution_is_about_0_8() {
+        // Derivation: impact speed v₀ = √(2 g c_r) = 0.0767 m/s; Hertz impact (gravity neglected)
+        // reaches δ_max = (5 m v₀² / 4K)^0.4 = 174 µm in a contact time t_c ≈ 2.94 δ_max / v₀
+        // = 6.7 ms. With δ̇ ≈ v₀ cos(πt/t_c) the damper dissipates ≈ C v₀² t_c / 2 = 0.020 J of
+        // the ½ m v₀² = 0.079 J, so e ≈ √(1 − 0.25) ≈ 0.87; gravity lengthens the contact and
+        // the rebound ends where Kδ^1.5 + Cδ̇ = 0 before δ = 0, lowering e slightly.
+        // Bracket 0.7–0.9 covers these approximations (DESIGN §3 quotes ≈ 0.8).
+        let e = drop_restitution(ContactDamping::Linear);
+        println!("linear-damping restitution: {e:.4}");
+        assert!(e > 0.7 && e < 0.9, "e = {e}");
+    }
+
+    #[test]
+    fn hunt_crossley_drop_does_not_rebound() {
+        // Hunt & Crossley's relation for F = Kδ^1.5 + λδ^1.5 δ̇ is λ = 1.5 K (1 − e)/v₀, i.e.
+        // e ≈ 1 − C v₀ with λ = 1.5 K C; here C v₀ = 1000·0.0767 ≈ 77 ≫ 1 (the relation holds
+        // for e near 1 only, but shows the impact is over-damped many times over): the mass
+        // creeps to its static penetration without ever leaving the ring.
+        let e = drop_restitution(ContactDamping::HuntCrossley);
+        println!("Hunt–Crossley restitution: {e:.4}");
+        assert_eq!(e, 0.0);
+    }
+
+    #[test]
+    fn elastic_energy_is_integral_of_hertz_force() {
+        let c = contact(ContactDamping::Linear);
+        // Trapezoid integral of Kδ^1.5 from 0 to 50 µm with 10 000 steps vs 0.4Kδ^2.5:
+        // the trapezoid error is O(h²·f'') ≈ 1e-8 relative, so 1e-6 is safe.
+        let n = 10_000;
+        let dmax = 50e-6;
+        let h = dmax / n as f64;
+        let mut w = 0.0;
+        for i in 0..n {
+            let a = i as f64 * h;
+            let b = a + h;
+            w += 0.5 * h * 5e8 * (a.powf(1.5) + b.powf(1.5));
+        }
+        let e = c.elastic_energy([0.0, -(300e-6 + dmax)], [0.0; 2]);
+        assert!((e - w).abs() < 1e-6 * e, "{e} vs {w}");
+    }
+
+    #[test]
+    fn nan_state_propagates_to_the_forces() {
+        let c = contact(ContactDamping::Linear);
+        let st = c.evaluate(
+            &coulomb(),
+            [0.0, -320e-6],
+            [f64::NAN, 0.0],
+            [0.0; 2],
+            [0.0; 2],
+            1.0,
+            0.0,
+        );
+        assert!(st.normal_force.is_nan() && st.force_on_journal[1].is_nan());
+    }
+
+    #[test]
+    fn invalid_spec_is_rejected_naming_the_field() {
+        let mut s = ContactSpec::paper_rb1();
+        s.air_gap = 0.0;
+        assert_eq!(
+            RingContact::new(&s).unwrap_err().field(),
+            "ContactSpec.air_gap"
+        );
+        let mut s = ContactSpec::paper_rb1();
+        s.damping = -1.0;
+        let e = RingContact::new(&s).unwrap_err();
+        assert!(e.to_string().contains("ContactSpec.damping"), "{e}");
+        let mut s = ContactSpec::paper_rb1();
+        s.stiffness = f64::INFINITY;
+        assert!(RingContact::new(&s).is_err());
+    }
+}
