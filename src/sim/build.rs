@@ -197,6 +197,7 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
     };
     let aero = AeroTorque::new(mp.polar_inertia, a, speed).map_err(model_err)?;
     let gravity = params.real("gravity");
+    let damping_scale = params.real("modes.dampingScale");
     let mut model = DropModel::new(
         &modal,
         bearings,
@@ -208,6 +209,9 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
         mp.polar_inertia,
         gravity,
     );
+    for c in model.damping.iter_mut() {
+        *c *= damping_scale;
+    }
     let housing_mass = params.real("housing.mass");
     if housing_mass <= 0.0 {
         return Err(SimError::Model(format!(
