@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{e479950f-ebcc-ad06-bcf4-7413a5aa6f37}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{95f5b46c-d070-adf9-1be6-800ac02d5533}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -121,373 +121,376 @@
       <Integer min="0" start="32"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="speed.initial" valueReference="2" description="rotor speed at the start and, with the ideal hold, until the drop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="rpm" min="0" start="1570.7963267948967"/>
+    <ScalarVariable name="modes.dampingScale" valueReference="2" description="factor on the modal damping ratios of Table 3 (1: as measured; 0: undamped rotor)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="drop.time" valueReference="3" description="time at which the AMBs fail (standalone); the Boolean input drop triggers it earlier" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0"/>
+    <ScalarVariable name="speed.initial" valueReference="3" description="rotor speed at the start and, with the ideal hold, until the drop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="0" start="1570.7963267948967"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="drop.decayTime" valueReference="4" description="time constant of the AMB force decay after the drop; 0 cuts the forces at once (the paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="ms" min="0" start="0"/>
+    <ScalarVariable name="drop.time" valueReference="4" description="time at which the AMBs fail; negative: no timed drop, only the Boolean input drop triggers it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="amb.mode" valueReference="5" description="what holds the rotor before the drop: the ideal hold or the AMB force inputs" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="AmbMode" start="1"/>
+    <ScalarVariable name="drop.decayTime" valueReference="5" description="time constant of the AMB force decay after the drop; 0 cuts the forces at once (the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="ms" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="unbalance.mass" valueReference="6" description="unbalance mass (paper §3.2: 1 g)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" displayUnit="g" min="0" start="0.001"/>
+    <ScalarVariable name="amb.mode" valueReference="6" description="what holds the rotor before the drop: the ideal hold or the AMB force inputs" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="AmbMode" start="1"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="unbalance.radius" valueReference="7" description="unbalance eccentricity (paper §3.2: 42.5 mm)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0425"/>
+    <ScalarVariable name="unbalance.mass" valueReference="7" description="unbalance mass (paper §3.2: 1 g)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="g" min="0" start="0.001"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="unbalance.angle" valueReference="8" description="angle of the unbalance from +X at rotor angle 0 (paper: 90 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    <ScalarVariable name="unbalance.radius" valueReference="8" description="unbalance eccentricity (paper §3.2: 42.5 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0425"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="support.stiffness" valueReference="9" description="stiffness Ks of each bearing housing to ground, per direction (paper §3.2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="3e8"/>
+    <ScalarVariable name="unbalance.angle" valueReference="9" description="angle of the unbalance from +X at rotor angle 0 (paper: 90 deg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="support.damping" valueReference="10" description="damping Cs of each bearing housing to ground, per direction (paper §3.2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="5000"/>
+    <ScalarVariable name="support.stiffness" valueReference="10" description="stiffness Ks of each bearing housing to ground, per direction (paper §3.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="3e8"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="housing.mass" valueReference="11" description="mass of each retainer-bearing housing with its outer ring (not in the paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="5"/>
+    <ScalarVariable name="support.damping" valueReference="11" description="damping Cs of each bearing housing to ground, per direction (paper §3.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="5000"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="contact.airGap" valueReference="12" description="radial air gap c_r between rotor journal and retainer inner ring, Eq. (22), Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="0.0003"/>
+    <ScalarVariable name="housing.mass" valueReference="12" description="mass of each retainer-bearing housing with its outer ring (not in the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="5"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="contact.stiffness" valueReference="13" description="Hertz stiffness K of the rotor-ring contact, Eq. (19), Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m1.5" min="0" start="5e8"/>
+    <ScalarVariable name="contact.airGap" valueReference="13" description="radial air gap c_r between rotor journal and retainer inner ring, Eq. (22), Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="0.0003"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="contact.dampingModel" valueReference="14" description="reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ContactDamping" start="1"/>
+    <ScalarVariable name="contact.stiffness" valueReference="14" description="Hertz stiffness K of the rotor-ring contact, Eq. (19), Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m1.5" min="0" start="5e8"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="contact.damping" valueReference="15" description="contact damping C for the linear reading, Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="1000"/>
+    <ScalarVariable name="contact.dampingModel" valueReference="15" description="reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ContactDamping" start="1"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="16" description="contact damping C for the Hunt-Crossley reading" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s/m" min="0" start="1000"/>
+    <ScalarVariable name="contact.damping" valueReference="16" description="contact damping C for the linear reading, Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="friction.model" valueReference="17" description="friction between rotor and inner ring (paper §2.3)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="FrictionModel" start="1"/>
+    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="17" description="contact damping C for the Hunt-Crossley reading" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="friction.mu" valueReference="18" description="dynamic (sliding) friction coefficient between rotor and inner ring" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.15"/>
+    <ScalarVariable name="friction.model" valueReference="18" description="friction between rotor and inner ring (paper §2.3)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrictionModel" start="1"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="friction.staticIncrease" valueReference="19" description="static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.05"/>
+    <ScalarVariable name="friction.mu" valueReference="19" description="dynamic (sliding) friction coefficient between rotor and inner ring" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="friction.stribeckVelocity" valueReference="20" description="Stribeck velocity of the combined model" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="0.1"/>
+    <ScalarVariable name="friction.staticIncrease" valueReference="20" description="static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.05"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="friction.regularisationVelocity" valueReference="21" description="slip velocity over which friction is regularised through zero" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.001"/>
+    <ScalarVariable name="friction.stribeckVelocity" valueReference="21" description="Stribeck velocity of the combined model (friction falls from static to dynamic over it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="0.5"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="bearing.clearanceClass" valueReference="22" description="radial clearance class of both retainer bearings (paper §3.2.4)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ClearanceClass" start="1"/>
+    <ScalarVariable name="friction.regularisationVelocity" valueReference="22" description="slip velocity over which friction is regularised through zero; below about mu*F/9300 m/s the stick damping on the light inner ring exceeds the RK4 stability limit at 1.5e-5 s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.05"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="bearing.clearance" valueReference="23" description="diametral clearance of both retainer bearings when the class is &apos;value&apos; (Table 2: 15 um)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
+    <ScalarVariable name="bearing.clearanceClass" valueReference="23" description="radial clearance class of both retainer bearings (paper §3.2.4)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ClearanceClass" start="1"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="bearing.damping" valueReference="24" description="bearing damping Cb on the relative ring velocity (Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="250"/>
+    <ScalarVariable name="bearing.clearance" valueReference="24" description="diametral clearance of both retainer bearings when the class is &apos;value&apos; (Table 2: 15 um)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="bearing.f0" valueReference="25" description="viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1.5"/>
+    <ScalarVariable name="bearing.damping" valueReference="25" description="bearing damping Cb on the relative ring velocity (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="250"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="bearing.CT" valueReference="26" description="load friction factor C_T of Eq. (16) (paper: 0.0003)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.0003"/>
+    <ScalarVariable name="bearing.f0" valueReference="26" description="viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1.5"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="bearing.seals" valueReference="27" description="number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+    <ScalarVariable name="bearing.CT" valueReference="27" description="load friction factor C_T of Eq. (16) (paper: 0.0003)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.0003"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="lubricant.film" valueReference="28" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="bearing.seals" valueReference="28" description="number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="lubricant.viscosity" valueReference="29" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2/s" displayUnit="cSt" min="0" start="2.5e-5"/>
+    <ScalarVariable name="lubricant.film" valueReference="29" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="lubricant.density" valueReference="30" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0" start="870"/>
+    <ScalarVariable name="lubricant.viscosity" valueReference="30" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s" displayUnit="cSt" min="0" start="2.5e-5"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="lubricant.pressureViscosity" valueReference="31" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/Pa" min="0" start="2e-8"/>
+    <ScalarVariable name="lubricant.density" valueReference="31" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" start="870"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="aero.deceleration" valueReference="32" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.1"/>
+    <ScalarVariable name="lubricant.pressureViscosity" valueReference="32" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/Pa" min="0" start="2e-8"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="gravity" valueReference="33" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="9.81"/>
+    <ScalarVariable name="aero.deceleration" valueReference="33" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="solver.method" valueReference="34" description="time integration method" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SolverMethod" start="1"/>
+    <ScalarVariable name="gravity" valueReference="34" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="solver.step" valueReference="35" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="us" min="0" start="1.5e-5"/>
+    <ScalarVariable name="solver.method" valueReference="35" description="time integration method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="solver.tolerance" valueReference="36" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="1e-6"/>
+    <ScalarVariable name="solver.step" valueReference="36" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="us" min="0" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="rotor.mass" valueReference="37" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="solver.tolerance" valueReference="37" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="1e-6"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="rotor.Ip" valueReference="38" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="rotor.mass" valueReference="38" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="rotor.Id" valueReference="39" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.Ip" valueReference="39" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="rotor.freeFree.f1" valueReference="40" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="rotor.Id" valueReference="40" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="rotor.freeFree.f2" valueReference="41" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f1" valueReference="41" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="rotor.freeFree.f3" valueReference="42" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f2" valueReference="42" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="rotor.freeFree.f4" valueReference="43" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f3" valueReference="43" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="rotor.freeFree.f5" valueReference="44" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f4" valueReference="44" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="rotor.freeFree.f6" valueReference="45" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f5" valueReference="45" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="rotor.freeFree.f7" valueReference="46" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f6" valueReference="46" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="rotor.freeFree.f8" valueReference="47" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f7" valueReference="47" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="modes.highestFrequency" valueReference="48" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f8" valueReference="48" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="amb1.Fx" valueReference="49" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+    <ScalarVariable name="modes.highestFrequency" valueReference="49" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="amb1.Fy" valueReference="50" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
+    <ScalarVariable name="amb1.Fx" valueReference="50" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="amb2.Fx" valueReference="51" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
+    <ScalarVariable name="amb1.Fy" valueReference="51" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="amb2.Fy" valueReference="52" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
+    <ScalarVariable name="amb2.Fx" valueReference="52" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="drop" valueReference="53" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="amb2.Fy" valueReference="53" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="rb1.rotor.x" valueReference="54" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="drop" valueReference="54" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="rb1.rotor.y" valueReference="55" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.x" valueReference="55" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="rb1.rotor.vx" valueReference="56" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb1.rotor.y" valueReference="56" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="rb1.rotor.vy" valueReference="57" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.vx" valueReference="57" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="rb2.rotor.x" valueReference="58" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.rotor.vy" valueReference="58" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="rb2.rotor.y" valueReference="59" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.x" valueReference="59" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="rb2.rotor.vx" valueReference="60" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb2.rotor.y" valueReference="60" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="rb2.rotor.vy" valueReference="61" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.vx" valueReference="61" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="amb1.sensor.x" valueReference="62" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb2.rotor.vy" valueReference="62" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="amb1.sensor.y" valueReference="63" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.x" valueReference="63" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="amb1.sensor.vx" valueReference="64" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="amb1.sensor.y" valueReference="64" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="amb1.sensor.vy" valueReference="65" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.vx" valueReference="65" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="amb2.sensor.x" valueReference="66" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="amb1.sensor.vy" valueReference="66" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="amb2.sensor.y" valueReference="67" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.sensor.x" valueReference="67" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="amb2.sensor.vx" valueReference="68" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="amb2.sensor.y" valueReference="68" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="amb2.sensor.vy" valueReference="69" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.sensor.vx" valueReference="69" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="rb1.housing.x" valueReference="70" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="amb2.sensor.vy" valueReference="70" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="rb1.housing.y" valueReference="71" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.housing.x" valueReference="71" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="rb2.housing.x" valueReference="72" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.housing.y" valueReference="72" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="rb2.housing.y" valueReference="73" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.housing.x" valueReference="73" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="rb1.innerRing.x" valueReference="74" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.housing.y" valueReference="74" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="rb1.innerRing.y" valueReference="75" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.x" valueReference="75" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="rb2.innerRing.x" valueReference="76" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.y" valueReference="76" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="rb2.innerRing.y" valueReference="77" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.innerRing.x" valueReference="77" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="rb1.innerRing.speed" valueReference="78" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="rb2.innerRing.y" valueReference="78" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="rb2.innerRing.speed" valueReference="79" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.speed" valueReference="79" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="rotor.speed" valueReference="80" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.innerRing.speed" valueReference="80" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="rotor.angle" valueReference="81" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="rotor.speed" valueReference="81" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="rb1.contact.force" valueReference="82" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="rotor.angle" valueReference="82" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="rb1.contact.Fx" valueReference="83" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.force" valueReference="83" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="rb1.contact.Fy" valueReference="84" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.Fx" valueReference="84" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="rb1.contact.penetration" valueReference="85" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="86" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 88 -->
-    <ScalarVariable name="rb2.contact.force" valueReference="87" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.Fy" valueReference="85" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="rb1.contact.penetration" valueReference="86" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="87" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="rb2.contact.Fx" valueReference="88" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.force" valueReference="88" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="rb2.contact.Fy" valueReference="89" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.Fx" valueReference="89" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="rb2.contact.penetration" valueReference="90" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb2.contact.Fy" valueReference="90" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="91" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb2.contact.penetration" valueReference="91" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="dropped" valueReference="92" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="92" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="dropped" valueReference="93" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="55"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
@@ -526,9 +529,9 @@
       <Unknown index="91"/>
       <Unknown index="92"/>
       <Unknown index="93"/>
+      <Unknown index="94"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
@@ -540,7 +543,7 @@
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
-      <Unknown index="55"/>
+      <Unknown index="50"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
@@ -579,6 +582,7 @@
       <Unknown index="91"/>
       <Unknown index="92"/>
       <Unknown index="93"/>
+      <Unknown index="94"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

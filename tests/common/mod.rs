@@ -40,7 +40,31 @@ pub fn library_path() -> PathBuf {
 
 pub fn lib() -> &'static Fmi2Binding {
     static LIB: OnceLock<Fmi2Binding> = OnceLock::new();
-    LIB.get_or_init(|| unsafe { Fmi2Binding::new(library_path()) }.expect("load librotordrop.so"))
+    LIB.get_or_init(|| {
+        let path = library_path();
+        let lib = unsafe { Fmi2Binding::new(&path) }.expect("load librotordrop.so");
+        check_fresh(&lib, &path);
+        lib
+    })
+}
+
+/// `cargo test` rebuilds the rlib but not always the cdylib: a library whose GUID differs from
+/// the committed modelDescription.xml is stale (or the XML is), and every test would fail.
+fn check_fresh(lib: &Fmi2Binding, path: &Path) {
+    let log = Log::default();
+    let cb = callbacks(&log);
+    let (name, g) = (cstr("freshness"), cstr(&guid()));
+    let c = unsafe { lib.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    if c.is_null() {
+        panic!(
+            "{} does not accept the GUID of modelDescription/modelDescription.xml: build the library first \
+             (cargo build --lib; scripts/test.sh does) or regenerate the XML \
+             (cargo run -p fmu-build -- --write-model-description). Log: {:?}",
+            path.display(),
+            log.lines()
+        );
+    }
+    unsafe { lib.fmi2FreeInstance(c) };
 }
 
 pub fn model_description() -> String {

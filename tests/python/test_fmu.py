@@ -1,0 +1,177 @@
+"""RotorDrop.fmu as fmpy and fmu-manipulation-toolbox see it."""
+import math
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+from conftest import sim_is_interim
+
+SHORT = 2e-3  # s: long enough for the drop to start, short enough for a quick test
+
+
+def test_validate_fmu_reports_no_problems(fmu):
+    assert validate_fmu(fmu) == []
+
+
+def test_model_description_declares_the_capabilities_honoured(md):
+    cs = md.coSimulation
+    assert md.fmiVersion == "2.0"
+    assert cs.modelIdentifier == "RotorDrop"
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+    assert cs.canNotUseMemoryManagementFunctions
+    ex = md.defaultExperiment
+    assert (float(ex.startTime), float(ex.stopTime), float(ex.stepSize)) == (0.0, 0.1, 1e-4)
+
+
+def test_archive_has_model_description_library_resources_and_documentation(fmu):
+    names = zipfile.ZipFile(fmu).namelist()
+    for n in ["modelDescription.xml", "binaries/linux64/RotorDrop.so", "documentation/index.html"]:
+        assert n in names
+    rotors = sorted(p.name for p in (Path(__file__).resolve().parents[2] / "resources" / "rotors").iterdir())
+    assert sorted(n[len("resources/"):] for n in names if n.startswith("resources/") and n != "resources/") == rotors
+
+
+def _outputs(md):
+    return [v.name for v in md.modelVariables if v.causality == "output"]
+
+
+def test_default_experiment_runs_with_all_outputs_finite(fmu, md):
+    r = simulate_fmu(fmu, output=_outputs(md))
+    assert math.isclose(r["time"][-1], 0.1, abs_tol=1e-12)
+    assert len(r) == 1001
+    for name in _outputs(md):
+        assert np.all(np.isfinite(r[name].astype(float))), name
+
+
+@pytest.mark.skipif(sim_is_interim(), reason="src/sim/mod.rs is INTERIM: zero outputs, no contact yet")
+def test_default_experiment_drops_the_rotor_onto_rb2(fmu, md):
+    r = simulate_fmu(fmu, output=_outputs(md))
+    assert r["dropped"][-1]
+    assert r["rb2.contact.force"].max() > 0.0, "no contact at retainer bearing 2"
+    assert r["rb2.contact.penetration"].max() > 0.0
+    assert r["rb2.rotor.y"].min() < 0.0, "the rotor falls along -Y"
+
+
+def _run_slave(fmu, md, points, params=None):
+    """Steps an FMU2Slave through the given communication points; returns the final outputs."""
+    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    real_outputs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    s = FMU2Slave(guid=md.guid, unzipDirectory=_unzipped(fmu), modelIdentifier="RotorDrop", instanceName="slave")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    for name, value in (params or {}).items():
+        if isinstance(value, int):
+            s.setInteger([vrs[name]], [value])
+        else:
+            s.setReal([vrs[name]], [value])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    for t0, t1 in zip(points[:-1], points[1:]):
+        s.doStep(currentCommunicationPoint=t0, communicationStepSize=t1 - t0)
+    out = s.getReal(real_outputs)
+    s.terminate()
+    s.freeInstance()
+    return np.array(out)
+
+
+_UNZIP = {}
+
+
+def _unzipped(fmu):
+    from fmpy import extract
+
+    if fmu not in _UNZIP:
+        _UNZIP[fmu] = extract(fmu)
+    return _UNZIP[fmu]
+
+
+def test_irregular_rk4_steps_on_the_solver_grid_end_exactly_where_regular_steps_end(fmu, md):
+    dt = 1e-5
+    params = {"modes.flexible": 8, "solver.step": dt}
+    regular = [k * 10 * dt for k in range(21)]  # 20 steps of 100 us to 2 ms
+    cuts = [0, 3, 4, 11, 30, 31, 57, 100, 101, 150, 163, 200]  # multiples of the solver step
+    irregular = [k * dt for k in cuts]
+    a = _run_slave(fmu, md, regular, params)
+    b = _run_slave(fmu, md, irregular, params)
+    assert np.all(np.isfinite(a))
+    np.testing.assert_array_equal(a, b)
+
+
+def test_irregular_adaptive_steps_end_within_tolerance_of_regular_steps(fmu, md):
+    params = {"modes.flexible": 8, "solver.method": 2, "solver.tolerance": 1e-8}
+    regular = list(np.linspace(0.0, SHORT, 21))
+    irregular = [0.0, 1.3e-4, 1.7e-4, 6.1e-4, 1.0e-3, 1.45e-3, SHORT]
+    a = _run_slave(fmu, md, regular, params)
+    b = _run_slave(fmu, md, irregular, params)
+    np.testing.assert_allclose(a, b, rtol=1e-5, atol=1e-9)
+
+
+def test_pausing_through_the_fmu_state_gives_the_same_result(fmu, md):
+    outs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=_unzipped(fmu), modelIdentifier="RotorDrop", instanceName="pause")
+    s.instantiate()
+    s.setInteger([vr["modes.flexible"]], [8])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    h = 1e-4
+    for k in range(10):
+        s.doStep(k * h, h)
+    state = s.getFMUstate()
+    blob = s.serializeFMUstate(state)
+    for k in range(10, 20):
+        s.doStep(k * h, h)
+    straight = s.getReal(outs)
+    restored = s.deSerializeFMUstate(blob)
+    s.setFMUstate(restored)
+    for k in range(10, 20):
+        s.doStep(k * h, h)
+    assert s.getReal(outs) == straight
+    s.freeFMUstate(restored)
+    s.freeFMUstate(state)
+    s.terminate()
+    s.freeInstance()
+
+
+def test_call_sequence_recorded_by_fmi_call_logger_is_the_expected_one(fmu):
+    calls = []
+    simulate_fmu(fmu, stop_time=5e-4, output=["rb2.rotor.y", "dropped"], fmi_call_logger=calls.append)
+    names = [c.split("(")[0] for c in calls]
+    assert names[:4] == ["fmi2Instantiate", "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode"]
+    assert names[-2:] == ["fmi2Terminate", "fmi2FreeInstance"]
+    middle = names[4:-2]
+    assert middle == ["fmi2GetReal", "fmi2GetBoolean"] + ["fmi2DoStep", "fmi2GetReal", "fmi2GetBoolean"] * 5
+    for c in calls[1:-1]:
+        assert c.endswith("-> OK"), c
+
+
+def test_fmu_works_extracted_under_a_path_with_a_space_and_non_ascii_characters(fmu, md, tmp_path):
+    target = tmp_path / "dir with späce ü €" / "RotorDrop {x} %41"
+    target.mkdir(parents=True)
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(target)
+    r = simulate_fmu(str(target), stop_time=SHORT, output=_outputs(md), start_values={"modes.flexible": 8})
+    assert math.isclose(r["time"][-1], SHORT, abs_tol=1e-12)
+    for name in _outputs(md):
+        assert np.all(np.isfinite(r[name].astype(float))), name
+
+
+def test_fmutool_check_passes(fmu):
+    exe = shutil.which("fmutool") or str(Path(sys.executable).parent / "fmutool")
+    p = subprocess.run([exe, "-input", fmu, "-check"], capture_output=True, text=True, timeout=300)
+    text = p.stdout + p.stderr
+    print(text)
+    assert p.returncode == 0, text
+    assert "compliant with FMI-2.0" in text
+    assert "No semantic error" in text
+    assert "ERROR" not in text
