@@ -668,7 +668,6 @@ fn set_fmu_state_recovers_an_instance_from_the_error_state() {
 }
 
 #[test]
-#[ignore = "needs the real model: src/sim/mod.rs is INTERIM and does not read rotor files"]
 fn missing_or_malformed_rotor_files_fail_initialization_naming_the_file() {
     let f = Fmu::new("missing");
     assert_eq!(f.set_string("rotor.file", "no_such_rotor.json"), OK);
