@@ -8,7 +8,7 @@ use std::ffi::c_char;
 use fmi_sys::fmi2::*;
 
 use super::fmu_state::FmuState;
-use super::guard::{self, guard, opt_str, out, slice, slice_mut, FmiError, FmiResult};
+use super::guard::{self, guard, opt_str, out, put, slice, slice_mut, FmiError, FmiResult};
 use super::state::Func;
 
 type Vr = fmi2ValueReference;
@@ -274,8 +274,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     s: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard(c, Func::SerializedFMUstateSize, |_| {
-        Ok(*unsafe { out(size, "size")? } = unsafe { state_ref(s)? }.serialize().len())
+    guard(c, Func::SerializedFMUstateSize, |_| unsafe {
+        put(size, "size", state_ref(s)?.serialize().len())
     })
 }
 
@@ -392,9 +392,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     value: *mut fmi2Status,
 ) -> fmi2Status {
     guard(c, Func::GetStatus, |i| match kind {
-        fmi2StatusKind_fmi2DoStepStatus => {
-            Ok(*unsafe { out(value, "value")? } = i.do_step_status())
-        }
+        fmi2StatusKind_fmi2DoStepStatus => unsafe { put(value, "value", i.do_step_status()) },
         _ => Err(FmiError::discard(
             format!("status kind {kind} is not available"),
             None,
@@ -409,9 +407,9 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     guard(c, Func::GetRealStatus, |i| match kind {
-        fmi2StatusKind_fmi2LastSuccessfulTime => {
-            Ok(*unsafe { out(value, "value")? } = i.values.last_successful_time)
-        }
+        fmi2StatusKind_fmi2LastSuccessfulTime => unsafe {
+            put(value, "value", i.values.last_successful_time)
+        },
         _ => Err(FmiError::discard(
             format!("status kind {kind} is not available as Real"),
             None,
@@ -440,9 +438,9 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     guard(c, Func::GetBooleanStatus, |i| match kind {
-        fmi2StatusKind_fmi2Terminated => {
-            Ok(*unsafe { out(value, "value")? } = i.values.terminated as fmi2Boolean)
-        }
+        fmi2StatusKind_fmi2Terminated => unsafe {
+            put(value, "value", i.values.terminated as fmi2Boolean)
+        },
         _ => Err(FmiError::discard(
             format!("status kind {kind} is not available as Boolean"),
             None,

@@ -145,7 +145,10 @@ pub unsafe fn instantiate(
     }));
     match outcome {
         Ok(Ok(inst)) => Box::into_raw(inst) as fmi2Component,
-        Ok(Err(())) => std::ptr::null_mut(),
+        Ok(Err(reason)) => {
+            Instance::log_without_instance(&functions, name, &format!("fmi2Instantiate: {reason}"));
+            std::ptr::null_mut()
+        }
         Err(payload) => {
             Instance::log_without_instance(
                 &functions,
@@ -224,4 +227,13 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> FmiResult<&'a
 pub unsafe fn out<'a, T>(p: *mut T, what: &str) -> FmiResult<&'a mut T> {
     // SAFETY: see above.
     unsafe { p.as_mut() }.ok_or_else(|| FmiError::usage(format!("{what} is NULL")))
+}
+
+/// Writes `x` to a single output argument; NULL is an error naming `what`.
+///
+/// # Safety
+/// As [`out`].
+pub unsafe fn put<T>(p: *mut T, what: &str, x: T) -> FmiResult {
+    *unsafe { out(p, what)? } = x;
+    Ok(())
 }

@@ -157,7 +157,8 @@ impl Instance {
         );
     }
 
-    /// `fmi2Instantiate`: checks the type, the GUID and the resource location.
+    /// `fmi2Instantiate`: checks the type, the GUID and the resource location; the error is the
+    /// reason, which the caller logs.
     pub fn instantiate(
         name: Option<&str>,
         fmu_type: fmi2Type,
@@ -165,34 +166,30 @@ impl Instance {
         resource_location: Option<&str>,
         functions: &fmi2CallbackFunctions,
         logging_on: bool,
-    ) -> Result<Box<Instance>, ()> {
-        let fail = |msg: String| {
-            Self::log_without_instance(functions, name, &format!("fmi2Instantiate: {msg}"));
-            Err(())
-        };
+    ) -> Result<Box<Instance>, String> {
         let Some(name) = name.filter(|n| !n.is_empty()) else {
-            return fail("instanceName is NULL or empty".into());
+            return Err("instanceName is NULL or empty".into());
         };
         if fmu_type != fmi2Type_fmi2CoSimulation {
-            return fail(format!(
+            return Err(format!(
                 "fmuType {fmu_type} is not supported: RotorDrop is a co-simulation FMU only (fmi2CoSimulation = 1)"
             ));
         }
         match fmu_guid {
             Some(g) if g == guid() => {}
             Some(g) => {
-                return fail(format!(
+                return Err(format!(
                     "GUID '{g}' does not match this binary's '{}' (modelDescription.xml and binary from different builds?)",
                     guid()
                 ))
             }
-            None => return fail("fmuGUID is NULL".into()),
+            None => return Err("fmuGUID is NULL".into()),
         }
         let resource_dir = match resource_location {
             None | Some("") => None,
             Some(u) => match uri::file_uri_to_path(u) {
                 Ok(p) => Some(p),
-                Err(e) => return fail(e),
+                Err(e) => return Err(e),
             },
         };
         let inst = Box::new(Instance {

@@ -54,7 +54,17 @@ fn check_fresh(lib: &Fmi2Binding, path: &Path) {
     let log = Log::default();
     let cb = callbacks(&log);
     let (name, g) = (cstr("freshness"), cstr(&guid()));
-    let c = unsafe { lib.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    let c = unsafe {
+        lib.fmi2Instantiate(
+            name.as_ptr(),
+            fmi2Type_fmi2CoSimulation,
+            g.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
     if c.is_null() {
         panic!(
             "{} does not accept the GUID of modelDescription/modelDescription.xml: build the library first \
@@ -194,7 +204,9 @@ pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
     let f: unsafe extern "C" fn(_, _, _, _, _, _) = record_log;
     fmi2CallbackFunctions {
         // SAFETY: see record_log.
-        logger: Some(unsafe { std::mem::transmute::<_, Variadic>(f) }),
+        logger: Some(unsafe {
+            std::mem::transmute::<unsafe extern "C" fn(_, _, _, _, _, _), Variadic>(f)
+        }),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
@@ -365,5 +377,5 @@ pub fn run(fmu: &Fmu, n: usize, h: f64) -> Vec<f64> {
 
 /// Is src/sim still the interim placeholder (time only, zero outputs)?
 pub fn sim_is_interim() -> bool {
-    std::fs::read_to_string(root().join("src/sim/mod.rs")).map_or(false, |s| s.contains("INTERIM"))
+    std::fs::read_to_string(root().join("src/sim/mod.rs")).is_ok_and(|s| s.contains("INTERIM"))
 }
