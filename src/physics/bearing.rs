@@ -851,7 +851,9 @@ impl BallBearing {
         // (2000^(2/3) = 158.74 ≠ 160, a 0.8 % step): taking the larger of the two makes T_1
         // continuous, with a kink only.
         let vn = cu.viscosity_cst * speed_rpm;
-        let t1 = cu.t1_factor * vn.powf(2.0 / 3.0).max(160.0);
+        // x^(2/3) as cbrt(x)²: a third of the cost of powf in the right-hand side.
+        let cb = vn.cbrt();
+        let t1 = cu.t1_factor * (cb * cb).max(160.0);
         // Eq. (16).
         let f = non_negative_or_nan(radial_load_n);
         let t2 = cu.t2_factor * f * (f * cu.inv_static_load_rating).powf(0.55);

@@ -197,7 +197,9 @@ impl ModalRotor {
         let mut gyro = vec![0.0; n * n];
         for i in 0..n {
             for j in 0..n {
-                gyro[i * n + j] = b[(i, j)];
+                // Symmetric by construction (N is); averaging removes round-off asymmetry so
+                // that the time loop may use rows as columns.
+                gyro[i * n + j] = 0.5 * (b[(i, j)] + b[(j, i)]);
             }
         }
         // Gravity: modal load −g φᵀ M t on the YZ modes (t = unit translation).

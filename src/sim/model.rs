@@ -111,6 +111,7 @@ pub struct DropModel {
     /// Scratch: modal forces (allocated once).
     fx: Vec<f64>,
     fy: Vec<f64>,
+    gyro_scratch: Vec<f64>,
 }
 
 impl DropModel {
@@ -154,6 +155,7 @@ impl DropModel {
             drop_time: None,
             fx: vec![0.0; n],
             fy: vec![0.0; n],
+            gyro_scratch: vec![0.0; 4 * n],
         }
     }
 
@@ -379,28 +381,30 @@ impl OdeSystem for DropModel {
         let (p, rest) = y.split_at(2 * n);
         let (px, py) = p.split_at(n);
         let (vx, vy) = rest[..2 * n].split_at(n);
+        // Gyroscopic terms Ω B ṗ + Ω̇ B p = B (Ω ṗ + Ω̇ p): two products with B instead of four,
+        // as column sweeps (B is symmetric) so that each inner loop is a vectorisable axpy.
+        let (wx, tail) = self.gyro_scratch.split_at_mut(n);
+        let (wy, tail) = tail.split_at_mut(n);
+        let (b_wy, b_wx) = tail.split_at_mut(n);
         for k in 0..n {
-            let g = &self.gyro[k * n..(k + 1) * n];
-            let mut b_vy = 0.0;
-            let mut b_py = 0.0;
-            let mut b_vx = 0.0;
-            let mut b_px = 0.0;
-            for j in 0..n {
-                b_vy += g[j] * vy[j];
-                b_py += g[j] * py[j];
-                b_vx += g[j] * vx[j];
-                b_px += g[j] * px[j];
+            wx[k] = omega * vx[k] + omega_dot * px[k];
+            wy[k] = omega * vy[k] + omega_dot * py[k];
+        }
+        b_wy.fill(0.0);
+        b_wx.fill(0.0);
+        for j in 0..n {
+            let col = &self.gyro[j * n..(j + 1) * n];
+            let (cy, cx) = (wy[j], wx[j]);
+            for ((g, by), bx) in col.iter().zip(b_wy.iter_mut()).zip(b_wx.iter_mut()) {
+                *by += g * cy;
+                *bx += g * cx;
             }
+        }
+        for k in 0..n {
             dy[k] = vx[k];
             dy[n + k] = vy[k];
-            dy[2 * n + k] = self.fx[k]
-                - self.damping[k] * vx[k]
-                - self.omega2[k] * px[k]
-                - omega * b_vy
-                - omega_dot * b_py;
-            dy[3 * n + k] = self.fy[k] - self.damping[k] * vy[k] - self.omega2[k] * py[k]
-                + omega * b_vx
-                + omega_dot * b_px;
+            dy[2 * n + k] = self.fx[k] - self.damping[k] * vx[k] - self.omega2[k] * px[k] - b_wy[k];
+            dy[3 * n + k] = self.fy[k] - self.damping[k] * vy[k] - self.omega2[k] * py[k] + b_wx[k];
         }
     }
 }

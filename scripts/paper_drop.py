@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""Run the paper's drop through RotorDrop.fmu with fmpy and write plots and data.
+
+Usage: paper_drop.py --fmu RotorDrop.fmu [--out DIR] [--stop-time S] [--step S] [NAME=VALUE ...]
+
+Writes DIR/drop.csv (time and every output), DIR/orbit_rb2.png (RB2 orbit with the air-gap
+circle and the housing motion), DIR/contact_force.png (contact force magnitudes at RB1 and RB2
+and rotor/ring speeds) and prints where they are.
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+import fmpy
+from fmpy.model_description import read_model_description
+
+
+def parse_value(variable, text):
+    """Converts NAME=VALUE text to the start value type fmpy expects for this variable."""
+    if variable.type == "Real":
+        return float(text)
+    if variable.type == "Integer":
+        return int(text)
+    if variable.type == "Boolean":
+        if text.lower() in ("1", "true", "yes", "on"):
+            return True
+        if text.lower() in ("0", "false", "no", "off"):
+            return False
+        raise ValueError(f"{variable.name} expects true/false, got {text!r}")
+    if variable.type == "Enumeration":
+        items = [item.name for item in variable.declaredType.items]
+        if text in items:
+            return items.index(text) + 1
+        try:
+            return int(text)
+        except ValueError:
+            raise ValueError(f"{variable.name} expects one of {items}, got {text!r}") from None
+    return text
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--fmu", required=True)
+    ap.add_argument("--out", default="out/paper-drop")
+    ap.add_argument("--stop-time", type=float, default=None, help="default: the FMU's DefaultExperiment")
+    ap.add_argument("--step", type=float, default=None, help="communication/output step [s]")
+    ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("params", nargs="*", help="NAME=VALUE parameter settings")
+    args = ap.parse_args(argv)
+
+    md = read_model_description(args.fmu)
+    by_name = {v.name: v for v in md.modelVariables}
+    start_values = {}
+    for kv in args.params:
+        if "=" not in kv:
+            ap.error(f"parameter setting must be NAME=VALUE, got {kv!r}")
+        name, text = kv.split("=", 1)
+        if name not in by_name or by_name[name].causality != "parameter":
+            ap.error(f"unknown parameter {name!r}")
+        try:
+            start_values[name] = parse_value(by_name[name], text)
+        except ValueError as e:
+            ap.error(str(e))
+
+    stop = args.stop_time if args.stop_time is not None else float(md.defaultExperiment.stopTime)
+    step = args.step if args.step is not None else float(md.defaultExperiment.stepSize)
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    result = fmpy.simulate_fmu(
+        args.fmu,
+        stop_time=stop,
+        output_interval=step,
+        start_values=start_values,
+        output=outputs,
+    )
+    names = result.dtype.names
+    data = np.column_stack([result[n].astype(float) for n in names])
+    if not np.all(np.isfinite(data)):
+        print("paper_drop: the FMU returned non-finite outputs", file=sys.stderr)
+        return 1
+    os.makedirs(args.out, exist_ok=True)
+    units = {v.name: (v.unit or "") for v in md.modelVariables}
+    header = ",".join(f"{n} [{units.get(n, 's') or '-'}]" if n != "time" else "time [s]" for n in names)
+    csv_path = os.path.join(args.out, "drop.csv")
+    np.savetxt(csv_path, data, delimiter=",", header=header, comments="", fmt="%.9e")
+    written = [csv_path]
+
+    if not args.no_plots:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        t = result["time"]
+        gap_um = 300.0
+        if "contact.airGap" in start_values:
+            gap_um = start_values["contact.airGap"] * 1e6
+        fig, ax = plt.subplots(figsize=(6, 6))
+        th = np.linspace(0, 2 * math.pi, 361)
+        ax.plot(gap_um * np.cos(th), gap_um * np.sin(th), "k--", lw=0.8, label="air gap")
+        ax.plot(result["rb2.rotor.x"] * 1e6, result["rb2.rotor.y"] * 1e6, lw=0.7, label="rotor at RB2")
+        ax.plot(result["rb2.housing.x"] * 1e6, result["rb2.housing.y"] * 1e6, lw=1.0, label="housing RB2")
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [µm]")
+        ax.set_ylabel("y [µm]")
+        ax.set_title("Rotor orbit at retainer bearing 2")
+        ax.legend(loc="upper right", fontsize=8)
+        p = os.path.join(args.out, "orbit_rb2.png")
+        fig.savefig(p, dpi=130, bbox_inches="tight")
+        plt.close(fig)
+        written.append(p)
+
+        fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+        a1.plot(t, result["rb1.contact.force"] / 1e3, lw=0.7, label="RB1")
+        a1.plot(t, result["rb2.contact.force"] / 1e3, lw=0.7, label="RB2")
+        a1.set_ylabel("contact force [kN]")
+        a1.legend(fontsize=8)
+        rpm = 30 / math.pi
+        a2.plot(t, result["rotor.speed"] * rpm, label="rotor")
+        a2.plot(t, result["rb1.innerRing.speed"] * rpm, label="RB1 inner ring")
+        a2.plot(t, result["rb2.innerRing.speed"] * rpm, label="RB2 inner ring")
+        a2.set_ylabel("speed [rpm]")
+        a2.set_xlabel("time [s]")
+        a2.legend(fontsize=8)
+        p = os.path.join(args.out, "contact_force.png")
+        fig.savefig(p, dpi=130, bbox_inches="tight")
+        plt.close(fig)
+        written.append(p)
+
+    peak = float(np.max(result["rb2.contact.force"]))
+    r2 = np.hypot(result["rb2.rotor.x"], result["rb2.rotor.y"])
+    print(f"paper_drop: simulated {stop} s; peak RB2 contact force {peak:.0f} N; "
+          f"max RB2 displacement {1e6 * float(np.max(r2)):.0f} um")
+    for p in written:
+        print(f"wrote {p}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
