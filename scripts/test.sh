@@ -1,31 +1,35 @@
 #!/usr/bin/env bash
 # All Rust and Python tests: cargo build, cargo test --workspace, the FMU, the venv, pytest.
-# Exits non-zero on the first failure; prints cargo's and pytest's closing lines at the end.
+# A build failure stops at once; test failures are collected, both suites always run, and the
+# script ends with cargo's and pytest's counts and exits non-zero if anything failed.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 log_dir="$(mktemp -d)"
 trap 'rm -rf "$log_dir"' EXIT
+failures=()
 
 step() { echo; echo "=== $*"; }
-fail() { echo; echo "test.sh: FAILED: $*"; exit 1; }
+fatal() { echo; echo "test.sh: FAILED: $*"; exit 1; }
 
 step "cargo build --workspace --all-targets"
-cargo build --workspace --all-targets || fail "cargo build"
+cargo build --workspace --all-targets || fatal "cargo build"
 
 step "cargo test --workspace"
-cargo test --workspace 2>&1 | tee "$log_dir/cargo.log"
-cargo_rc=${PIPESTATUS[0]}
-[[ $cargo_rc -eq 0 ]] || fail "cargo test (exit $cargo_rc)"
+cargo test --workspace --no-fail-fast 2>&1 | tee "$log_dir/cargo.log"
+rc=${PIPESTATUS[0]}
+[[ $rc -eq 0 ]] || failures+=("cargo test (exit $rc)")
 
 step "build the FMU"
-./scripts/build_fmu.sh || fail "fmu-build"
+./scripts/build_fmu.sh || fatal "fmu-build"
 
 step "Python virtualenv"
-./scripts/setup_venv.sh || fail "setup_venv"
+./scripts/setup_venv.sh || fatal "setup_venv"
 
 step "pytest tests/python"
-ROTORDROP_FMU="${CARGO_TARGET_DIR:-$PWD/target}/fmu/RotorDrop.fmu" .venv/bin/python -m pytest -ra tests/python 2>&1 | tee "$log_dir/pytest.log"
-py_rc=${PIPESTATUS[0]}
+ROTORDROP_FMU="${CARGO_TARGET_DIR:-$PWD/target}/fmu/RotorDrop.fmu" \
+    .venv/bin/python -m pytest -ra tests/python 2>&1 | tee "$log_dir/pytest.log"
+rc=${PIPESTATUS[0]}
+[[ $rc -eq 0 ]] || failures+=("pytest (exit $rc)")
 
 echo
 echo "=== summary"
@@ -35,5 +39,8 @@ while read -r p f i; do
 done < <(sed -n 's/^test result: [A-Za-z]*\. \([0-9]*\) passed; \([0-9]*\) failed; \([0-9]*\) ignored.*/\1 \2 \3/p' "$log_dir/cargo.log")
 echo "cargo test: $passed passed, $failed failed, $ignored ignored"
 echo "pytest: $(tail -n 1 "$log_dir/pytest.log")"
-[[ $py_rc -eq 0 ]] || fail "pytest (exit $py_rc)"
+if [[ ${#failures[@]} -gt 0 ]]; then
+    echo "test.sh: FAILED: ${failures[*]}"
+    exit 1
+fi
 echo "test.sh: all tests passed"
