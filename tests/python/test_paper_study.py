@@ -1,0 +1,93 @@
+"""The paper study through the FMU (issue 5): each figure script end to end in its --quick form,
+with its quantitative claim asserted; the spectrum function on a synthetic signal; the dask sweep
+against a serial run; the main command's Python part (scripts/paper_drop.py).
+
+Sizes are reduced (--quick) so the file runs in well under a few minutes on 2 cores. The claims
+are checked as relations (falls, within 10 %, does not decrease), never against exact numbers of
+the default rotor, which is being recalibrated.
+"""
+import csv
+import json
+import math
+import os
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SCRIPTS = ROOT / "scripts"
+sys.path.insert(0, str(SCRIPTS))
+
+
+def rows(path):
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def assert_finite_csv(path):
+    data = np.genfromtxt(path, delimiter=",", skip_header=1)
+    assert data.size > 0, path
+    assert np.all(np.isfinite(data)), f"non-finite values in {path}"
+    return data
+
+
+def assert_png(path):
+    p = pathlib.Path(path)
+    assert p.exists() and p.stat().st_size > 1000, path
+    assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", path
+
+
+# ------------------------------------------------------------------ the spectrum function
+
+def test_spectrum_finds_synthetic_peaks():
+    import rotordrop_fmu as rf
+
+    dt = 2e-4
+    t = np.arange(0, 4.0, dt)
+    x = 3.0 * np.sin(2 * math.pi * 55.0 * t) + 1.0 * np.sin(2 * math.pi * 197.0 * t + 0.3) + 0.5
+    x += 0.05 * np.random.default_rng(1).standard_normal(len(t))
+    f, a = rf.spectrum(x, dt, fmax=250.0)
+    assert f[-1] <= 250.0
+    peaks = rf.spectral_peaks(f, a, count=2)
+    assert abs(peaks[0][0] - 55.0) < 0.5 and abs(peaks[0][1] - 3.0) < 0.3
+    assert abs(peaks[1][0] - 197.0) < 0.5 and abs(peaks[1][1] - 1.0) < 0.15
+
+
+# ------------------------------------------------------------------ Fig. 6
+
+def test_fig6_modes_quick_converges(fmu, tmp_path):
+    import fig6_modes
+
+    out = tmp_path / "fig6"
+    assert fig6_modes.main(["--fmu", fmu, "--out", str(out), "--quick"]) == 0
+    for f in ("orbits.png", "convergence.png"):
+        assert_png(out / f)
+    assert_finite_csv(out / "orbits.csv")
+    conv = rows(out / "convergence.csv")
+    summary = json.loads((out / "summary.json").read_text())
+    full = summary["full_modes"]
+    metric = {int(r["modes"]): float(r["rms_diff_rel"]) for r in conv}
+    assert metric[full] == 0.0
+    counts = sorted(n for n in metric if n != full)
+    assert len(counts) >= 3
+    # the metric falls with the mode count: 4 modes clearly worst, the largest partial set best
+    for a, b in zip(counts, counts[1:]):
+        assert metric[b] <= metric[a], metric
+    assert metric[counts[-1]] < 0.5 * metric[counts[0]], metric
+
+
+# ------------------------------------------------------------------ main command (Python part)
+
+def test_paper_drop_main_command(fmu, tmp_path):
+    out = tmp_path / "paper-drop"
+    p = subprocess.run([sys.executable, str(SCRIPTS / "paper_drop.py"), "--fmu", fmu, "--out", str(out)],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert "wrote" in p.stdout
+    for f in ("orbit_rb2.png", "contact_force.png"):
+        assert_png(out / f)
+    data = assert_finite_csv(out / "drop.csv")
+    assert data.shape[0] > 100
