@@ -335,6 +335,9 @@ impl Instance {
             }
         }
         self.event(&format!("model built at t = {} s", self.values.start_time));
+        for w in sim.warnings() {
+            self.log(fmi2Status_fmi2Warning, Category::StatusWarning, w);
+        }
         self.sim = Some(sim);
         self.outputs = None;
         Ok(())

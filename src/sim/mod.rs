@@ -268,7 +268,7 @@ impl Simulation {
 
     /// Length of [`Simulation::save_state`]'s vector.
     pub fn saved_state_len(&self) -> usize {
-        self.y.len() + 8 + INTERNAL_STATE_LEN
+        self.y.len() + 7 + INTERNAL_STATE_LEN
     }
 
     /// The whole dynamic state as values (for FMU get/set and serialization): time, the state
