@@ -91,3 +91,43 @@ def test_paper_drop_main_command(fmu, tmp_path):
         assert_png(out / f)
     data = assert_finite_csv(out / "drop.csv")
     assert data.shape[0] > 100
+
+
+# ------------------------------------------------------------------ Figs. 10/11
+
+def test_fig10_11_friction_models_agree_below_whirl(fmu, tmp_path):
+    import fig10_11_friction
+
+    out = tmp_path / "fig10_11"
+    assert fig10_11_friction.main(["--fmu", fmu, "--out", str(out), "--quick"]) == 0
+    for f in ("fig10_coulomb.png", "fig11_combined.png"):
+        assert_png(out / f)
+    assert_finite_csv(out / "orbits.csv")
+    cases = rows(out / "summary.csv")
+    assert {(c["model"], float(c["mu"])) for c in cases} >= {("coulomb", 0.15), ("combined", 0.15)}
+    for mu in sorted({float(c["mu"]) for c in cases}):
+        pair = {c["model"]: c for c in cases if float(c["mu"]) == mu}
+        if pair["coulomb"]["whirl"] == "True" or pair["combined"]["whirl"] == "True":
+            continue  # the claim is for friction below the whirl threshold
+        a, b = float(pair["coulomb"]["peak_disp_um"]), float(pair["combined"]["peak_disp_um"])
+        assert math.isfinite(a) and a > 0
+        assert abs(b - a) <= 0.10 * a, (mu, a, b)
+    # mu = 0.15 is below the threshold in the paper; it must be here too for the check to mean anything
+    low = {c["model"]: c["whirl"] for c in cases if float(c["mu"]) == 0.15}
+    assert low == {"coulomb": "False", "combined": "False"}
+
+
+# ------------------------------------------------------------------ Fig. 12
+
+def test_fig12_clearance_does_not_lower_peak_force(fmu, tmp_path):
+    import fig12_clearance
+
+    out = tmp_path / "fig12"
+    assert fig12_clearance.main(["--fmu", fmu, "--out", str(out), "--quick"]) == 0
+    assert_png(out / "fig12_contact_force.png")
+    assert_png(out / "force_time.png")
+    assert_finite_csv(out / "contact_force.csv")
+    peak = {c["clearance"]: float(c["peak_force_N"]) for c in rows(out / "summary.csv")}
+    assert set(peak) == {"zero", "C2", "normal", "C3"}
+    assert all(p > 0 for p in peak.values())
+    assert peak["C3"] >= peak["zero"], peak

@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Paper Figs. 10 and 11: RB2 orbits of the paper's drop for friction coefficients 0.15, 0.25,
+0.35 and 0.45, with the Coulomb (Fig. 10) and the combined Coulomb-Stribeck-static (Fig. 11)
+friction model, the housing (support) displacement drawn in the middle of the air-gap circle.
+
+Usage: fig10_11_friction.py [--fmu FMU] [--out DIR] [--quick] [--stop-time S] [--mu 0.15,0.25,...]
+
+Writes DIR/fig10_coulomb.png, DIR/fig11_combined.png, DIR/orbits.csv (time, RB2 rotor and
+housing x, y per case), DIR/summary.csv (per case: peak RB2 displacement and its time, the whirl
+indicator of rotordrop_fmu.orbit_metrics, peak contact force) and DIR/summary.json (also the
+Coulomb/combined peak ratio per mu and the smallest whirling mu per model).
+"""
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rotordrop_fmu as rf  # noqa: E402
+
+MODELS = ["coulomb", "combined"]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    rf.add_common_args(ap, "fig10_11")
+    ap.add_argument("--stop-time", type=float, default=None, help="default 0.15 s (--quick: 0.04 s)")
+    ap.add_argument("--mu", default=None, help="comma-separated friction coefficients")
+    args = ap.parse_args(argv)
+    stop = args.stop_time or (0.04 if args.quick else 0.15)
+    mus = [float(m) for m in args.mu.split(",")] if args.mu else ([0.15, 0.25] if args.quick else [0.15, 0.25, 0.35, 0.45])
+    os.makedirs(args.out, exist_ok=True)
+    run = rf.runner(args.fmu)
+
+    runs, summary = {}, []
+    for model in MODELS:
+        for mu in mus:
+            r = run.run({"friction.model": model, "friction.mu": mu}, stop_time=stop, output_interval=1e-4)
+            runs[(model, mu)] = r
+            m = rf.orbit_metrics(r)
+            summary.append({"model": model, "mu": mu, **m})
+            print(f"fig10_11: {model:8s} mu={mu:.2f}: peak {m['peak_disp_um']:.0f} um at {m['peak_time_s']:.3f} s, "
+                  f"precession {m['precession_rev']:+.2f} rev, contact {m['contact_fraction']:.2f}, whirl={m['whirl']}")
+    rf.write_rows(os.path.join(args.out, "summary.csv"), summary)
+    cols = {"time": runs[(MODELS[0], mus[0])]["time"]}
+    for (model, mu), r in runs.items():
+        for k in ("rb2.rotor.x", "rb2.rotor.y", "rb2.housing.x", "rb2.housing.y"):
+            cols[f"{model}_{mu:g}_{k}"] = r[k]
+    rf.write_csv(os.path.join(args.out, "orbits.csv"), cols)
+
+    plt = rf.pyplot()
+    for model, fname, fig_no in (("coulomb", "fig10_coulomb.png", 10), ("combined", "fig11_combined.png", 11)):
+        fig, axes = plt.subplots(1, len(mus), figsize=(4 * len(mus), 4.3), squeeze=False)
+        lim = max(700.0, 1.05 * max(s["peak_disp_um"] for s in summary))
+        for ax, mu in zip(axes[0], mus):
+            r = runs[(model, mu)]
+            s = next(s for s in summary if s["model"] == model and s["mu"] == mu)
+            rf.gap_circle(ax)
+            ax.plot(1e6 * r["rb2.rotor.x"], 1e6 * r["rb2.rotor.y"], lw=0.5, label="rotor")
+            ax.plot(1e6 * r["rb2.housing.x"], 1e6 * r["rb2.housing.y"], "r", lw=1.2, label="support")
+            ax.set_aspect("equal")
+            ax.set_xlim(-lim, lim)
+            ax.set_ylim(-lim, lim)
+            ax.set_title(f"mu = {mu:g}" + (" (whirl)" if s["whirl"] else ""))
+            ax.set_xlabel("x [µm]")
+            ax.set_ylabel("y [µm]")
+        axes[0][0].legend(fontsize=7, loc="upper left")
+        fig.suptitle(f"Fig. {fig_no}: RB2 orbit, {model} friction, {stop:g} s")
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.out, fname), dpi=110)
+        plt.close(fig)
+
+    ratio = {}
+    for mu in mus:
+        a = next(s for s in summary if s["model"] == "coulomb" and s["mu"] == mu)["peak_disp_um"]
+        b = next(s for s in summary if s["model"] == "combined" and s["mu"] == mu)["peak_disp_um"]
+        ratio[f"{mu:g}"] = b / a
+    threshold = {m: next((s["mu"] for s in summary if s["model"] == m and s["whirl"]), None) for m in MODELS}
+    with open(os.path.join(args.out, "summary.json"), "w") as fh:
+        json.dump({"stop_time": stop, "mus": mus, "combined_over_coulomb_peak": ratio,
+                   "first_whirl_mu": threshold, "cases": summary}, fh, indent=1)
+    print(f"fig10_11: combined/coulomb peak ratio {ratio}; first whirling mu {threshold}")
+    print(f"fig10_11: wrote {args.out}/fig10_coulomb.png, fig11_combined.png, orbits.csv, summary.csv")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
