@@ -131,3 +131,48 @@ def test_fig12_clearance_does_not_lower_peak_force(fmu, tmp_path):
     assert set(peak) == {"zero", "C2", "normal", "C3"}
     assert all(p > 0 for p in peak.values())
     assert peak["C3"] >= peak["zero"], peak
+
+
+# ------------------------------------------------------------------ Figs. 7/8
+
+def test_fig7_8_deceleration_quick(fmu, tmp_path):
+    import fig7_8_deceleration
+
+    out = tmp_path / "fig7_8"
+    assert fig7_8_deceleration.main(["--fmu", fmu, "--out", str(out), "--quick"]) == 0
+    for f in ("fig7_response.png", "fig8_spectrum.png"):
+        assert_png(out / f)
+    resp = assert_finite_csv(out / "response.csv")
+    spec = assert_finite_csv(out / "spectrum.csv")
+    assert spec[:, 0].max() <= 250.0 and spec[:, 1].max() > 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["final_hz"] < s["initial_hz"]  # the rotor decelerates
+    assert resp[-1, 1] < resp[0, 1]
+    assert s["spectral_peaks"] and all(5.0 <= p[0] <= 250.0 for p in s["spectral_peaks"])
+
+
+# ------------------------------------------------------------------ Fig. 9
+
+def rotordrop_cli():
+    p = os.environ.get("ROTORDROP_CLI")
+    if p:
+        return p
+    for d in (os.environ.get("CARGO_TARGET_DIR"), str(pathlib.Path(os.environ.get("ROTORDROP_FMU", "")).parent.parent),
+              str(ROOT / "target")):
+        for profile in ("release", "debug"):  # scripts/test.sh builds the debug CLI
+            if d and (pathlib.Path(d) / profile / "rotordrop").exists():
+                return str(pathlib.Path(d) / profile / "rotordrop")
+    pytest.skip("rotordrop CLI not built (cargo build --release --bin rotordrop)")
+
+
+def test_fig9_critical_speed_map_quick(tmp_path):
+    import fig9_critical_speed_map
+
+    out = tmp_path / "fig9"
+    assert fig9_critical_speed_map.main(["--rotordrop", rotordrop_cli(), "--out", str(out), "--quick"]) == 0
+    assert_png(out / "fig9_critical_speed_map.png")
+    data = assert_finite_csv(out / "critical_speed_map.csv")
+    assert data.shape[0] == 11 and data.shape[1] >= 3
+    # frequencies rise with the support stiffness and stay ordered
+    assert np.all(np.diff(data[:, 1]) >= -1e-9)
+    assert np.all(np.diff(data[:, 1:], axis=1) >= -1e-9)
