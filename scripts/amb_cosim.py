@@ -1,0 +1,377 @@
+"""RotorDrop coupled to the AMB controller FMU (scripts/amb_controller.py, built with pythonfmu):
+levitation at 15 000 rpm with the unbalance acting, power failure at t = 50 ms (the `drop`
+input goes true), drop onto the retainer bearings.
+
+Two masters, same coupling (controller sensor inputs <- RotorDrop amb*.sensor.x/y, RotorDrop
+amb*.Fx/Fy <- controller forces, RotorDrop drop <- the power-failure signal):
+- `--master fmpy`: a Python master on fmpy's FMU2Slave, fixed communication step (100 us).
+  Default exchange Gauss-Seidel: the controller steps first with the sensor values at t, then
+  RotorDrop steps with the forces the controller just computed (a sampled controller without
+  computation delay). `--exchange jacobi` steps both with the values of the previous point,
+  which is what fmpy.ssp does.
+- `--master ssp`: scripts/amb_ssp.py writes build/amb/RotorDropAmb.ssp (SystemStructure.ssd
+  with both FMUs and their connections and parameter bindings), run by fmpy.ssp.simulate_ssp
+  (Jacobi: outputs copied to inputs after every step). fmpy 0.3.32's simulate_ssp does not apply
+  the SSD's ParameterBindings itself: this script reads them back from the .ssd and passes them
+  as its parameter_set.
+
+Usage: python scripts/amb_cosim.py --master fmpy|ssp [--json] [--step 1e-4] [--plots DIR]
+       python scripts/amb_cosim.py --build-controller
+FMU: $ROTORDROP_FMU or target/fmu/RotorDrop.fmu. The controller FMU is built into build/amb/.
+"""
+import argparse
+import json
+import math
+import os
+import shutil
+import sys
+import tempfile
+import time
+import zipfile
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+BUILD = os.path.join(ROOT, "build", "amb")
+DEFAULT_FMU = os.environ.get("ROTORDROP_FMU", os.path.join(ROOT, "target", "fmu", "RotorDrop.fmu"))
+CONTROLLER_SRC = os.path.join(HERE, "amb_controller.py")
+
+T_DROP = 0.05
+T_STOP = 0.075
+SENSORS = ["amb1.sensor.x", "amb1.sensor.y", "amb2.sensor.x", "amb2.sensor.y"]
+FORCES = ["amb1.Fx", "amb1.Fy", "amb2.Fx", "amb2.Fy"]
+RECORD = SENSORS + ["rb2.rotor.x", "rb2.rotor.y", "rb2.contact.force", "rb1.contact.force"]
+# RotorDrop parameters of the scenario (all others at their defaults: 15 000 rpm, 1 g unbalance)
+PLANT_PARAMS = {"amb.mode": 2, "drop.time": -1.0, "drop.decayTime": 0.0}
+
+
+# ---------------------------------------------------------------- controller FMU
+def build_controller(build_dir=BUILD, force=False):
+    """Build AmbController.fmu with pythonfmu into build_dir (rebuilt when the source is newer).
+    pythonfmu 0.7.0 writes no <InitialUnknowns>; the outputs are 'calculated' at initialisation, so
+    they are added (fmpy.validate_fmu then has nothing to report)."""
+    os.makedirs(build_dir, exist_ok=True)
+    fmu = os.path.join(build_dir, "AmbController.fmu")
+    if not force and os.path.exists(fmu) and os.path.getmtime(fmu) >= os.path.getmtime(CONTROLLER_SRC):
+        return fmu
+    from pythonfmu.builder import FmuBuilder
+    with tempfile.TemporaryDirectory() as tmp:
+        built = FmuBuilder.build_FMU(CONTROLLER_SRC, dest=tmp)
+        _add_initial_unknowns(str(built), fmu + ".tmp")
+    os.replace(fmu + ".tmp", fmu)
+    return fmu
+
+
+def _add_initial_unknowns(src, dst):
+    import xml.etree.ElementTree as ET
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as zout:
+        for item in zin.infolist():
+            data = zin.read(item.filename)
+            if item.filename == "modelDescription.xml":
+                root = ET.fromstring(data)
+                ms = root.find("ModelStructure")
+                out = ms.find("Outputs")
+                if out is not None and ms.find("InitialUnknowns") is None:
+                    iu = ET.SubElement(ms, "InitialUnknowns")
+                    for u in out:
+                        ET.SubElement(iu, "Unknown", {"index": u.get("index")})
+                data = ET.tostring(root, encoding="UTF-8", xml_declaration=True)
+            zout.writestr(item, data)
+
+
+# ---------------------------------------------------------------- helpers
+class Slave:
+    """An FMU2Slave with value references by name and timing of doStep."""
+
+    def __init__(self, path, name):
+        from fmpy import read_model_description, extract
+        from fmpy.fmi2 import FMU2Slave
+        self.md = read_model_description(path)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.types = {v.name: v.type for v in self.md.modelVariables}
+        self.unzip = extract(path)
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzip,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.step_time = 0.0
+
+    def set(self, name, value):
+        t = self.types[name]
+        if t == "Real":
+            self.fmu.setReal([self.vr[name]], [float(value)])
+        elif t in ("Integer", "Enumeration"):
+            self.fmu.setInteger([self.vr[name]], [int(value)])
+        elif t == "Boolean":
+            self.fmu.setBoolean([self.vr[name]], [bool(value)])
+
+    def free(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+        shutil.rmtree(self.unzip, ignore_errors=True)
+
+
+def rotor_file_from_fmu(fmu):
+    with zipfile.ZipFile(fmu) as z:
+        return json.loads(z.read("resources/rotor_default.json"))
+
+
+def gravity_feed_forward(fmu):
+    """Static AMB forces in +y that carry the rotor's weight: F1 + F2 = m g, moments about the centre
+    of mass. m is RotorDrop's calculated rotor.mass; the centre of mass (not among RotorDrop's
+    calculated parameters) comes from the rotor file in the FMU's resources."""
+    sys.path.insert(0, HERE)
+    import amb_stability
+    calc = amb_stability.fmu_calculated(fmu)
+    rotor = rotor_file_from_fmu(fmu)
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump(rotor, f)
+    try:
+        model = amb_stability.beam_model(f.name)
+    finally:
+        os.unlink(f.name)
+    M, nodes = model["M"], model["nodes"]
+    t = np.zeros(M.shape[0])
+    t[0::2] = 1.0
+    r = np.zeros(M.shape[0])
+    r[0::2] = nodes
+    r[1::2] = 1.0
+    zc = float(r @ M @ t / (t @ M @ t))
+    z1, z2 = rotor["stations"]["amb1"], rotor["stations"]["amb2"]
+    w = calc["rotor.mass"] * 9.81
+    f1 = w * (z2 - zc) / (z2 - z1)
+    return {"amb1.feedForwardFy": f1, "amb2.feedForwardFy": w - f1,
+            "rotor.mass": calc["rotor.mass"], "center_of_mass_m": zc,
+            "air_gap_m": 3e-4}
+
+
+# ---------------------------------------------------------------- fmpy master
+def run_fmpy(fmu, ctrl_fmu, step=1e-4, t_stop=T_STOP, t_drop=T_DROP, exchange="gauss-seidel",
+             ctrl_params=None, plant_params=None):
+    ctrl_params = ctrl_params or {}
+    plant = Slave(fmu, "RotorDrop")
+    ctrl = Slave(ctrl_fmu, "AmbController")
+    wall0 = time.perf_counter()
+    for s in (plant, ctrl):
+        s.fmu.instantiate()
+        s.fmu.setupExperiment(startTime=0.0)
+    for k, v in dict(PLANT_PARAMS, **(plant_params or {})).items():
+        plant.set(k, v)
+    for k, v in ctrl_params.items():
+        ctrl.set(k, v)
+    for s in (plant, ctrl):
+        s.fmu.enterInitializationMode()
+    plant.fmu.exitInitializationMode()
+    vr_sens = [plant.vr[n] for n in SENSORS]
+    vr_rec = [plant.vr[n] for n in RECORD]
+    vr_cin = [ctrl.vr[n] for n in SENSORS]
+    vr_cf = [ctrl.vr[n] for n in FORCES]
+    vr_pf = [plant.vr[n] for n in FORCES]
+    vr_drop = plant.vr["drop"]
+    vr_dropped = plant.vr["dropped"]
+    ctrl.fmu.setReal(vr_cin, plant.fmu.getReal(vr_sens))
+    ctrl.fmu.exitInitializationMode()
+    forces = ctrl.fmu.getReal(vr_cf)
+    n = int(round(t_stop / step))
+    rows = np.zeros((n + 1, 1 + len(RECORD) + 4 + 1))
+    rows[0, 1:1 + len(RECORD)] = plant.fmu.getReal(vr_rec)
+    rows[0, 1 + len(RECORD):-1] = forces
+    t_plant = 0.0
+    for k in range(n):
+        t = k * step
+        sens = plant.fmu.getReal(vr_sens)
+        if exchange == "jacobi":
+            f_now = forces             # RotorDrop gets the forces of the previous point
+        ctrl.fmu.setReal(vr_cin, sens)
+        ctrl.fmu.doStep(t, step)
+        forces = ctrl.fmu.getReal(vr_cf)
+        if exchange != "jacobi":
+            f_now = forces
+        plant.fmu.setReal(vr_pf, f_now)
+        plant.fmu.setBoolean([vr_drop], [t >= t_drop - 1e-9 * step])
+        t0 = time.perf_counter()
+        plant.fmu.doStep(t, step)
+        t_plant += time.perf_counter() - t0
+        rows[k + 1, 0] = t + step
+        rows[k + 1, 1:1 + len(RECORD)] = plant.fmu.getReal(vr_rec)
+        rows[k + 1, 1 + len(RECORD):-1] = f_now
+        rows[k + 1, -1] = plant.fmu.getBoolean([vr_dropped])[0]
+    wall = time.perf_counter() - wall0
+    plant.free()
+    ctrl.free()
+    names = ["time"] + RECORD + ["F." + f for f in FORCES] + ["dropped"]
+    res = {nm: rows[:, i] for i, nm in enumerate(names)}
+    res["_wall_s"] = wall
+    res["_plant_dostep_s"] = t_plant
+    return res
+
+
+# ---------------------------------------------------------------- SSP master
+def run_ssp(fmu, ctrl_fmu, step=1e-4, t_stop=T_STOP, t_drop=T_DROP, ctrl_params=None):
+    sys.path.insert(0, HERE)
+    import amb_ssp
+    from fmpy.ssp import simulation as sspsim
+    from fmpy.ssp.ssd import read_ssd, ParameterSet, Parameter
+    ssp = amb_ssp.write_ssp(os.path.join(BUILD, "RotorDropAmb.ssp"), fmu, ctrl_fmu,
+                            plant_params=PLANT_PARAMS, ctrl_params=ctrl_params or {})
+    # the SSD's parameter bindings, as the parameter_set simulate_ssp applies
+    ssd = read_ssd(ssp)
+    pset = ParameterSet(name="bindings")
+    for comp in ssd.system.elements:
+        for b in getattr(comp, "parameterBindings", []):
+            for values in b.parameterValues:
+                for p in values.parameters:
+                    q = Parameter(name=f"{comp.name}.{p.name}")
+                    q.type, q.value, q.unit = p.type, p.value, p.unit
+                    pset.parameters.append(q)
+    # time RotorDrop's doStep inside fmpy.ssp (a subclass in fmpy.ssp.simulation's namespace)
+    timing = {"plant": 0.0}
+
+    orig = sspsim.instantiate_fmu
+
+    def instantiate_timed(component, *args, **kw):
+        orig(component, *args, **kw)
+        if component.name == "RotorDrop":
+            inner = component.fmu.doStep
+
+            def do_step(*a, **k):
+                t0 = time.perf_counter()
+                r = inner(*a, **k)
+                timing["plant"] += time.perf_counter() - t0
+                return r
+            component.fmu.doStep = do_step
+
+    sspsim.instantiate_fmu = instantiate_timed
+    try:
+        wall0 = time.perf_counter()
+        out = sspsim.simulate_ssp(ssp, start_time=0.0, stop_time=t_stop - 0.5 * step, step_size=step,
+                                  parameter_set=pset,
+                                  # fmpy.ssp copies a system input to the component only after the step (with the
+                                  # connections): raise powerFail one step early so RotorDrop sees drop = true
+                                  # in the step that starts at t_drop, as in the fmpy master
+                                  input={"powerFail": lambda t: float(t >= t_drop - step - 1e-9 * step)})
+        wall = time.perf_counter() - wall0
+    finally:
+        sspsim.instantiate_fmu = orig
+    # simulate_ssp's rows carry the time at the start of each step and the values at its end
+    res = {"time": np.concatenate([[0.0], out["time"] + step])}
+    for name in RECORD:
+        col = out["RotorDrop." + name]
+        res[name] = np.concatenate([[0.0], col])
+    for f in FORCES:
+        res["F." + f] = np.concatenate([[0.0], out["AmbController." + f]])
+    res["dropped"] = np.concatenate([[0.0], out["RotorDrop.dropped"].astype(float)])
+    res["_wall_s"] = wall
+    res["_plant_dostep_s"] = timing["plant"]
+    return res
+
+
+# ---------------------------------------------------------------- evaluation
+def evaluate(res, t_drop=T_DROP, window=(0.035, T_DROP), gap=3e-4):
+    t = res["time"]
+    before = t <= t_drop + 1e-12
+    out = {}
+    amps = {}
+    win = (t >= window[0]) & (t <= window[1])
+    half = 0.5 * (window[0] + window[1])
+    settle = {}
+    for b in ("amb1", "amb2"):
+        x, y = res[f"{b}.sensor.x"], res[f"{b}.sensor.y"]
+        xm, ym = x[win].mean(), y[win].mean()
+        r = np.hypot(x - xm, y - ym)
+        amps[b] = float(r[win].max())
+        w1, w2 = win & (t < half), win & (t >= half)
+        settle[b] = float(r[w2].max() / max(r[w1].max(), 1e-30))
+        out[f"{b}_max_displacement_before_drop_m"] = float(np.hypot(x, y)[before].max())
+        out[f"{b}_mean_position_m"] = [float(xm), float(ym)]
+    out["levitated_orbit_amplitude_m"] = max(amps.values())
+    out["orbit_amplitude_per_sensor_m"] = amps
+    out["orbit_settle_ratio"] = settle  # late half / early half of the window
+    out["max_sensor_displacement_before_drop_m"] = max(out["amb1_max_displacement_before_drop_m"],
+                                                       out["amb2_max_displacement_before_drop_m"])
+    fc = res["rb2.contact.force"]
+    out["contact_before_trigger"] = bool((fc[before] > 0).any())
+    after = np.nonzero((t > t_drop) & (fc > 0))[0]
+    out["first_contact_after_trigger_s"] = float(t[after[0]] - t_drop) if len(after) else None
+    after1 = np.nonzero((t > t_drop) & (res["rb1.contact.force"] > 0))[0]
+    out["rb1_first_contact_after_trigger_s"] = float(t[after1[0]] - t_drop) if len(after1) else None
+    y0 = float(res["rb2.rotor.y"][before][-1])
+    x0 = float(res["rb2.rotor.x"][before][-1])
+    out["rb2_position_at_trigger_m"] = [x0, y0]
+    out["free_fall_estimate_s"] = math.sqrt(2 * max(gap + y0, 0.0) / 9.81)
+    out["rb2_max_contact_force_N"] = float(fc.max())
+    return out
+
+
+def plots(res, outdir, t_drop=T_DROP, tag=""):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    os.makedirs(outdir, exist_ok=True)
+    t = res["time"]
+    pre = (t >= 0.02) & (t <= t_drop)
+    fig, ax = plt.subplots(1, 2, figsize=(9, 4.2))
+    for a, b in zip(ax, ("amb1", "amb2")):
+        a.plot(res[f"{b}.sensor.x"][pre] * 1e6, res[f"{b}.sensor.y"][pre] * 1e6, lw=0.8)
+        a.set_title(f"{b} sensor orbit, 20-50 ms (levitated)")
+        a.set_xlabel("x [um]"), a.set_ylabel("y [um]"), a.axis("equal"), a.grid(True)
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, f"amb_sensor_orbits{tag}.png"), dpi=120)
+    post = t >= t_drop
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4.2))
+    th = np.linspace(0, 2 * np.pi, 200)
+    ax[0].plot(3e2 * np.cos(th), 3e2 * np.sin(th), "k--", lw=0.6, label="air gap 300 um")
+    ax[0].plot(res["rb2.rotor.x"][post] * 1e6, res["rb2.rotor.y"][post] * 1e6, lw=0.8, label="after the drop")
+    ax[0].set_title("RB2 rotor orbit after the power failure"), ax[0].axis("equal")
+    ax[0].set_xlabel("x [um]"), ax[0].set_ylabel("y [um]"), ax[0].legend(fontsize=8), ax[0].grid(True)
+    ax[1].plot((t[post] - t_drop) * 1e3, res["rb2.contact.force"][post] * 1e-3, lw=0.8)
+    ax[1].set_xlabel("time after the trigger [ms]"), ax[1].set_ylabel("RB2 contact force [kN]"), ax[1].grid(True)
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, f"amb_drop_rb2{tag}.png"), dpi=120)
+    plt.close("all")
+
+
+def run(master, fmu=DEFAULT_FMU, step=1e-4, exchange="gauss-seidel", t_stop=T_STOP, ctrl_params=None):
+    ctrl_fmu = build_controller()
+    ff = gravity_feed_forward(fmu)
+    cp = {"amb1.feedForwardFy": ff["amb1.feedForwardFy"], "amb2.feedForwardFy": ff["amb2.feedForwardFy"]}
+    cp.update(ctrl_params or {})
+    if master == "fmpy":
+        res = run_fmpy(fmu, ctrl_fmu, step=step, t_stop=t_stop, exchange=exchange, ctrl_params=cp)
+    else:
+        res = run_ssp(fmu, ctrl_fmu, step=step, t_stop=t_stop, ctrl_params=cp)
+    ev = evaluate(res)
+    ev.update({"master": master, "exchange": exchange if master == "fmpy" else "jacobi (fmpy.ssp)",
+               "communication_step_s": step, "simulated_s": float(res["time"][-1]),
+               "wall_s": res["_wall_s"], "wall_per_simulated_s": res["_wall_s"] / float(res["time"][-1]),
+               "rotordrop_dostep_share": res["_plant_dostep_s"] / res["_wall_s"],
+               "rotor_mass_kg": ff["rotor.mass"], "center_of_mass_m": ff["center_of_mass_m"],
+               "feed_forward_N": [cp["amb1.feedForwardFy"], cp["amb2.feedForwardFy"]]})
+    return res, ev
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--master", choices=["fmpy", "ssp"], default="fmpy")
+    ap.add_argument("--exchange", choices=["gauss-seidel", "jacobi"], default="gauss-seidel")
+    ap.add_argument("--step", type=float, default=1e-4)
+    ap.add_argument("--stop", type=float, default=T_STOP)
+    ap.add_argument("--fmu", default=DEFAULT_FMU)
+    ap.add_argument("--json", action="store_true")
+    ap.add_argument("--plots", default=None, help="folder for the figures")
+    ap.add_argument("--build-controller", action="store_true")
+    a = ap.parse_args()
+    if a.build_controller:
+        print(build_controller(force=True))
+        return
+    res, ev = run(a.master, a.fmu, a.step, a.exchange, a.stop)
+    if a.plots:
+        plots(res, a.plots, tag=f"_{a.master}")
+    if a.json:
+        print(json.dumps(ev))
+    else:
+        for k, v in ev.items():
+            print(f"{k}: {v}")
+
+
+if __name__ == "__main__":
+    main()
