@@ -48,7 +48,7 @@ def main(argv=None):
     try:
         run.run({"modes.flexible": full}, stop_time=1e-4, output_interval=1e-4, outputs=["rb2.rotor.x"])
     except rf.FmuError as e:
-        m = re.search(r"largest stable step[^0-9]*([0-9.eE+-]+)", str(e))
+        m = re.search(r"(?:largest stable step|needs a step below)[^0-9]*([0-9.]+e?[-+]?[0-9]*)", str(e))
         if not m:
             raise
         params["solver.step"] = float(m.group(1)) * 0.999

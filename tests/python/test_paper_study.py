@@ -176,3 +176,39 @@ def test_fig9_critical_speed_map_quick(tmp_path):
     # frequencies rise with the support stiffness and stay ordered
     assert np.all(np.diff(data[:, 1]) >= -1e-9)
     assert np.all(np.diff(data[:, 1:], axis=1) >= -1e-9)
+
+
+# ------------------------------------------------------------------ sweep
+
+def test_sweep_dask_equals_serial(fmu, tmp_path):
+    import sweep
+
+    args = sweep.main.__globals__["argparse"].Namespace(
+        mu="0.15,0.45", clearance="zero,C3", rpm="15000", param=["solver.step=1.5e-5,1e-2"],
+        monte_carlo=0, seed=1)
+    cases = sweep.build_cases(args)
+    assert len(cases) == 8
+    par = sweep.run_dask(fmu, cases, 0.01, 1e-4, workers=2, progress=False)
+    ser = sweep.run_serial(fmu, cases, 0.01, 1e-4, progress=False)
+    assert [r["case"] for r in par] == [c["case"] for c in cases]
+    failed = [r for r in par if r["error"]]
+    # solver.step = 1e-2 s is far above the RK4 limit: those cases fail with the FMU's reason, the rest run
+    assert len(failed) == 4 and all(r["solver.step"] == 1e-2 for r in failed)
+    assert all("solver.step" in r["error"] for r in failed)
+    for p, s in zip(par, ser):
+        assert set(p) == set(s)
+        for k in p:
+            if k != "wall_s":
+                assert p[k] == s[k], (k, p[k], s[k])  # bit-identical numbers
+
+
+def test_sweep_cli_quick(fmu, tmp_path):
+    out = tmp_path / "sweep"
+    p = subprocess.run([sys.executable, str(SCRIPTS / "sweep.py"), "--fmu", fmu, "--out", str(out), "--quick",
+                        "--workers", "2", "--no-progress", "--monte-carlo", "4", "--stop-time", "0.01"],
+                       capture_output=True, text=True, timeout=180)
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert_png(out / "whirl_map.png")
+    table = rows(out / "sweep.csv")
+    assert len(table) == 4 and all(not r["error"] for r in table)
+    assert all(math.isfinite(float(r["peak_disp_um"])) for r in table)
