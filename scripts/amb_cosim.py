@@ -266,7 +266,16 @@ def run_ssp(fmu, ctrl_fmu, step=1e-4, t_stop=T_STOP, t_drop=T_DROP, ctrl_params=
 
 
 # ---------------------------------------------------------------- evaluation
-def evaluate(res, t_drop=T_DROP, window=(0.035, T_DROP), gap=3e-4):
+def sync_amplitude(t, x, y, omega):
+    """Semi-major axis of the synchronous (1x) orbit: least-squares fit of
+    x, y = c0 + c1 t + a cos(omega t) + b sin(omega t) over the samples given."""
+    A = np.column_stack([np.ones_like(t), t - t.mean(), np.cos(omega * t), np.sin(omega * t)])
+    cx = np.linalg.lstsq(A, x, rcond=None)[0]
+    cy = np.linalg.lstsq(A, y, rcond=None)[0]
+    return float(np.linalg.svd(np.array([[cx[2], cx[3]], [cy[2], cy[3]]]), compute_uv=False)[0])
+
+
+def evaluate(res, t_drop=T_DROP, window=(0.03, T_DROP), gap=3e-4, omega=1500 * math.pi / 3):
     t = res["time"]
     before = t <= t_drop + 1e-12
     out = {}
@@ -280,12 +289,15 @@ def evaluate(res, t_drop=T_DROP, window=(0.035, T_DROP), gap=3e-4):
         r = np.hypot(x - xm, y - ym)
         amps[b] = float(r[win].max())
         w1, w2 = win & (t < half), win & (t >= half)
-        settle[b] = float(r[w2].max() / max(r[w1].max(), 1e-30))
+        out[f"{b}_sync_amplitude_m"] = sync_amplitude(t[win], x[win], y[win], omega)
+        settle[b] = sync_amplitude(t[w2], x[w2], y[w2], omega) / max(sync_amplitude(t[w1], x[w1], y[w1], omega), 1e-30)
         out[f"{b}_max_displacement_before_drop_m"] = float(np.hypot(x, y)[before].max())
         out[f"{b}_mean_position_m"] = [float(xm), float(ym)]
-    out["levitated_orbit_amplitude_m"] = max(amps.values())
-    out["orbit_amplitude_per_sensor_m"] = amps
-    out["orbit_settle_ratio"] = settle  # late half / early half of the window
+    # the steady unbalance orbit: the synchronous (1x) component, larger of the two sensors; the
+    # peak orbit radius about the mean also holds the decaying free vibration (bending mode 1)
+    out["levitated_orbit_amplitude_m"] = max(out["amb1_sync_amplitude_m"], out["amb2_sync_amplitude_m"])
+    out["orbit_peak_radius_per_sensor_m"] = amps
+    out["orbit_settle_ratio"] = settle  # 1x amplitude, late half / early half of the window
     out["max_sensor_displacement_before_drop_m"] = max(out["amb1_max_displacement_before_drop_m"],
                                                        out["amb2_max_displacement_before_drop_m"])
     fc = res["rb2.contact.force"]

@@ -1,0 +1,104 @@
+"""Issue 6: RotorDrop coupled to the pythonfmu AMB controller FMU (scripts/amb_cosim.py).
+
+FMU from $ROTORDROP_FMU (default target/fmu/RotorDrop.fmu). Each coupled run is 75 ms simulated
+(~0.3-0.5 s wall); the whole file takes a few seconds plus the controller build.
+"""
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+FMU = os.environ.get("ROTORDROP_FMU", os.path.join(ROOT, "target", "fmu", "RotorDrop.fmu"))
+
+pytest.importorskip("pythonfmu")
+if not os.path.exists(FMU):
+    pytest.skip(f"no FMU at {FMU}", allow_module_level=True)
+
+import amb_cosim  # noqa: E402
+import amb_stability  # noqa: E402
+
+GAP = 3e-4  # retainer air gap; AMB air gap = 2 x GAP
+
+
+@pytest.fixture(scope="module")
+def runs():
+    return {
+        "fmpy": amb_cosim.run("fmpy", FMU, 1e-4),
+        "fmpy50": amb_cosim.run("fmpy", FMU, 5e-5),
+        "jacobi": amb_cosim.run("fmpy", FMU, 1e-4, exchange="jacobi"),
+        "jacobi50": amb_cosim.run("fmpy", FMU, 5e-5, exchange="jacobi"),
+        "ssp": amb_cosim.run("ssp", FMU, 1e-4),
+    }
+
+
+def test_controller_fmu_validates():
+    from fmpy.validation import validate_fmu
+    assert validate_fmu(amb_cosim.build_controller()) == []
+
+
+def test_closed_loop_eigenvalues_stable():
+    """Rigid-body + 16 bending modes per plane, 0 and 15 000 rpm, with and without one sample of
+    exchange delay: spectral radius of the sampled closed loop below 1."""
+    out = amb_stability.analyse(amb_stability.default_gains(), FMU, nbend=16)
+    for r in out["closed_loop"]:
+        assert r["stable"], r
+
+
+@pytest.mark.parametrize("name", ["fmpy", "ssp"])
+def test_levitation_bounded(runs, name):
+    """Before the drop the sensor displacements stay below 10 % of the AMB air gap (60 um)."""
+    _, ev = runs[name]
+    print(name, "orbit (1x) amplitude", ev["levitated_orbit_amplitude_m"], "peak", ev["orbit_peak_radius_per_sensor_m"])
+    assert ev["max_sensor_displacement_before_drop_m"] < 0.1 * 2 * GAP
+    assert 0 < ev["levitated_orbit_amplitude_m"] < 0.1 * 2 * GAP
+    # no growth over the last 20 ms of levitation (a bounded, not diverging orbit)
+    res, _ = runs[name]
+    t = res["time"]
+    r = np.hypot(res["amb2.sensor.x"], res["amb2.sensor.y"])
+    late, early = r[(t > 0.04) & (t <= 0.05)].max(), r[(t > 0.02) & (t <= 0.03)].max()
+    assert late < 1.5 * early, (early, late)
+
+
+@pytest.mark.parametrize("name", ["fmpy", "ssp"])
+def test_drop_contact_after_free_fall(runs, name):
+    """RB2 contact force positive within a few ms of the trigger, not before: free fall over the
+    300 um gap takes sqrt(2 c / g) = 7.8 ms (less the levitated offset, a few um: < 0.1 ms)."""
+    _, ev = runs[name]
+    assert not ev["contact_before_trigger"]
+    tc = ev["first_contact_after_trigger_s"]
+    assert tc is not None
+    assert abs(tc - ev["free_fall_estimate_s"]) < 0.5e-3, (tc, ev["free_fall_estimate_s"])
+
+
+def test_masters_agree_on_rb2(runs):
+    """fmpy.ssp vs the fmpy master (Jacobi: the same exchange order; Gauss-Seidel: one sample less
+    loop delay). The difference is made in the first step: fmpy.ssp starts its connectors at 0, so
+    RotorDrop gets no AMB force for the first 100 us and leaves it with g*100 us = 1 mm/s of
+    downward velocity, which the ~30 Hz rigid-body loop turns into a transient of about
+    v/omega_n = 1e-3/(2 pi 31) = 5 um. Measured: ~3.8 um, reached within 10 ms and not growing
+    after, through the drop and the impacts. Tolerance: 5 um over the whole RB2 history."""
+    ra, _ = runs["ssp"]
+    for other in ("jacobi", "fmpy"):
+        rb, _ = runs[other]
+        n = min(len(ra["time"]), len(rb["time"]))
+        assert np.allclose(ra["time"][:n], rb["time"][:n], atol=1e-9)
+        d = np.hypot(ra["rb2.rotor.x"][:n] - rb["rb2.rotor.x"][:n], ra["rb2.rotor.y"][:n] - rb["rb2.rotor.y"][:n])
+        t = ra["time"][:n]
+        print(other, "max RB2 difference: first 10 ms", d[t <= 0.01].max(), "whole run", d.max())
+        assert d.max() < 5e-6
+
+
+@pytest.mark.parametrize("pair", [("fmpy", "fmpy50"), ("jacobi", "jacobi50")])
+def test_halving_communication_step(runs, pair):
+    """100 -> 50 us: the controller still samples every 100 us. Gauss-Seidel: the same samples
+    and holds, only RotorDrop's sub-steps change (< 1 %). Jacobi: the exchange delay halves
+    (100 -> 50 us), 4.5 deg at 250 Hz: the 1x orbit changes by a few per cent. Tolerance 10 %."""
+    a = runs[pair[0]][1]["levitated_orbit_amplitude_m"]
+    b = runs[pair[1]][1]["levitated_orbit_amplitude_m"]
+    print(pair, a, b)
+    assert abs(a - b) < 0.1 * a
