@@ -350,6 +350,18 @@ fn simulate(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
+fn bench(args: &[String]) -> Result<(), String> {
+    let a = Args::parse(args, &["--json", "--quick"], &[])?;
+    let report = rotordrop::sim::bench::run_benchmark(a.flag("--quick"), |line| eprintln!("{line}"))
+        .map_err(|e| e.to_string())?;
+    if a.flag("--json") {
+        println!("{}", report.to_json());
+    } else {
+        print!("{}", report.to_text());
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
@@ -357,6 +369,7 @@ fn main() -> ExitCode {
         Some("campbell") => campbell_cmd(&args[1..]),
         Some("critical-speed-map") => critical_speed_map(&args[1..]),
         Some("simulate") => simulate(&args[1..]),
+        Some("bench") => bench(&args[1..]),
         Some("-h") | Some("--help") | Some("help") => {
             println!("{USAGE}");
             Ok(())
