@@ -352,8 +352,9 @@ fn simulate(args: &[String]) -> Result<(), String> {
 
 fn bench(args: &[String]) -> Result<(), String> {
     let a = Args::parse(args, &["--json", "--quick"], &[])?;
-    let report = rotordrop::sim::bench::run_benchmark(a.flag("--quick"), |line| eprintln!("{line}"))
-        .map_err(|e| e.to_string())?;
+    let report =
+        rotordrop::sim::bench::run_benchmark(a.flag("--quick"), |line| eprintln!("{line}"))
+            .map_err(|e| e.to_string())?;
     if a.flag("--json") {
         println!("{}", report.to_json());
     } else {
