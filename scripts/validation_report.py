@@ -1,0 +1,204 @@
+#!/usr/bin/env python3
+"""Validation report: runs the paper-study scripts through the FMU and writes a markdown report
+with each paper claim of DESIGN §6 next to RotorDrop's numbers, and the figures.
+
+Usage: validation_report.py [--fmu FMU] [--rotordrop PATH] [--out DIR] [--quick]
+
+Writes DIR/README.md and, under DIR/, the outputs of fig6_modes, fig7_8_deceleration,
+fig9_critical_speed_map, fig10_11_friction (mu extended past the paper's 0.45 to locate
+RotorDrop's own whirl threshold) and fig12_clearance. Verdicts are computed from the numbers;
+nothing is tuned to agree with the paper.
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rotordrop_fmu as rf  # noqa: E402
+import fig6_modes  # noqa: E402
+import fig7_8_deceleration  # noqa: E402
+import fig9_critical_speed_map  # noqa: E402
+import fig10_11_friction  # noqa: E402
+import fig12_clearance  # noqa: E402
+
+TABLE1 = {"rotor.mass": 54.1, "rotor.Ip": 0.07, "rotor.Id": 7.41}
+TABLE3 = {"rotor.freeFree.f1": 193.5, "rotor.freeFree.f2": 414.0, "rotor.freeFree.f3": 790.7, "rotor.freeFree.f4": 1341.1}
+
+
+def load(path):
+    with open(path) as fh:
+        return json.load(fh)
+
+
+def pct(a, b):
+    return 100.0 * (a - b) / b
+
+
+def yes(ok):
+    return "yes" if ok else "**no**"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    rf.add_common_args(ap, "report")
+    ap.add_argument("--rotordrop", default=os.path.join(rf.REPO, "target", "release", "rotordrop"))
+    args = ap.parse_args(argv)
+    out = args.out
+    os.makedirs(out, exist_ok=True)
+    q = ["--quick"] if args.quick else []
+    walls = {}
+
+    def step(name, fn, argv_):
+        t0 = time.perf_counter()
+        fn(argv_)
+        walls[name] = time.perf_counter() - t0
+
+    step("fig6", fig6_modes.main, ["--fmu", args.fmu, "--out", os.path.join(out, "fig6")] + q)
+    step("fig7_8", fig7_8_deceleration.main, ["--fmu", args.fmu, "--out", os.path.join(out, "fig7_8")] + q)
+    step("fig9", fig9_critical_speed_map.main, ["--rotordrop", args.rotordrop, "--out", os.path.join(out, "fig9"),
+                                                 "--rotor", os.path.join(rf.REPO, "resources", "rotors", "rotor_197hz.json")] + q)
+    mus = "0.15,0.45" if args.quick else "0.15,0.25,0.35,0.45,0.6,0.8"
+    step("fig10_11", fig10_11_friction.main, ["--fmu", args.fmu, "--out", os.path.join(out, "fig10_11"), "--mu", mus] + q)
+    step("fig12", fig12_clearance.main, ["--fmu", args.fmu, "--out", os.path.join(out, "fig12")] + q)
+
+    run = rf.runner(args.fmu)
+    calc = run.calculated()
+    calc197 = run.calculated({"rotor.file": "rotor_197hz.json"})
+    s6 = load(os.path.join(out, "fig6", "summary.json"))
+    s78 = load(os.path.join(out, "fig7_8", "summary.json"))
+    s9 = load(os.path.join(out, "fig9", "summary.json"))
+    s10 = load(os.path.join(out, "fig10_11", "summary.json"))
+    s12 = load(os.path.join(out, "fig12", "summary.json"))
+
+    rows = []  # claim, paper, rotordrop, agrees, comment
+    for k, v in TABLE1.items():
+        d = pct(calc[k], v)
+        rows.append((f"Table 1 {k}", f"{v:g}", f"{calc[k]:.4g} ({d:+.0f} %)", yes(abs(d) <= 5),
+                     "" if abs(d) <= 5 else "default rotor not (yet) calibrated to Table 1; see resources/rotors"))
+    for k, v in TABLE3.items():
+        d = pct(calc[k], v)
+        rows.append((f"Table 3 {k.split('.')[-1]} [Hz]", f"{v:g}", f"{calc[k]:.1f} ({d:+.1f} %)", yes(abs(d) <= 5),
+                     "" if abs(d) <= 5 else "calibration of the default rotor (DESIGN §1 expects ±2-5 %)"))
+    d = pct(calc197["rotor.freeFree.f1"], 197.0)
+    rows.append(("§3.2.2 variant f1 [Hz]", "197.0", f"{calc197['rotor.freeFree.f1']:.1f} ({d:+.1f} %)", yes(abs(d) <= 3),
+                 "" if abs(d) <= 3 else "rotor_197hz.json is still a first cut"
+                 + (" identical to the default rotor" if abs(calc197["rotor.freeFree.f1"] - calc["rotor.freeFree.f1"]) < 1e-9 else "")))
+
+    conv = {r["modes"]: r for r in s6["rows"]}
+    full = s6["full_modes"]
+    c4, c8 = conv[4]["rms_diff_rel"], conv.get(8, conv[4])["rms_diff_rel"]
+    c32 = conv.get(32, conv[max(n for n in conv if n != full)])["rms_diff_rel"]
+    rows.append(("Fig. 6: 32 modes practically equal to the full set",
+                 "32 ≈ 56", f"RMS orbit diff 32 vs {full}: {100 * c32:.3f} % (max {conv.get(32, {}).get('max_diff_um', float('nan')):.2f} µm)",
+                 yes(c32 < 0.01), ""))
+    rows.append(("Fig. 6: 4 modes clearly worse than 8", "4 ≫ 8",
+                 f"4: {100 * c4:.3f} %, 8: {100 * c8:.3f} %", yes(c4 > 1.5 * c8),
+                 "" if c4 > 1.5 * c8 else "4 and 8 modes differ little here: the drop response at RB2 is dominated by "
+                 "rigid-body motion; the 2nd bending pair (modes 5-8) adds little to it"))
+    rows.append(("Fig. 6: full mode count of the mesh", "56", f"{full}", yes(full == 56), s6["step_note"]))
+
+    cases = s10["cases"]
+    first = s10["first_whirl_mu"]
+    below = [c for c in cases if c["mu"] < 0.45]
+    whirl_below = any(c["whirl"] for c in below)
+    rows.append(("Figs. 10/11: no whirl below mu = 0.45 (Coulomb and combined)", "none below 0.45",
+                 f"whirl below 0.45: {'yes' if whirl_below else 'none'}", yes(not whirl_below), ""))
+    at45 = {c["model"]: c for c in cases if abs(c["mu"] - 0.45) < 1e-9}
+    w45 = " / ".join(f"{m}: {'whirl' if c['whirl'] else 'no whirl'}, peak {c['peak_disp_um']:.0f} µm at {c['peak_time_s']:.3f} s, "
+                     f"precession {c['precession_rev']:+.2f} rev" for m, c in at45.items())
+    ok45 = all(c["whirl"] for c in at45.values()) and bool(at45)
+    rows.append(("Figs. 10/11: whirl at mu = 0.45, peak after ~0.08 s", "whirl, peak > 0.08 s", w45 or "not run", yes(ok45),
+                 "" if ok45 else f"RotorDrop's first whirling mu (tested up to {max(s10['mus'])}): "
+                 f"Coulomb {first.get('coulomb')}, combined {first.get('combined')}. The inner ring reaches the rotor "
+                 "surface speed within milliseconds of each impact (Eq. 18 inertia is small), after which the slip and with it "
+                 "the friction that drives backward whirl vanish — the mechanism the paper's introduction gives for why "
+                 "rolling-element retainer bearings resist whirl. The paper's unknown Fig. 5 geometry, the unspecified "
+                 "housing mass and our reading of Eq. (19) damping change the rebound and may move its threshold."))
+    coul = sorted((c["mu"], c["peak_disp_um"]) for c in cases if c["model"] == "coulomb")
+    grows = all(b[1] >= a[1] for a, b in zip(coul, coul[1:]))
+    rows.append(("Figs. 10/11: orbit grows with mu (Coulomb)", "grows",
+                 ", ".join(f"{m:g}: {p:.0f} µm" for m, p in coul), yes(grows),
+                 "" if grows else "peak RB2 displacement is set by the first impact (at ~0.014 s, before friction has acted "
+                 "for long) and hardly depends on mu; the later orbit shape does change with mu (see the figures)"))
+    ratios = s10["combined_over_coulomb_peak"]
+    dev = max(abs(r - 1) for r in ratios.values())
+    rows.append(("Figs. 10/11: Coulomb and combined practically equal", "practically identical",
+                 f"max |peak ratio - 1| = {100 * dev:.2f} %", yes(dev < 0.10),
+                 "the static/Stribeck part only acts at slip below ~0.5 m/s, while the ring spins up"))
+
+    peak, near = s78.get("peak"), s78.get("near_f1_peak")
+    f1 = s78["f1_hz"]
+    if near:
+        got = (f"largest 50 ms peak-to-peak within f1 ± 10 Hz at {near['speed_hz']:.1f} Hz "
+               f"({near['below_f1_hz']:+.1f} Hz below f1 = {f1:.1f}); resonance maximum: {near['interior_max']}")
+    else:
+        got = f"speed did not reach f1 = {f1:.1f} Hz in {s78['stop_time_s']:.1f} s"
+    okpk = bool(near and near["interior_max"] and 0 <= near["below_f1_hz"] <= 5)
+    rows.append(("Fig. 7: vibration peaks ~2 Hz below f1 while decelerating", "peak 2 Hz below 197 Hz", got, yes(okpk),
+                 "" if okpk else "RotorDrop's response decays monotonically from the drop transient; no growth at f1. "
+                 "We think the passage is too fast for the lightly damped mode to build up (ζ1 = 0.164 %: half-power band "
+                 f"2ζf1 ≈ {2 * 0.00164 * f1:.1f} Hz, crossed in well under its build-up time 1/(ζω1) ≈ "
+                 f"{1 / (0.00164 * 2 * 3.14159 * f1):.2f} s), and the rotor rests in contact, so the supported rotor "
+                 "(Fig. 9) rather than the free-free one responds. Whole-run overall peak: "
+                 + (f"{peak['speed_hz']:.1f} Hz at {peak['time_s']:.2f} s (drop transient)" if peak else "n/a")))
+    sp = [p[0] for p in s78["spectral_peaks"]]
+    near55 = min(sp, key=lambda x: abs(x - 55)) if sp else float("nan")
+    near60 = min(sp, key=lambda x: abs(x - 60)) if sp else float("nan")
+    ok55 = abs(near55 - 55) < 5 and abs(near60 - 60) < 5 and near55 != near60
+    rows.append(("Fig. 8: velocity spectrum peaks near 55 and 60 Hz (and f1)", "55, 60, 197 Hz",
+                 ", ".join(f"{x:.1f}" for x in sp) + " Hz", yes(ok55),
+                 "" if ok55 else "supported-rotor frequencies depend on the contact stiffness in the loaded zone and the rotor's "
+                 "mass distribution, which differ from the paper's (uncalibrated rotor, Fig. 5 unknown)"))
+    fk = s9["frequencies_at_support_hz"]
+    rows.append(("Fig. 9: supported first frequency at Ks = 3e8 N/m vs 197 Hz", "> 197 Hz (paper text)",
+                 ", ".join(f"{x:.1f}" for x in fk) + " Hz", yes(fk[0] > 197.0),
+                 "" if fk[0] > 197.0 else "the CLI's map puts the bearings' support stiffness at both retainer stations; "
+                 "at 3e8 N/m the first two modes are rigid-body modes on the supports, below f1"))
+    pk = {c["clearance"]: c["peak_force_N"] for c in s12["cases"]}
+    order = ["zero", "C2", "normal", "C3"]
+    mono = all(pk[b] >= pk[a] for a, b in zip(order, order[1:]))
+    rows.append(("Fig. 12: larger clearance, larger contact force (minor effect)", "minor, increasing",
+                 ", ".join(f"{c}: {pk[c]:.0f} N" for c in order) + f" ({pct(pk['C3'], pk['zero']):+.1f} % zero→C3)",
+                 yes(mono and pk["C3"] > pk["zero"]), ""))
+
+    lines = ["# RotorDrop validation against Kärkkäinen, Sopanen, Mikkola (2007)", "",
+             f"Generated by `scripts/validation_report.py{' --quick' if args.quick else ''}` from `{args.fmu}` "
+             f"on {time.strftime('%Y-%m-%d %H:%M')}. Wall times [s]: "
+             + ", ".join(f"{k} {v:.1f}" for k, v in walls.items()) + ".", "",
+             "Whirl indicator (ours; the paper gives none): over the last half of the run the RB2 journal is in contact "
+             "with the inner ring ≥ 50 % of the time and the contact direction precesses backward by more than one "
+             "revolution.", "",
+             "| Claim (DESIGN §6 / paper) | Paper | RotorDrop | Agrees | Why, where not |", "|---|---|---|---|---|"]
+    for r in rows:
+        lines.append("| " + " | ".join(str(x).replace("|", "/") for x in r) + " |")
+    lines += ["", "## Figures", ""]
+    figs = [("Fig. 6 orbits", "fig6/orbits.png"), ("Fig. 6 convergence", "fig6/convergence.png"),
+            ("Fig. 7 deceleration response", "fig7_8/fig7_response.png"), ("Fig. 8 spectrum", "fig7_8/fig8_spectrum.png"),
+            ("Fig. 9 critical speed map", "fig9/fig9_critical_speed_map.png"),
+            ("Fig. 10 Coulomb", "fig10_11/fig10_coulomb.png"), ("Fig. 11 combined", "fig10_11/fig11_combined.png"),
+            ("Fig. 12 contact force", "fig12/fig12_contact_force.png"), ("Fig. 12 force vs time", "fig12/force_time.png")]
+    for title, p in figs:
+        lines += [f"### {title}", "", f"![{title}]({p})", ""]
+    lines += ["## Mode convergence (Fig. 6)", "", "| modes | highest mode [Hz] | RMS diff (rel.) | max diff [µm] | peak [µm] |",
+              "|---|---|---|---|---|"]
+    for r in s6["rows"]:
+        lines.append(f"| {r['modes']} | {r['highest_mode_hz']:.0f} | {r['rms_diff_rel']:.2e} | {r['max_diff_um']:.2f} | {r['peak_disp_um']:.0f} |")
+    lines += ["", "## Friction cases (Figs. 10/11)", "", "| model | mu | peak [µm] | at [s] | precession [rev] | contact | whirl |",
+              "|---|---|---|---|---|---|---|"]
+    for c in cases:
+        lines.append(f"| {c['model']} | {c['mu']:g} | {c['peak_disp_um']:.0f} | {c['peak_time_s']:.3f} | "
+                     f"{c['precession_rev']:+.2f} | {c['contact_fraction']:.2f} | {c['whirl']} |")
+    lines += ["", f"Deceleration case: {s78['rotor']}, {s78['initial_hz']:.1f} → {s78['final_hz']:.1f} Hz in "
+              f"{s78['stop_time_s']:.2f} s simulated, {s78['wall_s']:.1f} s wall ({s78['method']}, output step "
+              f"{s78['output_step_s']:g} s).", ""]
+    path = os.path.join(out, "README.md")
+    with open(path, "w") as fh:
+        fh.write("\n".join(lines))
+    print(f"validation_report: wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
