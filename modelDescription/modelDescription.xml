@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{95f5b46c-d070-adf9-1be6-800ac02d5533}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{3c87d8c8-b80a-b18f-d373-46dfa21072c3}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -277,221 +277,240 @@
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="rotor.freeFree.f1" valueReference="41" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="rotor.centerOfMass" valueReference="41" description="axial position of the rotor&apos;s centre of mass from the shaft start (z = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="rotor.freeFree.f2" valueReference="42" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f1" valueReference="42" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="rotor.freeFree.f3" valueReference="43" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f2" valueReference="43" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="rotor.freeFree.f4" valueReference="44" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f3" valueReference="44" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="rotor.freeFree.f5" valueReference="45" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f4" valueReference="45" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="rotor.freeFree.f6" valueReference="46" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f5" valueReference="46" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="rotor.freeFree.f7" valueReference="47" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f6" valueReference="47" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="rotor.freeFree.f8" valueReference="48" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f7" valueReference="48" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="modes.highestFrequency" valueReference="49" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f8" valueReference="49" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="amb1.Fx" valueReference="50" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+    <ScalarVariable name="modes.highestFrequency" valueReference="50" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="amb1.Fy" valueReference="51" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
+    <ScalarVariable name="amb1.Fx" valueReference="51" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="amb2.Fx" valueReference="52" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
+    <ScalarVariable name="amb1.Fy" valueReference="52" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="amb2.Fy" valueReference="53" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
+    <ScalarVariable name="amb2.Fx" valueReference="53" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="drop" valueReference="54" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="amb2.Fy" valueReference="54" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="rb1.rotor.x" valueReference="55" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="drop" valueReference="55" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="rb1.rotor.y" valueReference="56" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.x" valueReference="56" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="rb1.rotor.vx" valueReference="57" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb1.rotor.y" valueReference="57" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="rb1.rotor.vy" valueReference="58" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.vx" valueReference="58" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="rb2.rotor.x" valueReference="59" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.rotor.vy" valueReference="59" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="rb2.rotor.y" valueReference="60" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.x" valueReference="60" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="rb2.rotor.vx" valueReference="61" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb2.rotor.y" valueReference="61" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="rb2.rotor.vy" valueReference="62" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.vx" valueReference="62" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="amb1.sensor.x" valueReference="63" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb2.rotor.vy" valueReference="63" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="amb1.sensor.y" valueReference="64" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.x" valueReference="64" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="amb1.sensor.vx" valueReference="65" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="amb1.sensor.y" valueReference="65" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="amb1.sensor.vy" valueReference="66" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.vx" valueReference="66" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="amb2.sensor.x" valueReference="67" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="amb1.sensor.vy" valueReference="67" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="amb2.sensor.y" valueReference="68" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.sensor.x" valueReference="68" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="amb2.sensor.vx" valueReference="69" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="amb2.sensor.y" valueReference="69" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="amb2.sensor.vy" valueReference="70" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.sensor.vx" valueReference="70" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="rb1.housing.x" valueReference="71" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="amb2.sensor.vy" valueReference="71" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="rb1.housing.y" valueReference="72" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.rotor.x" valueReference="72" description="rotor displacement along X at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="rb2.housing.x" valueReference="73" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.rotor.y" valueReference="73" description="rotor displacement along Y at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="rb2.housing.y" valueReference="74" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.rotor.x" valueReference="74" description="rotor displacement along X at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="rb1.innerRing.x" valueReference="75" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.rotor.y" valueReference="75" description="rotor displacement along Y at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="rb1.innerRing.y" valueReference="76" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.housing.x" valueReference="76" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="rb2.innerRing.x" valueReference="77" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.housing.y" valueReference="77" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="rb2.innerRing.y" valueReference="78" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.housing.x" valueReference="78" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="rb1.innerRing.speed" valueReference="79" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <!-- index 81 -->
-    <ScalarVariable name="rb2.innerRing.speed" valueReference="80" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <!-- index 82 -->
-    <ScalarVariable name="rotor.speed" valueReference="81" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <!-- index 83 -->
-    <ScalarVariable name="rotor.angle" valueReference="82" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 84 -->
-    <ScalarVariable name="rb1.contact.force" valueReference="83" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <!-- index 85 -->
-    <ScalarVariable name="rb1.contact.Fx" valueReference="84" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <!-- index 86 -->
-    <ScalarVariable name="rb1.contact.Fy" valueReference="85" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="rb1.contact.penetration" valueReference="86" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.housing.y" valueReference="79" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="rb1.innerRing.x" valueReference="80" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="rb1.innerRing.y" valueReference="81" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="rb2.innerRing.x" valueReference="82" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="rb2.innerRing.y" valueReference="83" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="rb1.innerRing.speed" valueReference="84" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="rb2.innerRing.speed" valueReference="85" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="rotor.speed" valueReference="86" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="87" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rotor.angle" valueReference="87" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="rb2.contact.force" valueReference="88" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.force" valueReference="88" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="rb2.contact.Fx" valueReference="89" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.Fx" valueReference="89" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="rb2.contact.Fy" valueReference="90" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.Fy" valueReference="90" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="rb2.contact.penetration" valueReference="91" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.penetration" valueReference="91" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="92" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="92" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="dropped" valueReference="93" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="rb2.contact.force" valueReference="93" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="rb2.contact.Fx" valueReference="94" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="rb2.contact.Fy" valueReference="95" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="rb2.contact.penetration" valueReference="96" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="97" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="dropped" valueReference="98" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
@@ -530,6 +549,11 @@
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="39"/>
@@ -544,7 +568,7 @@
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
-      <Unknown index="56"/>
+      <Unknown index="51"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
@@ -583,6 +607,11 @@
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

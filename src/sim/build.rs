@@ -75,7 +75,12 @@ fn flexible_count(params: &ParamValues) -> Result<usize, SimError> {
 fn calculated(model: &RotorModel, modes: &PlaneModes, kept: &ModalRotor) -> Vec<f64> {
     let mp = model.mass_properties;
     let f = modes.bending_frequencies_hz();
-    let mut v = vec![mp.mass, mp.polar_inertia, mp.diametral_inertia];
+    let mut v = vec![
+        mp.mass,
+        mp.polar_inertia,
+        mp.diametral_inertia,
+        mp.center_of_mass,
+    ];
     for i in 0..8 {
         v.push(f.get(i).copied().unwrap_or(0.0));
     }

@@ -1,7 +1,6 @@
 //! The drop model composed from the rotor, the bearings and the contacts, its parameter vocabulary
 //! ([`vars`]) and the native runner. Knows nothing of FMI.
 
-pub mod bench;
 pub mod build;
 pub mod model;
 pub mod runner;
@@ -227,6 +226,13 @@ impl Simulation {
         station(&m.bearings[1].row, out, Output::RB2_ROTOR_X);
         station(&m.rows_sensor[0], out, Output::AMB1_SENSOR_X);
         station(&m.rows_sensor[1], out, Output::AMB2_SENSOR_X);
+        for (row, ox) in [
+            (&m.rows_amb[0], Output::AMB1_ROTOR_X),
+            (&m.rows_amb[1], Output::AMB2_ROTOR_X),
+        ] {
+            out[ox as usize] = dot(row, &y[0..n]);
+            out[ox as usize + 1] = dot(row, &y[n..2 * n]);
+        }
         for b in 0..2 {
             let i = m.bearing_index(b);
             let (hx, rx, sp, cf) = if b == 0 {

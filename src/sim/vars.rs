@@ -408,6 +408,10 @@ outputs! {
     AMB2_SENSOR_Y = "amb2.sensor.y", false, "m", "um", "rotor displacement along Y at the AMB2 sensor plane";
     AMB2_SENSOR_VX = "amb2.sensor.vx", false, "m/s", "", "rotor velocity along X at the AMB2 sensor plane";
     AMB2_SENSOR_VY = "amb2.sensor.vy", false, "m/s", "", "rotor velocity along Y at the AMB2 sensor plane";
+    AMB1_ROTOR_X = "amb1.rotor.x", false, "m", "um", "rotor displacement along X at the AMB1 actuator plane";
+    AMB1_ROTOR_Y = "amb1.rotor.y", false, "m", "um", "rotor displacement along Y at the AMB1 actuator plane";
+    AMB2_ROTOR_X = "amb2.rotor.x", false, "m", "um", "rotor displacement along X at the AMB2 actuator plane";
+    AMB2_ROTOR_Y = "amb2.rotor.y", false, "m", "um", "rotor displacement along Y at the AMB2 actuator plane";
     RB1_HOUSING_X = "rb1.housing.x", false, "m", "um", "displacement of bearing housing 1 along X";
     RB1_HOUSING_Y = "rb1.housing.y", false, "m", "um", "displacement of bearing housing 1 along Y";
     RB2_HOUSING_X = "rb2.housing.x", false, "m", "um", "displacement of bearing housing 2 along X";
@@ -460,6 +464,12 @@ pub static CALCULATED: &[CalculatedSpec] = &[
         unit: "kg.m2",
         display_unit: "",
         description: "rotor diametral moment of inertia about the centre of mass (Table 1)",
+    },
+    CalculatedSpec {
+        name: "rotor.centerOfMass",
+        unit: "m",
+        display_unit: "mm",
+        description: "axial position of the rotor's centre of mass from the shaft start (z = 0)",
     },
     CalculatedSpec {
         name: "rotor.freeFree.f1",
