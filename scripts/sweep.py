@@ -86,6 +86,11 @@ def task(fmu_path, case, stop_time, output_interval):
     return row
 
 
+def _add_path(d):
+    if d not in sys.path:
+        sys.path.insert(0, d)
+
+
 def run_serial(fmu, cases, stop_time, output_interval, progress=True):
     from tqdm import tqdm
 
@@ -104,9 +109,14 @@ def run_dask(fmu, cases, stop_time, output_interval, workers=2, scheduler=None, 
                                dashboard_address=None, silence_logs=40)
         client = Client(cluster)
     try:
-        # the shared helpers (and the paper_drop.parse_value they import) go to every worker
-        client.upload_file(os.path.join(HERE, "paper_drop.py"))
-        client.upload_file(os.path.join(HERE, "rotordrop_fmu.py"))
+        if scheduler:
+            # a remote cluster: ship the shared helpers (and paper_drop.parse_value they import)
+            for f in ("paper_drop.py", "rotordrop_fmu.py", "sweep.py"):
+                client.upload_file(os.path.join(HERE, f))
+        else:
+            # local workers read them from here (upload_file would also reload them in this
+            # process, where the LocalCluster's scheduler runs)
+            client.run(_add_path, HERE)
         fmu = os.path.abspath(fmu)
         futures = [client.submit(task, fmu, c, stop_time, output_interval, pure=False) for c in cases]
         rows = {}

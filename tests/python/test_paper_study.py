@@ -212,3 +212,18 @@ def test_sweep_cli_quick(fmu, tmp_path):
     table = rows(out / "sweep.csv")
     assert len(table) == 4 and all(not r["error"] for r in table)
     assert all(math.isfinite(float(r["peak_disp_um"])) for r in table)
+
+
+# ------------------------------------------------------------------ validation report
+
+def test_validation_report_quick(fmu, tmp_path):
+    import validation_report
+
+    out = tmp_path / "report"
+    assert validation_report.main(["--fmu", fmu, "--rotordrop", rotordrop_cli(), "--out", str(out), "--quick"]) == 0
+    text = (out / "README.md").read_text()
+    assert "| Claim" in text and "Table 3 f1" in text and "Fig. 12" in text
+    import re
+
+    for img in re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text):
+        assert_png(out / img)
