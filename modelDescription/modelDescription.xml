@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{3c87d8c8-b80a-b18f-d373-46dfa21072c3}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{ce9d63d9-9e82-cf2c-ec82-2e44aa5f92bf}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -117,8 +117,8 @@
       <String start="rotor_default.json"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="modes.flexible" valueReference="1" description="number of free-free flexible modes kept, counted over both bending planes (even); the 4 rigid-body modes are always kept" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" start="32"/>
+    <ScalarVariable name="modes.flexible" valueReference="1" description="number of free-free flexible modes kept, counted over both bending planes (even, at least 2); the 4 rigid-body modes are always kept" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="2" start="32"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="modes.dampingScale" valueReference="2" description="factor on the modal damping ratios of Table 3 (1: as measured; 0: undamped rotor)" causality="parameter" variability="fixed" initial="exact">

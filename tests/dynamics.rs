@@ -626,15 +626,13 @@ fn bad_inputs_are_typed_errors_naming_the_parameter() {
     let e = err_of(&params(&[("modes.flexible", i(all + 2))]));
     println!("{e}");
     assert!(matches!(e, SimError::Model(_)) && e.to_string().contains("modes.flexible"));
-    // Zero flexible modes is the rigid rotor (the 4 rigid-body modes are always kept): valid.
-    let z = Simulation::new(&params(&[("modes.flexible", i(0))]), None, 0.0);
-    println!(
-        "modes.flexible = 0: {}",
-        if z.is_ok() {
-            "rigid rotor, accepted"
-        } else {
-            "rejected"
-        }
+    // Zero flexible modes is out of range (issue 4: at least one bending pair is kept).
+    let mut p0 = ParamValues::default();
+    let e = p0.set("modes.flexible", i(0)).unwrap_err();
+    println!("{e}");
+    assert!(
+        e.0.contains("modes.flexible") && e.0.contains("minimum"),
+        "{e}"
     );
     // A missing rotor file, by name and by absolute path.
     let e = err_of(&params(&[(

@@ -2,6 +2,8 @@
 //!
 //! - `rotordrop modes [--rotor FILE] [--json]`: mesh, mass properties, free–free frequencies;
 //! - `rotordrop campbell [--rotor FILE] [--stiffness N/m] [--speeds rpm,rpm,…] [--count N] [--json]`;
+//! - `rotordrop simulate --scenario FILE --out FILE.csv`: a scenario (parameter names → values) to CSV;
+//! - `rotordrop bench [--json] [--quick]`: real-time factors of the paper's drop;
 //! - `rotordrop critical-speed-map [--rotor FILE] [--kmin N/m] [--kmax N/m] [--points N] [--count N] [--json]`.
 //!
 //! CSV goes to stdout unless `--json` is given; errors go to stderr with exit code 2.
@@ -16,6 +18,7 @@ const USAGE: &str = "usage:
   rotordrop campbell [--rotor FILE] [--stiffness N_PER_M] [--speeds RPM,RPM,...] [--count N] [--json]
   rotordrop critical-speed-map [--rotor FILE] [--kmin N_PER_M] [--kmax N_PER_M] [--points N] [--count N] [--json]
   rotordrop simulate [--scenario FILE] [--set NAME=VALUE]... [--out FILE.csv] [--resources DIR]
+  rotordrop bench [--json] [--quick]
 Without --rotor the default rotor (resources/rotors/rotor_default.json, built in) is used.";
 
 /// Parsed `--key value` options and flags.

@@ -213,9 +213,9 @@ pub static PARAMETERS: &[ParamSpec] = &[
         default: Default::Integer(32),
         unit: "",
         display_unit: "",
-        min: Some(0.0),
+        min: Some(2.0),
         max: None,
-        description: "number of free-free flexible modes kept, counted over both bending planes (even); the 4 rigid-body modes are always kept",
+        description: "number of free-free flexible modes kept, counted over both bending planes (even, at least 2); the 4 rigid-body modes are always kept",
     },
     real(
         "modes.dampingScale",
