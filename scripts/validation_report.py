@@ -120,8 +120,9 @@ def main(argv=None):
     grows = all(b[1] >= a[1] for a, b in zip(coul, coul[1:]))
     rows.append(("Figs. 10/11: orbit grows with mu (Coulomb)", "grows",
                  ", ".join(f"{m:g}: {p:.0f} µm" for m, p in coul), yes(grows),
-                 "" if grows else "peak RB2 displacement is set by the first impact (at ~0.014 s, before friction has acted "
-                 "for long) and hardly depends on mu; the later orbit shape does change with mu (see the figures)"))
+                 "" if grows else "not strictly: the peak RB2 displacement is mostly set by the first impacts and changes "
+                 f"by only {max(p for _, p in coul) - min(p for _, p in coul):.0f} µm over the whole mu range; "
+                 "the trend is upward overall (see the figures for the orbit shapes)"))
     ratios = s10["combined_over_coulomb_peak"]
     dev = max(abs(r - 1) for r in ratios.values())
     rows.append(("Figs. 10/11: Coulomb and combined practically equal", "practically identical",
@@ -150,7 +151,8 @@ def main(argv=None):
     rows.append(("Fig. 8: velocity spectrum peaks near 55 and 60 Hz (and f1)", "55, 60, 197 Hz",
                  ", ".join(f"{x:.1f}" for x in sp) + " Hz", yes(ok55),
                  "" if ok55 else "supported-rotor frequencies depend on the contact stiffness in the loaded zone and the rotor's "
-                 "mass distribution, which differ from the paper's (uncalibrated rotor, Fig. 5 unknown)"))
+                 "mass distribution; the paper's Fig. 5 geometry is unknown, so our calibrated rotor matches its free-free "
+                 "frequencies but not necessarily its supported ones (compare Fig. 9)"))
     fk = s9["frequencies_at_support_hz"]
     rows.append(("Fig. 9: supported first frequency at Ks = 3e8 N/m vs 197 Hz", "> 197 Hz (paper text)",
                  ", ".join(f"{x:.1f}" for x in fk) + " Hz", yes(fk[0] > 197.0),
