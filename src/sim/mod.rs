@@ -1,6 +1,7 @@
 //! The drop model composed from the rotor, the bearings and the contacts, its parameter vocabulary
 //! ([`vars`]) and the native runner. Knows nothing of FMI.
 
+pub mod bench;
 pub mod build;
 pub mod model;
 pub mod runner;
