@@ -327,12 +327,46 @@ fn absolute_tolerances(model: &DropModel, modal: &ModalRotor, tol: f64) -> Vec<f
     atol
 }
 
-/// The initial state: rotor centred, undeformed, at rest laterally, spinning at `speed`; each
+/// The static shape of the levitated rotor (YZ-plane modal coordinates): centred at the two AMB
+/// planes and bent by gravity against the static AMB forces that carry it
+/// ([`DropModel::hold_forces`]). Flexible modes take `p_k = f_k/ω_k²` of the modal load (the rigid
+/// modes carry none: the hold forces balance the weight and its moment); the two rigid-body
+/// coordinates then put the AMB planes at y = 0. Starting here, a drop (or a controller that
+/// takes over the same static forces) starts without the free bending vibration an undeformed
+/// start would release (about g/ω₁² ≈ 7 µm at 193 Hz).
+fn levitated_shape(model: &DropModel) -> Result<Vec<f64>, SimError> {
+    let n = model.n;
+    let mut p = vec![0.0; n];
+    for (k, pk) in p.iter_mut().enumerate().skip(2) {
+        let f = model.gravity_load[k]
+            + model.rows_amb[0][k] * model.hold_forces[0]
+            + model.rows_amb[1][k] * model.hold_forces[1];
+        *pk = f / model.omega2[k];
+    }
+    // Rigid-body coordinates (translation p0, tilt p1): y(amb1) = y(amb2) = 0.
+    let flex = |row: &[f64]| -> f64 { row[2..].iter().zip(&p[2..]).map(|(u, q)| u * q).sum() };
+    let (r1, r2) = (&model.rows_amb[0], &model.rows_amb[1]);
+    let (b1, b2) = (-flex(r1), -flex(r2));
+    let det = r1[0] * r2[1] - r1[1] * r2[0];
+    if det.abs() < 1e-12 {
+        return Err(SimError::Rotor(
+            "the AMB stations do not fix the rigid-body modes".into(),
+        ));
+    }
+    p[0] = (b1 * r2[1] - b2 * r1[1]) / det;
+    p[1] = (r1[0] * b2 - r2[0] * b1) / det;
+    Ok(p)
+}
+
+/// The initial state: rotor centred at the AMBs in its levitated static shape, at rest laterally,
+/// spinning at `speed`; each
 /// inner ring resting on its balls under its weight, each housing sagged on its supports under
 /// its own and the ring's weight (so nothing moves before the drop).
 fn initial_state(model: &DropModel, speed: f64) -> Result<Vec<f64>, SimError> {
     let mut y = vec![0.0; model.state_len()];
     y[model.speed_index()] = speed;
+    let levitated = levitated_shape(model)?;
+    y[model.n..2 * model.n].copy_from_slice(&levitated);
     for b in 0..2 {
         let s = &model.bearings[b];
         let i = model.bearing_index(b);
