@@ -29,12 +29,19 @@ f_max <= 2.8/(2 pi 1.5e-5 s) = 29.7 kHz). Element by element (RB1 end first):
   e12     journal RB2, 69.4 mm (RB2 station at node 13)
   e13     coupling seat 2 (coupling 2 at node 14)
 
-A through bore is allowed (gun-drilled shaft); walls >= 5 mm everywhere. Laminations have no
+That is layout L1 (the default, the best fit found); L2, L3, L5, L7 and L4 are alternatives tried
+(--layout) and fit worse (f2 7-9 % high). A through bore is allowed (gun-drilled shaft); walls >= 5 mm everywhere. Laminations have no
 stiffness (a material without youngs_modulus). Free variables: L, seat diameters, the shaft
 diameters under the AMBs, at the end-winding lands and under the motor core, the lamination
 stack and sensor-sleeve thicknesses, the bore and E (200..215 GPa). A Nelder-Mead search (numpy)
 minimises weighted squared relative errors; the frequencies and mass properties come from the
 project's own FE code (`rotordrop modes --json`).
+
+Result (reading A, L1): mass -1.4 %, Ip +0.9 %, Id +0.7 %, f1 -0.02 %, f2 +4.4 %, f3 +4.9 %,
+f4 -4.8 %, f_max 23.3 kHz; best found for reading B: bare-rotor mass +7 %, Id -8 %, f1 -1.4 %,
+f2 +14 %, f3 +10 % -- reading B cannot meet Table 3, so the files use reading A. The variant's sleeve
+needs a radial thickness of 29.5 mm (OD 141.7 mm, +7.6 kg): a steel sleeve on the end-winding land
+has little leverage on f1, and no mass-only layer can raise a frequency.
 
 Usage
   scripts/calibrate_rotor.py [--rotordrop PATH] [--reading A|B] [--check] [--restarts N]
@@ -81,6 +88,8 @@ LAYOUTS = {
                stations=dict(rb1=1, amb1=3, sensor1=4, unbalance=7, sensor2=10, amb2=11, rb2=13)),
     "L5": dict(roles="S1 J1 A1 A1 X1 M M M M X2 A2 A2 J2 S2".split(), variant=4,
                stations=dict(rb1=1, amb1=3, sensor1=4, unbalance=7, sensor2=10, amb2=11, rb2=13)),
+    "L7": dict(roles="S1 J1 W A1 A1 X1 M M X2 A2 A2 W J2 S2".split(), variant=2,
+               stations=dict(rb1=1, amb1=4, sensor1=5, unbalance=7, sensor2=8, amb2=10, rb2=13)),
     "L4": dict(roles="S1 J1 X1 A1 A1 W M M M M A2 A2 X2 J2".split(), variant=5,
                stations=dict(rb1=1, sensor1=3, amb1=4, unbalance=7, amb2=11, sensor2=12, rb2=13)),
 }
@@ -93,20 +102,20 @@ LAYER = {"X1": ("sensor sleeve 1 (aluminium)", "t_sensor", "aluminium"),
          "X2": ("sensor sleeve 2 (aluminium)", "t_sensor", "aluminium")}
 
 # Free variables: name, lower, upper, start (SI).
-VARS = [
-    ("length", 0.95, 1.60, 1.25),
-    ("d_seat1", 0.050, D_J1, 0.065),
-    ("d_seat2", 0.045, D_J2, 0.060),
-    ("d_amb1", D_J1, 0.120, 0.085),
-    ("d_amb2", D_J2, 0.120, 0.080),
-    ("d_land", D_J1, 0.130, 0.085),
-    ("d_motor", D_J1, 0.130, 0.095),
-    ("t_amb", MIN_WALL, 0.050, 0.020),
-    ("t_motor", MIN_WALL, 0.060, 0.025),
-    ("t_sensor", MIN_WALL, 0.015, 0.006),
-    ("bore", 0.0, 0.060, 0.020),
-    ("E", 200e9, 215e9, 210e9),
-    ("t_variant", MIN_WALL, 0.030, 0.010),
+VARS = [  # start values: the previous calibration (reading A, layout L1)
+    ("length", 0.95, 1.60, 1.30872),
+    ("d_seat1", 0.050, D_J1, 0.0727),
+    ("d_seat2", 0.045, D_J2, 0.0494),
+    ("d_amb1", D_J1, 0.120, 0.0748),
+    ("d_amb2", D_J2, 0.120, 0.0736),
+    ("d_land", D_J1, 0.130, 0.0826),
+    ("d_motor", D_J1, 0.130, 0.0900),
+    ("t_amb", MIN_WALL, 0.050, 0.0095),
+    ("t_motor", MIN_WALL, 0.060, 0.0052),
+    ("t_sensor", MIN_WALL, 0.015, 0.0147),
+    ("bore", 0.0, 0.060, 0.0353),
+    ("E", 200e9, 215e9, 214.9e9),
+    ("t_variant", MIN_WALL, 0.040, 0.0296),
 ]
 NAMES = [v[0] for v in VARS]
 LO = np.array([v[1] for v in VARS])
@@ -251,8 +260,8 @@ W = np.array([1.0, 1.0, 1.0, 4.0, 1.0, 1.0, 1.0])
 
 def cost_from_errors(e):
     s = e / TOL
-    # quadratic, 11 times steeper outside the tolerance
-    return float(np.sum(W * (s ** 2 + 10 * np.maximum(np.abs(s) - 1.0, 0.0) ** 2)))
+    # quadratic, much steeper beyond 95 % of the tolerance
+    return float(np.sum(W * (s ** 2 + 100 * np.maximum(np.abs(s) - 0.95, 0.0) ** 2)))
 
 
 def nelder_mead(fun, x0, step=0.3, iters=3000, xtol=1e-6, ftol=1e-10):
