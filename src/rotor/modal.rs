@@ -170,7 +170,7 @@ impl ModalRotor {
         flexible: usize,
     ) -> Result<Self, RotorError> {
         let available = 2 * (modes.omega.len() - 2);
-        if flexible % 2 != 0 {
+        if !flexible.is_multiple_of(2) {
             return Err(RotorError::Modes(format!(
                 "modes.flexible = {flexible} must be even (bending modes come in pairs, one per plane)"
             )));
@@ -256,14 +256,13 @@ mod tests {
         let model = RotorModel::new(&uniform_tube(len, d, 0.0, len / 200.0), 1).unwrap();
         let modes = PlaneModes::solve(&model).unwrap();
         let f = modes.bending_frequencies_hz();
-        for k in 0..4 {
+        for (k, &fk) in f.iter().enumerate().take(4) {
             let eb = eb_free_free_hz(len, d, k);
-            let rel = (f[k] - eb) / eb;
+            let rel = (fk - eb) / eb;
             assert!(
                 rel.abs() < 3e-3,
-                "mode {}: {} Hz vs EB {eb} Hz ({rel:e})",
-                k + 1,
-                f[k]
+                "mode {}: {fk} Hz vs EB {eb} Hz ({rel:e})",
+                k + 1
             );
             assert!(rel < 0.0, "Timoshenko must lie below Euler-Bernoulli");
         }

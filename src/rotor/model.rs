@@ -233,7 +233,7 @@ impl RotorModel {
     /// Global index of plane DOF `a` (0..2N, `(w, w′)` per node) in the XZ plane, and its sign.
     pub fn x_plane_dof(a: usize) -> (usize, f64) {
         let node = a / 2;
-        if a % 2 == 0 {
+        if a.is_multiple_of(2) {
             (4 * node + X, 1.0)
         } else {
             (4 * node + TY, 1.0)
@@ -243,7 +243,7 @@ impl RotorModel {
     /// Global index of plane DOF `a` in the YZ plane, and its sign (`θx = −w′`).
     pub fn y_plane_dof(a: usize) -> (usize, f64) {
         let node = a / 2;
-        if a % 2 == 0 {
+        if a.is_multiple_of(2) {
             (4 * node + Y, 1.0)
         } else {
             (4 * node + TX, -1.0)

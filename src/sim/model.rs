@@ -312,11 +312,11 @@ impl OdeSystem for DropModel {
         // Bearings first: their contact forces and torques drive the rotor.
         let mut rotor_torque = 0.0;
         let mut journal_forces = [[0.0; 2]; 2];
-        for b in 0..2 {
+        for (b, journal_force) in journal_forces.iter_mut().enumerate() {
             let snap = self.bearing_snapshot(b, y);
             let s = &self.bearings[b];
             let i = self.bearing_index(b);
-            journal_forces[b] = snap.contact.force_on_journal;
+            *journal_force = snap.contact.force_on_journal;
             rotor_torque += snap.contact.torque_on_rotor;
             let fr = snap.contact.force_on_ring;
             let fb = snap.ball_force_on_ring;
@@ -370,10 +370,9 @@ impl OdeSystem for DropModel {
             let mut fy = ub_y * self.row_unbalance[k] + self.gravity_load[k];
             fx += self.rows_amb[0][k] * amb[0] + self.rows_amb[1][k] * amb[2];
             fy += self.rows_amb[0][k] * amb[1] + self.rows_amb[1][k] * amb[3];
-            for b in 0..2 {
-                let r = self.bearings[b].row[k];
-                fx += r * journal_forces[b][0];
-                fy += r * journal_forces[b][1];
+            for (bearing, f) in self.bearings.iter().zip(&journal_forces) {
+                fx += bearing.row[k] * f[0];
+                fy += bearing.row[k] * f[1];
             }
             self.fx[k] = fx;
             self.fy[k] = fy;
