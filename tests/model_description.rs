@@ -17,43 +17,6 @@ fn committed_model_description_is_current() {
     assert!(committed.contains(&format!("guid=\"{}\"", guid())));
 }
 
-const FMI2_CS_FUNCTIONS: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
-
 #[test]
 fn library_exports_all_34_fmi2_functions_and_no_other_fmi2_symbol() {
     let lib = common::library_path();
@@ -69,7 +32,7 @@ fn library_exports_all_34_fmi2_functions_and_no_other_fmi2_symbol() {
         .filter_map(|l| l.split_whitespace().nth(2))
         .filter(|s| s.starts_with("fmi2"))
         .collect();
-    for f in FMI2_CS_FUNCTIONS {
+    for f in rotordrop::fmi::FMI2_CS_FUNCTIONS {
         assert!(
             exported.contains(&f),
             "{f} not exported by {}",
