@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{ce9d63d9-9e82-cf2c-ec82-2e44aa5f92bf}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{a9d0581b-71a0-5d60-a1c2-1f6b3a680c72}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -181,7 +181,7 @@
       <Real unit="N.s/m" min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="17" description="contact damping C for the Hunt-Crossley reading" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="17" description="contact damping C for the Hunt-Crossley reading; at 1000 s/m (no rebound) the damping makes the light inner ring too stiff for RK4 at 1.5e-5 s: use solver.method = adaptive" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/m" min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 19 -->

@@ -254,7 +254,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real("contact.damping", 1000.0, "N.s/m", "", Some(0.0), None,
         "contact damping C for the linear reading, Table 1"),
     real("contact.huntCrossleyDamping", 1000.0, "s/m", "", Some(0.0), None,
-        "contact damping C for the Hunt-Crossley reading"),
+        "contact damping C for the Hunt-Crossley reading; at 1000 s/m (no rebound) the damping makes the light inner ring too stiff for RK4 at 1.5e-5 s: use solver.method = adaptive"),
     enumeration("friction.model", &FRICTION_MODEL, "coulomb",
         "friction between rotor and inner ring (paper §2.3)"),
     real("friction.mu", 0.15, "", "", Some(0.0), None,
