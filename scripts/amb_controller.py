@@ -12,9 +12,12 @@ bias-current actuator:
 
 The control current ``i`` is the differential current on top of the bias current
 ``actuator.biasCurrent`` in the opposed coil pair; ``currentLimit`` defaults to the bias
-current (neither coil current goes negative). ``k_s < 0`` is the negative (open-loop)
-stiffness of the bias flux. The controller only sees the sensor planes, so the k_s x term
-uses the sensor displacement (the actuator plane is 93 mm inboard on the default rotor;
+current (neither coil current goes negative). ``k_s > 0`` is the bias flux's negative
+stiffness: the force grows toward the side the rotor moved to (F = k_s x at zero control
+current), so the loop stiffness is k_i kp - k_s. (Before the retune for the calibrated rotor
+the default was k_s = -2e5, a restoring actuator, which contradicted this description and made
+the loop 2.2e6 N/m stiff instead of the documented 1.8e6.) The controller only sees the sensor
+planes, so the k_s x term uses the sensor displacement (the actuator plane is 93 mm inboard on the default rotor;
 RotorDrop has no output of the rotor displacement at the AMB planes).
 
 Gravity: ``amb1.feedForwardFy`` / ``amb2.feedForwardFy`` [N] are static force feed-forwards
@@ -24,15 +27,32 @@ the integral removes what they miss.
 Sampling: the controller samples every ``samplePeriod`` (100 us) on the grid t_k = k Ts,
 whatever the communication step, and holds its outputs in between.
 
-Gains (defaults; scripts/amb_stability.py checks the closed loop with the rigid-body and the
-first 16 bending modes per plane, at 0 and 15 000 rpm, with and without one sample of exchange
-delay): kp = 10 000 A/m, ki = 200 000 A/(m s), kd = 20 A s/m, derivative by the second-order
-backward difference filtered with tau = 20 us, k_i = 200 N/A, k_s = -2e5 N/m, bias 5 A, limit 5 A.
-Per bearing that is a closed-loop stiffness k_i kp + k_s = 1.8e6 N/m and damping k_i kd = 4000 N s/m:
-rigid-body modes at ~30-40 Hz with zeta ~0.2-0.3 for 27-48 kg per bearing. The bending modes
-(sensor and actuator on the same side of the nodes for modes 1-4 of the default rotor) are
-phase-stabilised by the derivative: a larger kd or a longer filter destabilises the 4th
-bending mode (~1.3 kHz) once the exchange adds a sample of delay.
+Gains (defaults, tuned for the calibrated default rotor: 53.3 kg, centre of mass 0.63 m,
+free-free f1..f4 = 193.5/432/829/1277 Hz): kp = 6000 A/m, ki = 30 000 A/(m s), kd = 12 A s/m,
+derivative by the second-order backward difference filtered with tau = 160 us, no low-pass;
+k_i = 200 N/A, k_s = +2e5 N/m, bias 5 A, limit 5 A. Per bearing that is a loop stiffness
+k_i kp - k_s = 1.0e6 N/m and damping k_i kd = 2400 N s/m: rigid-body modes at ~26-31 Hz with
+zeta 0.17-0.22, the integral poles at ~1 Hz.
+scripts/amb_stability.py checks the closed loop with the rigid-body and 16 bending modes per
+plane at 0 and 15 000 rpm, with and without one sample of exchange delay, and with the bending
+stiffness at 0.9/1.0/1.1 x (`--robust`). All 12 cases are stable: spectral radius <= 0.99986;
+every closed-loop pole other than bending mode 1 has |z| <= 0.99972 (the least damped of
+them, with one sample of delay: bending mode 3 at ~930 Hz with EI +10 % at 15 000 rpm, zeta
+0.05 %, and bending mode 5 at 1.7-2.0 kHz, |z| <= 0.99953); the loop stays stable with all
+controller gains scaled by 0.6 ... 1.6 (it does not survive two samples of extra delay).
+Bending mode 1 is the limit, and no decentralised PID can do much about it: the AMB2 sensor is
+on the other side of that mode's node from the AMB2 actuator, and the AMB1 sensor is close to
+the node, so the derivative's phase lead takes damping out of the mode (open loop zeta =
+0.164 %, Table 3). With these gains it keeps zeta >= 0.119 % (the previous kd = 20,
+tau = 20 us left 0.082 % and went unstable by mode 4/5 once the rotor was recalibrated). Its
+open-loop pole already has |z| = exp(-zeta w Ts) = 0.99980, so a spectral radius below that is
+out of reach unless the controller adds damping to the mode (which would need phase lag at
+193 Hz while keeping lead at the rigid-body modes and bending modes 2, 3 and 5).
+A larger kd buys rigid-body damping (+0.017 zeta per A s/m) at the cost of bending mode 1
+(-0.00004 zeta per A s/m) and of the gain margin on bending modes 3 and 5 with the extra
+sample of delay (kd = 13: unstable at gains x 1.6); a longer derivative filter erodes bending
+mode 3 (~860-930 Hz): 200 us is unstable at gains x 1.4, 300 us unstable as it is; the
+first-order difference (derivative.order 1) is unstable by bending mode 5.
 
 Build:  python scripts/amb_cosim.py --build-controller   (or scripts/build_amb_fmu.sh)
 """
@@ -113,16 +133,16 @@ class AmbController(Fmi2Slave):
         super().__init__(**kwargs)
         # parameters
         self.p = {
-            "kp": 10000.0,
-            "ki": 200000.0,
-            "kd": 20.0,
-            "derivativeFilter": 2e-5,
+            "kp": 6000.0,
+            "ki": 30000.0,
+            "kd": 12.0,
+            "derivativeFilter": 1.6e-4,
             "derivative.order": 2.0,
             "lowpass.frequency": 0.0,
             "lowpass.damping": 0.7,
             "samplePeriod": 1e-4,
             "actuator.ki": 200.0,
-            "actuator.ks": -2e5,
+            "actuator.ks": 2e5,
             "actuator.biasCurrent": 5.0,
             "currentLimit": 5.0,
             "amb1.feedForwardFy": 0.0,
@@ -138,7 +158,7 @@ class AmbController(Fmi2Slave):
             "lowpass.damping": ("1", "damping ratio of that low-pass"),
             "samplePeriod": ("s", "controller sampling period (10 kHz)"),
             "actuator.ki": ("N/A", "force-current factor k_i of the linearised actuator"),
-            "actuator.ks": ("N/m", "force-displacement factor k_s (negative stiffness of the bias flux)"),
+            "actuator.ks": ("N/m", "force-displacement factor k_s in F = k_i i + k_s x (> 0: the negative stiffness of the bias flux)"),
             "actuator.biasCurrent": ("A", "bias current of each coil pair (information; sets the default limit)"),
             "currentLimit": ("A", "saturation of the control current |i| (<= bias current)"),
             "amb1.feedForwardFy": ("N", "static feed-forward force at AMB1 in +y (gravity compensation)"),

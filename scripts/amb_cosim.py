@@ -141,7 +141,7 @@ def gravity_feed_forward(fmu):
     f1 = w * (z2 - zc) / (z2 - z1)
     return {"amb1.feedForwardFy": f1, "amb2.feedForwardFy": w - f1,
             "rotor.mass": calc["rotor.mass"], "center_of_mass_m": zc,
-            "air_gap_m": 3e-4}
+            "rotor.freeFree.f1": calc["rotor.freeFree.f1"], "air_gap_m": 3e-4}
 
 
 # ---------------------------------------------------------------- fmpy master
@@ -206,6 +206,20 @@ def run_fmpy(fmu, ctrl_fmu, step=1e-4, t_stop=T_STOP, t_drop=T_DROP, exchange="g
 
 
 # ---------------------------------------------------------------- SSP master
+def initial_outputs(fmu, names, params):
+    """RotorDrop's values of `names` right after initialisation with `params`."""
+    s = Slave(fmu, "RotorDropInit")
+    s.fmu.instantiate()
+    s.fmu.setupExperiment(startTime=0.0)
+    for k, v in params.items():
+        s.set(k, v)
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    vals = dict(zip(names, s.fmu.getReal([s.vr[n] for n in names])))
+    s.free()
+    return vals
+
+
 def run_ssp(fmu, ctrl_fmu, step=1e-4, t_stop=T_STOP, t_drop=T_DROP, ctrl_params=None):
     sys.path.insert(0, HERE)
     import amb_ssp
@@ -252,11 +266,14 @@ def run_ssp(fmu, ctrl_fmu, step=1e-4, t_stop=T_STOP, t_drop=T_DROP, ctrl_params=
         wall = time.perf_counter() - wall0
     finally:
         sspsim.instantiate_fmu = orig
-    # simulate_ssp's rows carry the time at the start of each step and the values at its end
+    # simulate_ssp's rows carry the time at the start of each step and the values at its end;
+    # the row at t = 0 holds RotorDrop's initial outputs (the levitated static shape: not zero
+    # at the sensors and at RB2), read from an instance initialised with the same parameters
     res = {"time": np.concatenate([[0.0], out["time"] + step])}
+    init = initial_outputs(fmu, RECORD, PLANT_PARAMS)
     for name in RECORD:
         col = out["RotorDrop." + name]
-        res[name] = np.concatenate([[0.0], col])
+        res[name] = np.concatenate([[init[name]], col])
     for f in FORCES:
         res["F." + f] = np.concatenate([[0.0], out["AmbController." + f]])
     res["dropped"] = np.concatenate([[0.0], out["RotorDrop.dropped"].astype(float)])
@@ -266,38 +283,69 @@ def run_ssp(fmu, ctrl_fmu, step=1e-4, t_stop=T_STOP, t_drop=T_DROP, ctrl_params=
 
 
 # ---------------------------------------------------------------- evaluation
-def sync_amplitude(t, x, y, omega):
+def sync_amplitude(t, x, y, omega, free_hz=(), poly_degree=1):
     """Semi-major axis of the synchronous (1x) orbit: least-squares fit of
-    x, y = c0 + c1 t + a cos(omega t) + b sin(omega t) over the samples given."""
-    A = np.column_stack([np.ones_like(t), t - t.mean(), np.cos(omega * t), np.sin(omega * t)])
+    x, y = poly(t) + a cos(omega t) + b sin(omega t) [+ a_j cos(2 pi f_j t) + b_j sin(2 pi f_j t)]
+    over the samples given. free_hz: frequencies of free vibrations fitted alongside, so that
+    they do not leak into the 1x amplitude (the first bending mode, 57 Hz below 1x at
+    15 000 rpm, is only half a beat apart in a 10 ms window); poly_degree: the polynomial that
+    takes the slow rigid-body transient (~26-31 Hz, a third of a cycle in 10 ms)."""
+    return sync_fit(t, x, y, omega, free_hz, poly_degree)[0]
+
+
+def sync_fit(t, x, y, omega, free_hz=(), poly_degree=1):
+    """As sync_amplitude; returns [1x amplitude, amplitude at each free_hz] (semi-major axes)."""
+    tc = (t - t.mean()) / max(t.max() - t.min(), 1e-30)
+    cols = [tc ** k for k in range(poly_degree + 1)]
+    for w in [omega] + [2 * math.pi * f for f in free_hz]:
+        cols += [np.cos(w * t), np.sin(w * t)]
+    A = np.column_stack(cols)
     cx = np.linalg.lstsq(A, x, rcond=None)[0]
     cy = np.linalg.lstsq(A, y, rcond=None)[0]
-    return float(np.linalg.svd(np.array([[cx[2], cx[3]], [cy[2], cy[3]]]), compute_uv=False)[0])
+    i0 = poly_degree + 1
+    return [float(np.linalg.svd(np.array([[cx[i], cx[i + 1]], [cy[i], cy[i + 1]]]), compute_uv=False)[0])
+            for i in range(i0, len(cx), 2)]
 
 
-def evaluate(res, t_drop=T_DROP, window=(0.03, T_DROP), gap=3e-4, omega=1500 * math.pi / 3):
+# free vibration fitted alongside the 1x orbit: the first bending mode (RotorDrop's
+# rotor.freeFree.f1; at 15 000 rpm it splits into ~189/198 Hz backward/forward whirl, too close
+# to separate in 10 ms, so one term at f1 takes both)
+F_BEND1_HZ = 193.5
+SETTLE_WINDOWS = ((0.03, 0.04), (0.04, 0.05))
+
+
+def evaluate(res, t_drop=T_DROP, window=(0.03, T_DROP), gap=3e-4, omega=1500 * math.pi / 3, f_bend1=F_BEND1_HZ):
     t = res["time"]
     before = t <= t_drop + 1e-12
     out = {}
     amps = {}
     win = (t >= window[0]) & (t <= window[1])
-    half = 0.5 * (window[0] + window[1])
-    settle = {}
+    settle, settle_1x_only, free = {}, {}, {}
     for b in ("amb1", "amb2"):
         x, y = res[f"{b}.sensor.x"], res[f"{b}.sensor.y"]
         xm, ym = x[win].mean(), y[win].mean()
         r = np.hypot(x - xm, y - ym)
         amps[b] = float(r[win].max())
-        w1, w2 = win & (t < half), win & (t >= half)
-        out[f"{b}_sync_amplitude_m"] = sync_amplitude(t[win], x[win], y[win], omega)
-        settle[b] = sync_amplitude(t[w2], x[w2], y[w2], omega) / max(sync_amplitude(t[w1], x[w1], y[w1], omega), 1e-30)
+        sync, fb = sync_fit(t[win], x[win], y[win], omega, (f_bend1,), 3)
+        out[f"{b}_sync_amplitude_m"] = sync
+        free[b] = fb
+        # 1x amplitude in the last two 10 ms windows before the trigger (late / early)
+        w1, w2 = [(t > lo + 1e-9) & (t <= hi + 1e-9) for lo, hi in SETTLE_WINDOWS]
+        a1 = sync_fit(t[w1], x[w1], y[w1], omega, (f_bend1,), 3)[0]
+        a2 = sync_fit(t[w2], x[w2], y[w2], omega, (f_bend1,), 3)[0]
+        settle[b] = a2 / max(a1, 1e-30)
+        # the same with a 1x-only fit (first bending mode leaks into it)
+        settle_1x_only[b] = sync_amplitude(t[w2], x[w2], y[w2], omega) / max(sync_amplitude(t[w1], x[w1], y[w1], omega), 1e-30)
         out[f"{b}_max_displacement_before_drop_m"] = float(np.hypot(x, y)[before].max())
         out[f"{b}_mean_position_m"] = [float(xm), float(ym)]
     # the steady unbalance orbit: the synchronous (1x) component, larger of the two sensors; the
-    # peak orbit radius about the mean also holds the decaying free vibration (bending mode 1)
+    # peak orbit radius about the mean also holds the free vibrations (rigid-body transient and
+    # bending mode 1, both started when the unbalance acts at full speed from t = 0)
     out["levitated_orbit_amplitude_m"] = max(out["amb1_sync_amplitude_m"], out["amb2_sync_amplitude_m"])
     out["orbit_peak_radius_per_sensor_m"] = amps
-    out["orbit_settle_ratio"] = settle  # 1x amplitude, late half / early half of the window
+    out["free_bending1_amplitude_m"] = free  # the first bending mode's free vibration, 30-50 ms
+    out["orbit_settle_ratio"] = settle  # 1x amplitude, 40-50 ms / 30-40 ms
+    out["orbit_settle_ratio_1x_only_fit"] = settle_1x_only
     out["max_sensor_displacement_before_drop_m"] = max(out["amb1_max_displacement_before_drop_m"],
                                                        out["amb2_max_displacement_before_drop_m"])
     fc = res["rb2.contact.force"]
@@ -351,7 +399,7 @@ def run(master, fmu=DEFAULT_FMU, step=1e-4, exchange="gauss-seidel", t_stop=T_ST
         res = run_fmpy(fmu, ctrl_fmu, step=step, t_stop=t_stop, exchange=exchange, ctrl_params=cp)
     else:
         res = run_ssp(fmu, ctrl_fmu, step=step, t_stop=t_stop, ctrl_params=cp)
-    ev = evaluate(res)
+    ev = evaluate(res, f_bend1=ff["rotor.freeFree.f1"])
     ev.update({"master": master, "exchange": exchange if master == "fmpy" else "jacobi (fmpy.ssp)",
                "communication_step_s": step, "simulated_s": float(res["time"][-1]),
                "wall_s": res["_wall_s"], "wall_per_simulated_s": res["_wall_s"] / float(res["time"][-1]),

@@ -21,8 +21,16 @@ Plant model (an independent, small Python model, not RotorDrop's code):
   either no extra delay (Gauss-Seidel master: the force for [t_k, t_k+Ts) is computed from
   x(t_k)) or one sample of delay (Jacobi master / SSP: from x(t_{k-1})).
 
-Output: the spectral radius of the closed-loop transition matrix (< 1: stable) and the
-frequency and damping ratio of the least damped closed-loop modes. `--json` prints them.
+Output: the spectral radius of the closed-loop transition matrix (< 1: stable), the
+frequency and damping ratio of the least damped closed-loop modes, the damping of the first
+bending mode and the largest |z| of all other poles. `--json` prints them. `--robust` repeats
+every case with the bending stiffness at 0.9 and 1.1 x (bending frequencies -5 %/+5 %, which
+covers the difference between this Euler-Bernoulli beam and RotorDrop's f2..f4).
+
+Note on the margin: the first bending mode's open-loop pole already has |z| = exp(-zeta w Ts)
+= 0.99980 (193.5 Hz, zeta 0.164 %), and a decentralised PID takes damping out of it (the AMB2
+sensor is on the other side of its node), so the spectral radius stays above ~0.9998 with any
+such controller; the margin is read from the damping of that mode and from |z| of the others.
 """
 import argparse
 import json
@@ -240,7 +248,7 @@ def closed_loop(model, w, phi, nbend, gains, omega, delay_samples):
     return T
 
 
-def analyse(gains, fmu=None, rotor_file=None, nbend=4, speeds_rpm=(0.0, 15000.0)):
+def analyse(gains, fmu=None, rotor_file=None, nbend=4, speeds_rpm=(0.0, 15000.0), ei_factors=(1.0,)):
     rotor_file = rotor_file or os.path.join(ROOT, "resources", "rotors", "rotor_default.json")
     model = beam_model(rotor_file)
     w, phi = free_free_modes(model)
@@ -259,22 +267,30 @@ def analyse(gains, fmu=None, rotor_file=None, nbend=4, speeds_rpm=(0.0, 15000.0)
     out["mode_shape_at"] = {st: [float(phi[2 * no[st], j]) for j in range(2, 4)]
                             for st in ("sensor1", "amb1", "amb2", "sensor2")}
     res = []
-    for rpm in speeds_rpm:
-        omega = rpm * math.pi / 30
-        for delay in (0, 1):
-            T = closed_loop(model, w, phi, nbend, gains, omega, delay)
-            z = np.linalg.eigvals(T)
-            rho = float(max(abs(z)))
-            s = np.log(z[abs(z) > 1e-12].astype(complex)) / gains["samplePeriod"]
-            s = s[np.imag(s) >= 0]
-            fr = np.abs(s) / (2 * math.pi)
-            zeta = -np.real(s) / np.maximum(np.abs(s), 1e-30)
-            # least damped oscillatory modes
-            osc = [(float(f), float(zz)) for f, zz in zip(fr, zeta) if f > 1.0]
-            osc.sort(key=lambda t: t[1])
-            res.append({"speed_rpm": rpm, "extra_delay_samples": delay, "spectral_radius": rho,
-                        "stable": rho < 1.0,
-                        "least_damped": [{"f_hz": f, "zeta": zz} for f, zz in osc[:6]]})
+    for fac in ei_factors:
+        wf, phif = free_free_modes(model, out["ei_scale"] * fac)
+        fb1 = wf[2] / (2 * math.pi)
+        for rpm in speeds_rpm:
+            omega = rpm * math.pi / 30
+            for delay in (0, 1):
+                T = closed_loop(model, wf, phif, nbend, gains, omega, delay)
+                z = np.linalg.eigvals(T)
+                rho = float(max(abs(z)))
+                z = z[abs(z) > 1e-12].astype(complex)
+                s = np.log(z) / gains["samplePeriod"]
+                fr = np.abs(s) / (2 * math.pi)
+                zeta = -np.real(s) / np.maximum(np.abs(s), 1e-30)
+                # poles of the first bending mode (forward and backward whirl at speed)
+                b1 = (np.imag(s) != 0) & (fr > 0.6 * fb1) & (fr < 1.4 * fb1)
+                up = np.imag(s) >= 0
+                # least damped oscillatory modes
+                osc = [(float(f), float(zz)) for f, zz in zip(fr[up], zeta[up]) if f > 1.0]
+                osc.sort(key=lambda t: t[1])
+                res.append({"ei_factor": fac, "speed_rpm": rpm, "extra_delay_samples": delay,
+                            "spectral_radius": rho, "stable": rho < 1.0,
+                            "bending1_zeta": float(zeta[b1].min()) if b1.any() else None,
+                            "max_abs_z_other_than_bending1": float(abs(z[~b1]).max()),
+                            "least_damped": [{"f_hz": f, "zeta": zz} for f, zz in osc[:6]]})
     out["closed_loop"] = res
     return out
 
@@ -285,9 +301,9 @@ def default_gains():
         from amb_controller import AmbController  # noqa: needs pythonfmu
         return dict(AmbController(instance_name="x").p)
     except Exception:
-        return {"kp": 10000.0, "ki": 200000.0, "kd": 20.0, "derivativeFilter": 2e-5, "derivative.order": 2.0,
+        return {"kp": 6000.0, "ki": 30000.0, "kd": 12.0, "derivativeFilter": 1.6e-4, "derivative.order": 2.0,
                 "samplePeriod": 1e-4,
-                "actuator.ki": 200.0, "actuator.ks": -2e5}
+                "actuator.ki": 200.0, "actuator.ks": 2e5}
 
 
 def main():
@@ -296,6 +312,7 @@ def main():
     ap.add_argument("--rotor", default=None)
     ap.add_argument("--bending", type=int, default=4, help="bending modes per plane in the check")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--robust", action="store_true", help="also with the bending stiffness at 0.9 and 1.1 x")
     ap.add_argument("--set", nargs="*", default=[], help="gain overrides name=value")
     a = ap.parse_args()
     g = default_gains()
@@ -303,7 +320,7 @@ def main():
         k, v = kv.split("=")
         g[k] = float(v)
     fmu = a.fmu if os.path.exists(a.fmu) else None
-    out = analyse(g, fmu, a.rotor, a.bending)
+    out = analyse(g, fmu, a.rotor, a.bending, ei_factors=(0.9, 1.0, 1.1) if a.robust else (1.0,))
     out["gains"] = g
     if a.json:
         print(json.dumps(out))
@@ -315,8 +332,9 @@ def main():
         print("python beam (EI x %.3f): " % out["ei_scale"] + ", ".join(f"{f:.1f}" for f in out["python_beam_f_hz_scaled"]) + " Hz")
     print("mode shapes (bending 1, 2) at sensor1, amb1, amb2, sensor2:", out["mode_shape_at"])
     for r in out["closed_loop"]:
-        print(f"{r['speed_rpm']:7.0f} rpm, extra delay {r['extra_delay_samples']}: spectral radius {r['spectral_radius']:.5f} "
-              f"{'stable' if r['stable'] else 'UNSTABLE'}; least damped: " +
+        print(f"EI x {r['ei_factor']:.1f}, {r['speed_rpm']:7.0f} rpm, extra delay {r['extra_delay_samples']}: "
+              f"spectral radius {r['spectral_radius']:.6f} {'stable' if r['stable'] else 'UNSTABLE'}; "
+              f"bending 1 zeta {r['bending1_zeta']:.5f}, others |z| <= {r['max_abs_z_other_than_bending1']:.6f}; least damped: " +
               ", ".join(f"{m['f_hz']:.1f} Hz zeta {m['zeta']:.4f}" for m in r["least_damped"][:4]))
 
 

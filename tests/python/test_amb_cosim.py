@@ -1,7 +1,7 @@
 """Issue 6: RotorDrop coupled to the pythonfmu AMB controller FMU (scripts/amb_cosim.py).
 
 FMU from $ROTORDROP_FMU (default target/fmu/RotorDrop.fmu). Each coupled run is 75 ms simulated
-(~0.3-0.5 s wall); the whole file takes a few seconds plus the controller build.
+(~0.1-0.2 s wall); the whole file takes a few seconds plus the controller build.
 """
 import math
 import os
@@ -43,10 +43,19 @@ def test_controller_fmu_validates():
 
 def test_closed_loop_eigenvalues_stable():
     """Rigid-body + 16 bending modes per plane, 0 and 15 000 rpm, with and without one sample of
-    exchange delay: spectral radius of the sampled closed loop below 1."""
-    out = amb_stability.analyse(amb_stability.default_gains(), FMU, nbend=16)
+    exchange delay, bending stiffness 0.9/1.0/1.1 x: spectral radius of the sampled closed loop
+    below 1 with margin. The first bending mode sets the radius (open loop |z| = 0.99980 at
+    zeta 0.164 %; the PID takes some damping out of it, the AMB2 sensor being on the other side
+    of its node): the default gains keep zeta >= 0.119 % (radius <= 0.99986); asserted: zeta
+    >= 0.10 % (the gains tuned for the old rotor: 0.082 %, radius 1.0007). Every other pole:
+    |z| <= 0.99972 with the default gains; asserted <= 0.9998."""
+    out = amb_stability.analyse(amb_stability.default_gains(), FMU, nbend=16, ei_factors=(0.9, 1.0, 1.1))
+    assert len(out["closed_loop"]) == 12
     for r in out["closed_loop"]:
         assert r["stable"], r
+        assert r["spectral_radius"] < 0.9999, r
+        assert r["bending1_zeta"] >= 1.0e-3, r
+        assert r["max_abs_z_other_than_bending1"] <= 0.9998, r
 
 
 @pytest.mark.parametrize("name", ["fmpy", "ssp"])
@@ -62,12 +71,27 @@ def test_levitation_bounded(runs, name):
     r = np.hypot(res["amb2.sensor.x"], res["amb2.sensor.y"])
     late, early = r[(t > 0.04) & (t <= 0.05)].max(), r[(t > 0.02) & (t <= 0.03)].max()
     assert late < 1.5 * early, (early, late)
+    # a steady unbalance orbit: the synchronous (1x) amplitude at each sensor agrees between the
+    # last two 10 ms windows before the trigger (30-40 and 40-50 ms). The fit (amb_cosim.sync_fit)
+    # takes a cubic for the rigid-body transient (~2 um at 26-31 Hz, zeta ~0.17, from the
+    # unbalance acting at full speed from t = 0) and a term at f1 for the free first bending mode
+    # (0.1-0.3 um; at zeta ~0.12 % it decays with 1/(zeta w1) ~ 0.7 s, so it is still there at
+    # 50 ms whatever the gains). Measured ratios 0.975-1.016 (fmpy and SSP); what is left is
+    # the backward/forward whirl split of that mode (189/198 Hz) fitted by one frequency.
+    # Tolerance 5 %. (A 1x-only fit lets that mode leak in and varies by up to 15-25 %.)
+    print(name, "settle ratio", ev["orbit_settle_ratio"], "1x-only fit", ev["orbit_settle_ratio_1x_only_fit"],
+          "free bending 1", ev["free_bending1_amplitude_m"])
+    for b, ratio in ev["orbit_settle_ratio"].items():
+        assert abs(ratio - 1.0) < 0.05, (b, ratio)
 
 
 @pytest.mark.parametrize("name", ["fmpy", "ssp"])
 def test_drop_contact_after_free_fall(runs, name):
     """RB2 contact force positive within a few ms of the trigger, not before: free fall over the
-    300 um gap takes sqrt(2 c / g) = 7.8 ms (less the levitated offset, a few um: < 0.1 ms)."""
+    300 um gap takes sqrt(2 c / g) = 7.8 ms, less the levitated offset (RB2 at -8.6 um at the
+    trigger: 7.7 ms). Measured 8.0 ms (fmpy) / 8.1 ms (SSP): the gravity bend of the overhang
+    springs back once the AMB forces are gone, the 1x orbit velocity at the trigger is
+    ~1.5 mm/s, and contact is detected on the 100 us grid. Tolerance 0.5 ms."""
     _, ev = runs[name]
     assert not ev["contact_before_trigger"]
     tc = ev["first_contact_after_trigger_s"]
@@ -79,9 +103,12 @@ def test_masters_agree_on_rb2(runs):
     """fmpy.ssp vs the fmpy master (Jacobi: the same exchange order; Gauss-Seidel: one sample less
     loop delay). The difference is made in the first step: fmpy.ssp starts its connectors at 0, so
     RotorDrop gets no AMB force for the first 100 us and leaves it with g*100 us = 1 mm/s of
-    downward velocity, which the ~30 Hz rigid-body loop turns into a transient of about
-    v/omega_n = 1e-3/(2 pi 31) = 5 um. Measured: ~3.8 um, reached within 10 ms and not growing
-    after, through the drop and the impacts. Tolerance: 5 um over the whole RB2 history."""
+    downward velocity, which the rigid-body loop (26-31 Hz, zeta ~0.17-0.2) turns into a
+    transient of at most v/omega_n = 1e-3/(2 pi 26) = 6 um undamped, ~4.5 um at its first peak
+    with that damping (a quarter period, ~9 ms). Measured: 4.3 um (Jacobi) / 4.0 um
+    (Gauss-Seidel) at 8.7 ms, 3.0 um at most over 10-50 ms and 2.0 um after the drop.
+    Tolerance: 5 um over the whole RB2 history, and no growth after the first 10 ms. (The SSP
+    row at t = 0 holds RotorDrop's initial outputs: the levitated shape puts RB2 at -4.9 um.)"""
     ra, _ = runs["ssp"]
     for other in ("jacobi", "fmpy"):
         rb, _ = runs[other]
@@ -91,6 +118,7 @@ def test_masters_agree_on_rb2(runs):
         t = ra["time"][:n]
         print(other, "max RB2 difference: first 10 ms", d[t <= 0.01].max(), "whole run", d.max())
         assert d.max() < 5e-6
+        assert d[t > 0.01].max() <= d[t <= 0.01].max()
 
 
 @pytest.mark.parametrize("pair", [("fmpy", "fmpy50"), ("jacobi", "jacobi50")])
