@@ -427,8 +427,18 @@ fn after_contact_the_inner_rings_spin_up_toward_the_rotor_surface_speed_and_the_
 /// The paper's drop (defaults: Coulomb, 0.1 s) with friction coefficient `mu`; the whirl
 /// indicator over the last 40 % of the run (the paper's whirl at μ = 0.45 peaks after ~0.08 s).
 fn whirl_at(mu: f64) -> rotordrop::sim::bench::WhirlIndicator {
-    let p = params(&[("friction.mu", r(mu))]);
-    let h = run(&p, 0.1, 1e-4);
+    whirl_with(mu, &[], 0.1)
+}
+
+fn whirl_with(
+    mu: f64,
+    extra: &[(&str, Value)],
+    stop: f64,
+) -> rotordrop::sim::bench::WhirlIndicator {
+    let mut sets = vec![("friction.mu", r(mu))];
+    sets.extend(extra.iter().cloned());
+    let p = params(&sets);
+    let h = run(&p, stop, 1e-4);
     let w = whirl_indicator(&h, 0.06);
     println!(
         "mu = {mu:.4}: contact {:.0} %, precession {:+.1} rev ({:+.0} Hz), mean penetration {:.1} um, max force {:.0} N, whirl: {}",
@@ -449,7 +459,22 @@ fn coulomb_mu_0_15_gives_no_whirl_on_the_papers_drop() {
 }
 
 #[test]
-#[ignore = "FAILS on the current model: no whirl at mu = 0.6 (nor 1.0, 2.0) - the rings spin up to the rotor surface speed within ~0.02 s and take the slip away; validation gap against paper Fig. 10, reported"]
+fn more_retainer_bearing_drag_lets_coulomb_friction_drive_backward_whirl() {
+    // The mechanism behind the missing whirl at the default f0 = 1.5: the light inner ring follows
+    // the rotor surface (and the journal's whirl) within milliseconds, so the slip that lets
+    // friction push the journal backward vanishes. A larger drag torque on the ring (Eq. 15 with
+    // f0 = 5, above the paper's 0.7-2 range) keeps a tangential friction force on the journal:
+    // then μ = 0.45 whirls backward (full contact, several revolutions in 0.09 s) while μ = 0.15
+    // cannot even spin the ring up and only slides. If this fails, whirl can no longer arise in
+    // the model at all, or it arises without drag.
+    let drag = [("bearing.f0", r(5.0))];
+    let w = whirl_with(0.45, &drag, 0.15);
+    assert!(w.whirl && w.precession_revolutions < -2.0, "{w:?}");
+    assert!(!whirl_with(0.15, &drag, 0.15).whirl);
+}
+
+#[test]
+#[ignore = "FAILS on the current model: no whirl at mu = 0.6 (nor 1.0, 2.0) with the default bearing.f0 = 1.5 - the rings follow the rotor surface within milliseconds and take the slip away; with more ring drag (f0 = 3-5) the threshold falls in the paper's 0.35-0.45 bracket (see more_retainer_bearing_drag_...); validation gap against paper Fig. 10, reported"]
 fn some_coulomb_mu_up_to_0_6_gives_whirl_on_the_papers_drop() {
     assert!(whirl_at(0.6).whirl);
 }
