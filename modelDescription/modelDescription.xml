@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{a9d0581b-71a0-5d60-a1c2-1f6b3a680c72}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{1e734ec1-b7db-7b16-db55-c96b19207c5b}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -129,7 +129,7 @@
       <Real unit="rad/s" displayUnit="rpm" min="0" start="1570.7963267948967"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="drop.time" valueReference="4" description="time at which the AMBs fail; negative: no timed drop, only the Boolean input drop triggers it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="drop.time" valueReference="4" description="time at which the AMBs fail; at or before the start: at once with amb.mode = idealHold, ignored with forceInputs; negative: never (only the Boolean input drop triggers it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
     <!-- index 6 -->

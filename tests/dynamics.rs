@@ -690,3 +690,62 @@ fn bad_inputs_are_typed_errors_naming_the_parameter() {
     println!("{e}");
     assert!(e.to_string().contains("solver.step") && e.to_string().contains("Hz"));
 }
+
+// ---------------------------------------------------------------------------------------------
+// 8. Drop logic with the AMB force inputs
+
+#[test]
+fn amb_forces_decay_from_their_value_at_the_drop_not_from_later_commands() {
+    // A failed AMB no longer follows its controller: after the drop the force is the one of the
+    // drop instant times e^{-(t - t_d)/tau}, whatever the inputs say afterwards.
+    let tau = 0.01;
+    let p = params(&[
+        ("amb.mode", Value::String("forceInputs".into())),
+        ("drop.time", r(-1.0)),
+        ("drop.decayTime", r(tau)),
+    ]);
+    let mut sim = Simulation::new(&p, None, 0.0).unwrap();
+    for (k, f) in [(1, 250.0), (3, 240.0)] {
+        sim.set_input(k, f).unwrap();
+    }
+    sim.step_to(0.002).unwrap();
+    sim.set_drop(true);
+    for k in 0..4 {
+        sim.set_input(k, 5000.0).unwrap();
+    }
+    sim.step_to(0.007).unwrap();
+    let f = sim.model().amb_forces(0.007);
+    let s = (-(0.007 - 0.002) / tau).exp();
+    // Pure arithmetic on the same expression: equal to round-off.
+    assert!(
+        (f[1] - 250.0 * s).abs() < 1e-9 && (f[3] - 240.0 * s).abs() < 1e-9,
+        "{f:?}"
+    );
+    assert!(f[0] == 0.0 && f[2] == 0.0, "{f:?}");
+    // The latched forces survive a save/restore.
+    let saved = sim.save_state();
+    let mut other = Simulation::new(&p, None, 0.0).unwrap();
+    other.restore_state(&saved).unwrap();
+    assert_eq!(other.model().amb_forces(0.007), f);
+}
+
+#[test]
+fn force_inputs_mode_ignores_a_drop_time_at_the_start_and_honours_a_later_one() {
+    let base = [("amb.mode", Value::String("forceInputs".into()))];
+    let sim = Simulation::new(&params(&base), None, 0.0).unwrap();
+    assert!(
+        !sim.dropped(),
+        "drop.time = 0 must not drop a rotor the inputs hold"
+    );
+    assert!(sim.warnings().iter().any(|w| w.contains("drop.time")));
+    let mut p = params(&base);
+    p.set("drop.time", r(0.0015)).unwrap();
+    let mut sim = Simulation::new(&p, None, 0.0).unwrap();
+    // A master's accumulated time lands a hair before the drop time: the drop shows there.
+    sim.step_to(0.0014999999999999998).unwrap();
+    assert!(sim.dropped());
+    // With the ideal hold (the paper's scenario) drop.time = 0 drops at once.
+    assert!(Simulation::new(&ParamValues::default(), None, 0.0)
+        .unwrap()
+        .dropped());
+}

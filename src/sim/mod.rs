@@ -84,16 +84,22 @@ impl Simulation {
         }
         let built = build::build(params, resource_dir)?;
         let mut model = built.model;
+        // A timed drop at or before the start drops at once with the ideal hold (the paper's
+        // scenario: drop.time = 0); with the AMB force inputs it is ignored, so that the
+        // controller acts until a later timed drop or the Boolean input `drop`.
         let drop_time = params.real("drop.time");
-        let mut timed_drop = if drop_time >= 0.0 {
-            Some(drop_time)
-        } else {
-            None
-        };
-        if let Some(td) = timed_drop {
-            if td <= start_time * (1.0 + TIME_EPS) + TIME_EPS {
-                model.drop_time = Some(start_time);
-                timed_drop = None;
+        let at_start = drop_time <= start_time + TIME_EPS * (1.0 + start_time.abs());
+        let mut timed_drop = None;
+        let mut warnings = built.warnings;
+        if drop_time >= 0.0 {
+            if !at_start {
+                timed_drop = Some(drop_time);
+            } else if model.ideal_hold {
+                model.latch_drop(start_time);
+            } else {
+                warnings.push(format!(
+                    "drop.time = {drop_time} s is not after the start time {start_time} s: ignored with amb.mode = forceInputs (the input 'drop' triggers the drop)"
+                ));
             }
         }
         Ok(Self {
@@ -104,7 +110,7 @@ impl Simulation {
             time: start_time,
             timed_drop,
             calculated: built.calculated,
-            warnings: built.warnings,
+            warnings,
         })
     }
 
@@ -168,7 +174,7 @@ impl Simulation {
     /// Sets the Boolean drop trigger; once true the drop latches (at the current time).
     pub fn set_drop(&mut self, value: bool) {
         if value && self.model.drop_time.is_none() {
-            self.model.drop_time = Some(self.time);
+            self.model.latch_drop(self.time);
             self.timed_drop = None;
         }
     }
@@ -195,11 +201,14 @@ impl Simulation {
             )));
         }
         if let Some(td) = self.timed_drop {
-            if td <= t_end {
+            // A drop time within round-off of the end time (a master's accumulated steps) is
+            // taken as the end time, so the drop shows at that communication point.
+            if td <= t_end + TIME_EPS * (1.0 + t_end.abs()) {
+                let td = td.min(t_end);
                 if td > self.time {
                     self.advance(td)?;
                 }
-                self.model.drop_time = Some(self.time);
+                self.model.latch_drop(self.time);
                 self.timed_drop = None;
             }
         }
@@ -276,12 +285,12 @@ impl Simulation {
 
     /// Length of [`Simulation::save_state`]'s vector.
     pub fn saved_state_len(&self) -> usize {
-        self.y.len() + 7 + INTERNAL_STATE_LEN
+        self.y.len() + 11 + INTERNAL_STATE_LEN
     }
 
     /// The whole dynamic state as values (for FMU get/set and serialization): time, the state
     /// vector, the drop time (NaN: not dropped), the timed drop (NaN: none), the four AMB inputs,
-    /// and the integrator's internal state.
+    /// the four AMB forces latched at the drop, and the integrator's internal state.
     pub fn save_state(&self) -> Vec<f64> {
         let mut v = Vec::with_capacity(self.saved_state_len());
         v.push(self.time);
@@ -289,6 +298,7 @@ impl Simulation {
         v.push(self.model.drop_time.unwrap_or(f64::NAN));
         v.push(self.timed_drop.unwrap_or(f64::NAN));
         v.extend_from_slice(&self.model.amb_inputs);
+        v.extend_from_slice(&self.model.drop_forces);
         v.extend_from_slice(&self.integrator.internal_state());
         v
     }
@@ -303,11 +313,15 @@ impl Simulation {
             )));
         }
         let n = self.y.len();
-        if !s[..=n].iter().all(|x| x.is_finite()) {
+        let finite_or_nan = |x: &f64| x.is_finite() || x.is_nan();
+        if !s[..=n].iter().all(|x| x.is_finite())
+            || !s[n + 1..n + 3].iter().all(finite_or_nan)
+            || !s[n + 3..n + 11].iter().all(|x| x.is_finite())
+        {
             return Err(SimError::Usage("state holds non-finite values".into()));
         }
         let mut internal = [0.0; INTERNAL_STATE_LEN];
-        internal.copy_from_slice(&s[n + 7..]);
+        internal.copy_from_slice(&s[n + 11..]);
         self.integrator
             .set_internal_state(internal)
             .map_err(|e| SimError::Usage(format!("integrator state: {e}")))?;
@@ -317,6 +331,7 @@ impl Simulation {
         self.model.drop_time = opt(s[n + 1]);
         self.timed_drop = opt(s[n + 2]);
         self.model.amb_inputs.copy_from_slice(&s[n + 3..n + 7]);
+        self.model.drop_forces.copy_from_slice(&s[n + 7..n + 11]);
         Ok(())
     }
 }

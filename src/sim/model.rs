@@ -106,8 +106,11 @@ pub struct DropModel {
     pub decay_time: f64,
     /// AMB force inputs `[amb1.Fx, amb1.Fy, amb2.Fx, amb2.Fy]` [N].
     pub amb_inputs: [f64; 4],
-    /// Time of the drop, once it happened.
+    /// Time of the drop, once it happened. Set it with [`DropModel::latch_drop`].
     pub drop_time: Option<f64>,
+    /// The AMB forces acting at the drop instant (`[amb1 x, amb1 y, amb2 x, amb2 y]`) [N]: what
+    /// decays afterwards. A failed AMB no longer follows its commands.
+    pub drop_forces: [f64; 4],
     /// Scratch: modal forces (allocated once).
     fx: Vec<f64>,
     fy: Vec<f64>,
@@ -153,6 +156,7 @@ impl DropModel {
             decay_time: 0.0,
             amb_inputs: [0.0; 4],
             drop_time: None,
+            drop_forces: [0.0; 4],
             fx: vec![0.0; n],
             fy: vec![0.0; n],
             gyro_scratch: vec![0.0; 4 * n],
@@ -184,7 +188,21 @@ impl DropModel {
         self.ideal_hold && self.drop_time.is_none()
     }
 
-    /// AMB forces acting at time t: `[amb1 x, amb1 y, amb2 x, amb2 y]`.
+    /// The AMBs fail at `t` (latching): records the time and the forces acting then.
+    pub fn latch_drop(&mut self, t: f64) {
+        if self.drop_time.is_none() {
+            self.drop_forces = if self.ideal_hold {
+                [0.0, self.hold_forces[0], 0.0, self.hold_forces[1]]
+            } else {
+                self.amb_inputs
+            };
+            self.drop_time = Some(t);
+        }
+    }
+
+    /// AMB forces acting at time t: `[amb1 x, amb1 y, amb2 x, amb2 y]`. Before the drop: none
+    /// with the ideal hold (the hold is kinematic), the inputs otherwise; after it, the forces of
+    /// the drop instant decaying as `e^{−(t−t_d)/τ}`, or none at once when τ = 0.
     pub fn amb_forces(&self, t: f64) -> [f64; 4] {
         match self.drop_time {
             None if self.ideal_hold => [0.0; 4],
@@ -194,11 +212,7 @@ impl DropModel {
                     return [0.0; 4];
                 }
                 let s = (-(t - td).max(0.0) / self.decay_time).exp();
-                let f = if self.ideal_hold {
-                    [0.0, self.hold_forces[0], 0.0, self.hold_forces[1]]
-                } else {
-                    self.amb_inputs
-                };
+                let f = self.drop_forces;
                 [f[0] * s, f[1] * s, f[2] * s, f[3] * s]
             }
         }

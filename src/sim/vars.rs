@@ -229,7 +229,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real("speed.initial", PAPER_SPEED, "rad/s", "rpm", Some(0.0), None,
         "rotor speed at the start and, with the ideal hold, until the drop"),
     real("drop.time", 0.0, "s", "", None, None,
-        "time at which the AMBs fail; negative: no timed drop, only the Boolean input drop triggers it"),
+        "time at which the AMBs fail; at or before the start: at once with amb.mode = idealHold, ignored with forceInputs; negative: never (only the Boolean input drop triggers it)"),
     real("drop.decayTime", 0.0, "s", "ms", Some(0.0), None,
         "time constant of the AMB force decay after the drop; 0 cuts the forces at once (the paper)"),
     enumeration("amb.mode", &AMB_MODE, "idealHold",
