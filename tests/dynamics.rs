@@ -644,9 +644,20 @@ fn bad_inputs_are_typed_errors_naming_the_parameter() {
     let e = p.set("modes.flexible", i(-2)).unwrap_err();
     println!("{e}");
     assert!(e.0.contains("modes.flexible"));
-    let e = err_of(&params(&[("modes.flexible", i(7))]));
+    // An odd count is refused when it is set (bending modes come in pairs).
+    let e = ParamValues::default()
+        .set("modes.flexible", i(7))
+        .unwrap_err();
     println!("{e}");
-    assert!(matches!(e, SimError::Model(_)) && e.to_string().contains("modes.flexible"));
+    assert!(
+        e.0.contains("modes.flexible") && e.0.contains("even"),
+        "{e}"
+    );
+    // A zero air gap or step is refused when set, not later.
+    for name in ["contact.airGap", "solver.step", "housing.mass"] {
+        let e = ParamValues::default().set(name, r(0.0)).unwrap_err();
+        assert!(e.0.contains(name) && e.0.contains("positive"), "{e}");
+    }
     let all = rotordrop::sim::bench::modes_available(&ParamValues::default()).unwrap() as i32;
     let e = err_of(&params(&[("modes.flexible", i(all + 2))]));
     println!("{e}");

@@ -574,6 +574,58 @@ fn serialized_state_continues_bit_identically_in_another_instance() {
 }
 
 #[test]
+fn deserialize_treats_its_fmu_state_argument_as_output_only() {
+    // FMI 2.0: fmi2DeSerializeFMUstate constructs a new copy and returns it; what the pointer
+    // held on entry is neither read nor overwritten (the reuse rule is fmi2GetFMUstate's).
+    let f = ready("deser-out");
+    run(&f, 3, H);
+    let mut a: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { lib().fmi2GetFMUstate(f.c, &mut a) }, OK);
+    let serialize = |s: fmi2FMUstate| {
+        let mut size = 0usize;
+        assert_eq!(
+            unsafe { lib().fmi2SerializedFMUstateSize(f.c, s, &mut size) },
+            OK
+        );
+        let mut bytes = vec![0 as fmi2Byte; size];
+        assert_eq!(
+            unsafe { lib().fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr(), size) },
+            OK
+        );
+        bytes
+    };
+    let a_bytes = serialize(a);
+    for k in 3..5 {
+        assert_eq!(f.step(k as f64 * H, H), OK);
+    }
+    let mut later: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { lib().fmi2GetFMUstate(f.c, &mut later) }, OK);
+    let later_bytes = serialize(later);
+    // Deserialize into a variable that still holds the live state A: a new handle, A intact.
+    let mut slot = a;
+    assert_eq!(
+        unsafe {
+            lib().fmi2DeSerializeFMUstate(f.c, later_bytes.as_ptr(), later_bytes.len(), &mut slot)
+        },
+        OK
+    );
+    assert_ne!(slot, a);
+    assert_eq!(serialize(a), a_bytes);
+    // A garbage (dangling) pointer in the slot is not dereferenced.
+    let mut garbage = 0x10 as fmi2FMUstate;
+    assert_eq!(
+        unsafe {
+            lib().fmi2DeSerializeFMUstate(f.c, a_bytes.as_ptr(), a_bytes.len(), &mut garbage)
+        },
+        OK
+    );
+    assert_ne!(garbage, 0x10 as fmi2FMUstate);
+    for mut s in [a, later, slot, garbage] {
+        assert_eq!(unsafe { lib().fmi2FreeFMUstate(f.c, &mut s) }, OK);
+    }
+}
+
+#[test]
 fn serialized_states_of_wrong_size_or_version_are_rejected_with_a_log_line() {
     let f = ready("badser");
     let mut s: fmi2FMUstate = std::ptr::null_mut();

@@ -8,7 +8,7 @@ use std::ffi::c_char;
 use fmi_sys::fmi2::*;
 
 use super::fmu_state::FmuState;
-use super::guard::{self, guard, opt_str, out, put, slice, slice_mut, FmiError, FmiResult};
+use super::guard::{self, guard, out, put, slice, slice_mut, utf8_arg, FmiError, FmiResult};
 use super::state::Func;
 
 type Vr = fmi2ValueReference;
@@ -35,8 +35,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             on != 0,
             &unsafe { slice(cats, n, "categories")? }
                 .iter()
-                .map(|&p| unsafe { opt_str(p) })
-                .collect::<Vec<_>>(),
+                .map(|&p| unsafe { utf8_arg(p, "a log category") })
+                .collect::<FmiResult<Vec<_>>>()?,
         )
     })
 }
@@ -211,8 +211,8 @@ pub unsafe extern "C" fn fmi2SetString(
             unsafe { slice(vr, n, "vr[]")? },
             &unsafe { slice(value, n, "value[]")? }
                 .iter()
-                .map(|&p| unsafe { opt_str(p) })
-                .collect::<Vec<_>>(),
+                .map(|&p| unsafe { utf8_arg(p, "a string value") })
+                .collect::<FmiResult<Vec<_>>>()?,
         )
     })
 }
@@ -293,16 +293,17 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     })
 }
 
-/// Copies `data` into `buf`, which must be exactly as large (size checked before writing).
+/// Copies `data` into the start of `buf`, which must be at least as large (size checked before
+/// writing; the header carries the length, so trailing bytes are harmless).
 fn write_serialized(data: Vec<u8>, buf: &mut [u8]) -> FmiResult {
-    if buf.len() != data.len() {
+    if buf.len() < data.len() {
         return Err(FmiError::usage(format!(
             "size is {} bytes, the state needs {} (fmi2SerializedFMUstateSize)",
             buf.len(),
             data.len()
         )));
     }
-    buf.copy_from_slice(&data);
+    buf[..data.len()].copy_from_slice(&data);
     Ok(())
 }
 
@@ -314,10 +315,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     s: *mut fmi2FMUstate,
 ) -> fmi2Status {
     guard(c, Func::DeSerializeFMUstate, |_| unsafe {
-        store_state(
-            s,
-            FmuState::deserialize(slice(bytes as *const u8, size, "serializedState")?)?,
-        )
+        // `*FMUstate` is output only here (the reuse rule is fmi2GetFMUstate's): always a new
+        // copy, never a read of what the pointer held on entry.
+        let state = FmuState::deserialize(slice(bytes as *const u8, size, "serializedState")?)?;
+        let slot = out(s, "FMUstate")?;
+        *slot = Box::into_raw(Box::new(state)) as fmi2FMUstate;
+        Ok(())
     })
 }
 

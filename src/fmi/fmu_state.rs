@@ -18,7 +18,7 @@ use super::guard::{FmiError, FmiResult};
 use super::instance::Values;
 use super::model_description::guid;
 use super::state::Mode;
-use crate::sim::vars::{ParamValues, Value, INPUTS, PARAMETERS};
+use crate::sim::vars::{ParamValues, Value, CALCULATED, INPUTS, PARAMETERS};
 
 /// Marks a live FmuState (checked before a pointer from the importer is used).
 const STATE_MAGIC: u64 = 0x5244_4653_5441_5445; // "RDFSTATE"
@@ -121,14 +121,16 @@ impl FmuState {
             )));
         }
         let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
-        if len != (bytes.len() - HEADER_LEN) as u64 {
+        // A buffer may be longer than the state (fmi2SerializeFMUstate accepts one that is at
+        // least as large); the header's length says where the state ends.
+        if len > (bytes.len() - HEADER_LEN) as u64 {
             return Err(bad(format!(
                 "header says {len} payload bytes, the buffer holds {}",
                 bytes.len() - HEADER_LEN
             )));
         }
         let mut r = Reader {
-            b: &bytes[HEADER_LEN..],
+            b: &bytes[HEADER_LEN..HEADER_LEN + len as usize],
             pos: 0,
         };
         let parse = |r: &mut Reader| -> Result<FmuState, String> {
@@ -149,7 +151,16 @@ impl FmuState {
                 last_step_status: r.u32()?,
                 ..Values::default()
             };
+            if !v.start_time.is_finite() || !v.last_successful_time.is_finite() {
+                return Err("non-finite times".into());
+            }
+            if v.last_step_status > fmi_sys::fmi2::fmi2Status_fmi2Pending {
+                return Err(format!("unknown step status {}", v.last_step_status));
+            }
             v.inputs = r.f64s()?;
+            if v.inputs.iter().any(|x| !x.is_finite()) {
+                return Err("non-finite inputs".into());
+            }
             if v.inputs.len() != INPUTS.len() {
                 return Err(format!(
                     "{} inputs, the model has {}",
@@ -177,6 +188,12 @@ impl FmuState {
             }
             v.params = params;
             v.calculated = r.opt_f64s()?;
+            if v.calculated
+                .as_ref()
+                .is_some_and(|c| c.len() != CALCULATED.len())
+            {
+                return Err("calculated parameters of the wrong length".into());
+            }
             let sim = r.opt_f64s()?;
             if r.pos != r.b.len() {
                 return Err(format!("{} trailing bytes", r.b.len() - r.pos));
@@ -297,9 +314,14 @@ mod tests {
     fn wrong_sizes_versions_and_magic_are_rejected() {
         let b = sample().serialize();
         assert!(FmuState::deserialize(&b[..b.len() - 1]).is_err());
+        // A larger buffer than the state is fine (the header carries the length) ...
         let mut longer = b.clone();
         longer.push(0);
-        assert!(FmuState::deserialize(&longer).is_err());
+        assert_eq!(FmuState::deserialize(&longer).unwrap(), sample());
+        // ... but a header claiming more than the buffer holds is not.
+        let mut claims_more = b.clone();
+        claims_more[12] = claims_more[12].wrapping_add(1);
+        assert!(FmuState::deserialize(&claims_more).is_err());
         let mut v2 = b.clone();
         v2[8] = 2;
         assert!(FmuState::deserialize(&v2)

@@ -190,6 +190,22 @@ pub unsafe fn opt_str<'a>(p: *const c_char) -> Option<&'a str> {
     }
 }
 
+/// A C string argument that must be UTF-8: `None` for NULL, an error naming `what` for bytes that
+/// are not UTF-8 (nothing is silently replaced).
+///
+/// # Safety
+/// `p` is NULL or points to a NUL-terminated string valid for the call.
+pub unsafe fn utf8_arg<'a>(p: *const c_char, what: &str) -> FmiResult<Option<&'a str>> {
+    if p.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: see above.
+    let c = unsafe { CStr::from_ptr(p) };
+    c.to_str()
+        .map(Some)
+        .map_err(|e| FmiError::usage(format!("{what} is not valid UTF-8 ({e})")))
+}
+
 /// `n` elements at `p` (n = 0: empty, whatever `p`); NULL with n > 0 is an error naming `what`.
 ///
 /// # Safety

@@ -16,7 +16,7 @@ use super::guard::{FmiError, FmiResult};
 use super::model_description::guid;
 use super::state::Mode;
 use super::variables::{by_value_reference, Access, Causality, Source, Variable};
-use super::{uri, Category, LOG_CATEGORIES, N_CATEGORIES, TIME_TOLERANCE};
+use super::{time_tolerance, uri, Category, LOG_CATEGORIES, N_CATEGORIES};
 use crate::sim::vars::{self, ParamValues, Value, CALCULATED, INPUTS, OUTPUTS};
 use crate::sim::{calculated_parameters, SimError, Simulation};
 
@@ -41,7 +41,11 @@ pub struct Logger {
 impl Logger {
     fn new(functions: &fmi2CallbackFunctions, name: &str, logging_on: bool) -> Self {
         let mut enabled = [logging_on; N_CATEGORIES];
-        // errors are reported unless a category list switches them off explicitly
+        // Warnings, discards and errors are reported unless a category list switches them off
+        // explicitly: a discarded step or a near-unstable step size must say why even when the
+        // importer did not ask for debug logging (fmpy's default).
+        enabled[Category::StatusWarning as usize] = true;
+        enabled[Category::StatusDiscard as usize] = true;
         enabled[Category::StatusError as usize] = true;
         enabled[Category::StatusFatal as usize] = true;
         Self {
@@ -319,12 +323,22 @@ impl Instance {
         if self.sim.is_some() {
             return Ok(());
         }
-        let mut sim = Simulation::new(
-            &self.values.params,
-            self.resource_dir(),
-            self.values.start_time,
-        )
-        .map_err(|e| FmiError::usage(format!("the model cannot be built: {e}")))?;
+        // fmi2SetupExperiment's tolerance, when defined, is the adaptive method's relative
+        // tolerance (it overrides solver.tolerance); RK4 has none to apply.
+        let params = model_params(&self.values)?;
+        if let Some(tol) = self.values.tolerance {
+            if params.item("solver.method") == "adaptive" {
+                self.event(&format!(
+                    "solver.tolerance = {tol} from fmi2SetupExperiment"
+                ));
+            } else {
+                self.event(&format!(
+                    "fmi2SetupExperiment tolerance {tol} not used: solver.method = rk4 has a fixed step"
+                ));
+            }
+        }
+        let mut sim = Simulation::new(&params, self.resource_dir(), self.values.start_time)
+            .map_err(|e| FmiError::usage(format!("the model cannot be built: {e}")))?;
         for (i, spec) in INPUTS.iter().enumerate() {
             let x = self.values.inputs[i];
             if spec.boolean {
@@ -636,14 +650,15 @@ impl Instance {
             )));
         }
         let now = self.time();
-        if !t.is_finite() || (t - now).abs() > TIME_TOLERANCE {
+        if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
             return Err(FmiError::usage(format!(
-                "currentCommunicationPoint {t} does not match the FMU's time {now} (tolerance {TIME_TOLERANCE} s)"
+                "currentCommunicationPoint {t} does not match the FMU's time {now} (tolerance {} s)",
+                time_tolerance(now)
             )));
         }
         let mut target = t + h;
         if let Some(stop) = self.values.stop_time {
-            if target > stop + TIME_TOLERANCE {
+            if target > stop + time_tolerance(stop) {
                 return Err(FmiError::usage(format!(
                     "step to {target} s would pass the stop time {stop} s"
                 )));
@@ -651,14 +666,11 @@ impl Instance {
             target = target.min(stop.max(now));
         }
         let target = target.max(now);
-        let was_dropped = self
-            .outputs
-            .as_ref()
-            .map(|o| o[vars::Output::DROPPED as usize] != 0.0);
         let sim = self
             .sim
             .as_mut()
             .ok_or_else(|| FmiError::failed("no model (internal)"))?;
+        let was_dropped = sim.dropped();
         self.outputs = None;
         match sim.step_to(target) {
             Ok(()) => {
@@ -690,8 +702,10 @@ impl Instance {
                 OUTPUTS[i].name
             )));
         }
-        if was_dropped == Some(false) && out[vars::Output::DROPPED as usize] != 0.0 {
-            self.event(&format!("drop: the AMBs failed before t = {target} s"));
+        if !was_dropped && out[vars::Output::DROPPED as usize] != 0.0 {
+            self.event(&format!(
+                "drop: the AMBs failed in the step to t = {target} s"
+            ));
         }
         Ok(())
     }
@@ -715,18 +729,13 @@ impl Instance {
         match &s.sim {
             None => self.sim = None,
             Some(state) => {
-                let reuse = self
-                    .sim
-                    .as_ref()
-                    .is_some_and(|sim| *sim.params() == s.values.params);
+                let params = model_params(&s.values)?;
+                let reuse = self.sim.as_ref().is_some_and(|sim| *sim.params() == params);
                 if !reuse {
-                    let sim =
-                        Simulation::new(&s.values.params, self.resource_dir(), s.values.start_time)
-                            .map_err(|e| {
-                                FmiError::failed(format!(
-                                    "FMU state: the model cannot be rebuilt: {e}"
-                                ))
-                            })?;
+                    let sim = Simulation::new(&params, self.resource_dir(), s.values.start_time)
+                        .map_err(|e| {
+                            FmiError::failed(format!("FMU state: the model cannot be rebuilt: {e}"))
+                        })?;
                     self.sim = Some(sim);
                 }
                 if let Some(sim) = &mut self.sim {
@@ -756,4 +765,18 @@ impl Variable {
             _ => None,
         }
     }
+}
+
+/// The parameters the model is built with: the instance's, with fmi2SetupExperiment's tolerance
+/// (when defined) as the adaptive method's relative tolerance, overriding solver.tolerance.
+fn model_params(values: &Values) -> FmiResult<ParamValues> {
+    let mut params = values.params.clone();
+    if let Some(tol) = values.tolerance {
+        if params.item("solver.method") == "adaptive" {
+            params
+                .set("solver.tolerance", Value::Real(tol))
+                .map_err(|e| FmiError::usage(format!("fmi2SetupExperiment tolerance: {e}")))?;
+        }
+    }
+    Ok(params)
 }

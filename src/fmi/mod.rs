@@ -112,3 +112,9 @@ impl Category {
 /// `currentCommunicationPoint` must be within this of the FMU's time. 1 ns is a thousandth of
 /// the shortest sensible communication step (1 µs) and far above the drift of summing steps.
 pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// The tolerance on a time `t` [s]: [`TIME_TOLERANCE`], or a few ulps of `t` where that is larger
+/// (beyond about 1e7 s a master's round-off exceeds 1 ns).
+pub fn time_tolerance(t: f64) -> f64 {
+    TIME_TOLERANCE.max(8.0 * f64::EPSILON * t.abs())
+}

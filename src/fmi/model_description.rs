@@ -209,9 +209,32 @@ fn generate_with_guid(guid: &str) -> String {
     }
     out.push_str("  </ModelVariables>\n");
 
+    // Direct feedthrough: only `dropped` follows an input (`drop`) within a communication point;
+    // every other output changes only through fmi2DoStep, so it depends on no input
+    // (dependencies="" — without the attribute a master would see an algebraic loop through
+    // any AMB controller).
+    let drop_input = vars
+        .iter()
+        .find(|v| v.causality == Causality::Input && v.name == "drop")
+        .map(|v| v.index());
     out.push_str("  <ModelStructure>\n    <Outputs>\n");
     for v in outputs() {
-        let _ = writeln!(out, "      <Unknown index=\"{}\"/>", v.index());
+        match (v.name, drop_input) {
+            ("dropped", Some(d)) => {
+                let _ = writeln!(
+                    out,
+                    "      <Unknown index=\"{}\" dependencies=\"{d}\" dependenciesKind=\"dependent\"/>",
+                    v.index()
+                );
+            }
+            _ => {
+                let _ = writeln!(
+                    out,
+                    "      <Unknown index=\"{}\" dependencies=\"\"/>",
+                    v.index()
+                );
+            }
+        }
     }
     out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
     for v in initial_unknowns() {

@@ -9,10 +9,12 @@ use std::path::PathBuf;
 
 /// Decodes a `file:` URI to a path, or says why it cannot.
 pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
-    let rest = uri
-        .strip_prefix("file:")
-        .or_else(|| uri.strip_prefix("FILE:"))
-        .ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
+    // The scheme is case-insensitive (RFC 3986 §3.1); a query or fragment is not part of the path.
+    let rest = match uri.get(..5) {
+        Some(scheme) if scheme.eq_ignore_ascii_case("file:") => &uri[5..],
+        _ => return Err(format!("resource location '{uri}' is not a file: URI")),
+    };
+    let rest = rest.split(['?', '#']).next().unwrap_or("");
     let path = if let Some(after) = rest.strip_prefix("//") {
         // authority present: empty or localhost
         let (host, path) = match after.find('/') {

@@ -195,6 +195,19 @@ const fn enumeration(
 /// 15 000 rpm in rad/s, the paper's initial speed (§3.2).
 pub const PAPER_SPEED: f64 = 15_000.0 * std::f64::consts::PI / 30.0;
 
+/// Parameters whose value must be strictly positive (their `min` of 0 is exclusive): checked when
+/// they are set, so that an FMU's fmi2SetReal already refuses 0.
+pub static STRICTLY_POSITIVE: &[&str] = &[
+    "housing.mass",
+    "contact.airGap",
+    "contact.stiffness",
+    "solver.step",
+    "solver.tolerance",
+];
+
+/// Integer parameters that must be even (bending modes come in pairs, one per plane).
+pub static EVEN: &[&str] = &["modes.flexible"];
+
 /// All parameters. Order is the order of the variables in modelDescription.xml.
 pub static PARAMETERS: &[ParamSpec] = &[
     ParamSpec {
@@ -594,6 +607,11 @@ impl ParamValues {
                     "parameter '{name}' must be finite, got {x}"
                 )));
             }
+            if x <= 0.0 && STRICTLY_POSITIVE.contains(&name) {
+                return Err(ParamError(format!(
+                    "parameter '{name}' = {x} must be positive"
+                )));
+            }
             if let Some(min) = spec.min {
                 if x < min {
                     return Err(ParamError(format!(
@@ -621,6 +639,11 @@ impl ParamValues {
             }
             (Kind::Integer, Value::Integer(i)) => {
                 check_range(i as f64)?;
+                if i % 2 != 0 && EVEN.contains(&name) {
+                    return Err(ParamError(format!(
+                        "parameter '{name}' = {i} must be even (one mode per bending plane)"
+                    )));
+                }
                 Value::Integer(i)
             }
             (Kind::Boolean, Value::Boolean(b)) => Value::Boolean(b),
