@@ -101,6 +101,19 @@ mod tests {
     }
 
     #[test]
+    fn scheme_is_case_insensitive_and_query_and_fragment_are_not_the_path() {
+        let want = std::path::PathBuf::from("/tmp/res");
+        for uri in ["FiLe:///tmp/res", "file:///tmp/res?x=1", "file:///tmp/res#frag"] {
+            assert_eq!(file_uri_to_path(uri).unwrap(), want, "{uri}");
+        }
+        // An encoded '?' is part of the name.
+        assert_eq!(
+            file_uri_to_path("file:///tmp/a%3Fb").unwrap(),
+            std::path::PathBuf::from("/tmp/a?b")
+        );
+    }
+
+    #[test]
     fn remote_hosts_relative_paths_and_bad_escapes_are_rejected() {
         assert!(file_uri_to_path("file://server/share").is_err());
         assert!(file_uri_to_path("http://x/y").is_err());
