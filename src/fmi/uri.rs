@@ -103,7 +103,11 @@ mod tests {
     #[test]
     fn scheme_is_case_insensitive_and_query_and_fragment_are_not_the_path() {
         let want = std::path::PathBuf::from("/tmp/res");
-        for uri in ["FiLe:///tmp/res", "file:///tmp/res?x=1", "file:///tmp/res#frag"] {
+        for uri in [
+            "FiLe:///tmp/res",
+            "file:///tmp/res?x=1",
+            "file:///tmp/res#frag",
+        ] {
             assert_eq!(file_uri_to_path(uri).unwrap(), want, "{uri}");
         }
         // An encoded '?' is part of the name.
