@@ -142,7 +142,9 @@ def main(argv=None):
                  "We think the passage is too fast for the lightly damped mode to build up (ζ1 = 0.164 %: half-power band "
                  f"2ζf1 ≈ {2 * 0.00164 * f1:.1f} Hz, crossed in well under its build-up time 1/(ζω1) ≈ "
                  f"{1 / (0.00164 * 2 * 3.14159 * f1):.2f} s), and the rotor rests in contact, so the supported rotor "
-                 "(Fig. 9) rather than the free-free one responds. Whole-run overall peak: "
+                 "(Fig. 9) rather than the free-free one responds: on the resting contact the first bending mode sits "
+                 "near 220 Hz (row 'Fig. 9 at the resting rotor-ring contact'), above the 208 Hz starting speed, so the "
+                 "unbalance never crosses it. Whole-run overall peak: "
                  + (f"{peak['speed_hz']:.1f} Hz at {peak['time_s']:.2f} s (drop transient)" if peak else "n/a")))
     sp = [p[0] for p in s78["spectral_peaks"]]
     near55 = min(sp, key=lambda x: abs(x - 55)) if sp else float("nan")
@@ -158,6 +160,17 @@ def main(argv=None):
                  ", ".join(f"{x:.1f}" for x in fk) + " Hz", yes(fk[0] > 197.0),
                  "" if fk[0] > 197.0 else "the CLI's map puts the bearings' support stiffness at both retainer stations; "
                  "at 3e8 N/m the first two modes are rigid-body modes on the supports, below f1"))
+    fc = s9.get("frequencies_at_contact_hz")
+    if fc:
+        bend = [x for x in fc if x > 150.0]
+        ok9c = bool(bend) and bend[0] > 197.0
+        rigid = [x for x in fc if x <= 150.0]
+        rows.append((f"Fig. 9 at the resting rotor-ring contact ({s9['contact_stiffness']:.1e} N/m): first bending "
+                     "mode above 197 Hz",
+                     "> 197 Hz", ", ".join(f"{x:.1f}" for x in fc) + " Hz", yes(ok9c),
+                     ("" if ok9c else "the contact support does not lift the first bending mode above 197 Hz; ")
+                     + "the rigid-body modes on the contact, " + ", ".join(f"{x:.0f}" for x in rigid)
+                     + " Hz, are what the paper's 55/60 Hz spectral peaks would be; ours differ (unknown geometry)"))
     pk = {c["clearance"]: c["peak_force_N"] for c in s12["cases"]}
     order = ["zero", "C2", "normal", "C3"]
     mono = all(pk[b] >= pk[a] for a, b in zip(order, order[1:]))
