@@ -375,7 +375,3 @@ pub fn run(fmu: &Fmu, n: usize, h: f64) -> Vec<f64> {
     fmu.real_outputs()
 }
 
-/// Is src/sim still the interim placeholder (time only, zero outputs)?
-pub fn sim_is_interim() -> bool {
-    std::fs::read_to_string(root().join("src/sim/mod.rs")).is_ok_and(|s| s.contains("INTERIM"))
-}

@@ -12,11 +12,6 @@ def fmu_file() -> pathlib.Path:
     return pathlib.Path(p) if p else ROOT / "target" / "fmu" / "RotorDrop.fmu"
 
 
-def sim_is_interim() -> bool:
-    """src/sim is still the placeholder with zero outputs (see src/sim/mod.rs)."""
-    return "INTERIM" in (ROOT / "src" / "sim" / "mod.rs").read_text(encoding="utf-8")
-
-
 @pytest.fixture(scope="session")
 def fmu() -> str:
     p = fmu_file()

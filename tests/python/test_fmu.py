@@ -12,7 +12,6 @@ from fmpy import simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from conftest import sim_is_interim
 
 SHORT = 2e-3  # s: long enough for the drop to start, short enough for a quick test
 
@@ -52,7 +51,6 @@ def test_default_experiment_runs_with_all_outputs_finite(fmu, md):
         assert np.all(np.isfinite(r[name].astype(float))), name
 
 
-@pytest.mark.skipif(sim_is_interim(), reason="src/sim/mod.rs is INTERIM: zero outputs, no contact yet")
 def test_default_experiment_drops_the_rotor_onto_rb2(fmu, md):
     r = simulate_fmu(fmu, output=_outputs(md))
     assert r["dropped"][-1]
