@@ -15,9 +15,10 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 FMU = os.environ.get("ROTORDROP_FMU", os.path.join(ROOT, "target", "fmu", "RotorDrop.fmu"))
 
-pytest.importorskip("pythonfmu")
+import pythonfmu  # noqa: E402,F401  (scripts/requirements.txt installs it; missing is a failure)
+
 if not os.path.exists(FMU):
-    pytest.skip(f"no FMU at {FMU}", allow_module_level=True)
+    raise FileNotFoundError(f"no FMU at {FMU}: build it with ./scripts/build_fmu.sh")
 
 import amb_cosim  # noqa: E402
 import amb_stability  # noqa: E402

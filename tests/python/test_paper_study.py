@@ -162,7 +162,7 @@ def rotordrop_cli():
         for profile in ("release", "debug"):  # scripts/test.sh builds the debug CLI
             if d and (pathlib.Path(d) / profile / "rotordrop").exists():
                 return str(pathlib.Path(d) / profile / "rotordrop")
-    pytest.skip("rotordrop CLI not built (cargo build --release --bin rotordrop)")
+    pytest.fail("rotordrop CLI not built (cargo build --release --bin rotordrop; scripts/test.sh builds it)")
 
 
 def test_fig9_critical_speed_map_quick(tmp_path):
