@@ -374,4 +374,3 @@ pub fn run(fmu: &Fmu, n: usize, h: f64) -> Vec<f64> {
     }
     fmu.real_outputs()
 }
-
