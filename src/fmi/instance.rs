@@ -124,6 +124,8 @@ pub struct Instance {
     sim: Option<Simulation>,
     /// Outputs of `sim` at its current state (`None`: to be recomputed).
     outputs: Option<Vec<f64>>,
+    /// The storage of an invalidated `outputs`, reused by the next computation.
+    output_buffer: Vec<f64>,
     /// Strings returned by the last fmi2GetString (valid until the next call).
     strings: Vec<CString>,
 }
@@ -204,6 +206,7 @@ impl Instance {
             values: Values::default(),
             sim: None,
             outputs: None,
+            output_buffer: Vec::new(),
             strings: Vec::new(),
         });
         inst.event(&format!(
@@ -308,7 +311,7 @@ impl Instance {
         self.mode = Mode::Instantiated;
         self.values = Values::default();
         self.sim = None;
-        self.outputs = None;
+        self.invalidate_outputs();
         self.strings.clear();
         self.event("reset: back to the state after instantiation");
         Ok(())
@@ -353,14 +356,14 @@ impl Instance {
             self.log(fmi2Status_fmi2Warning, Category::StatusWarning, w);
         }
         self.sim = Some(sim);
-        self.outputs = None;
+        self.invalidate_outputs();
         Ok(())
     }
 
     /// Parameters changed: the model and the cached calculated parameters are stale.
     fn invalidate_model(&mut self) {
         self.sim = None;
-        self.outputs = None;
+        self.invalidate_outputs();
         self.values.calculated = None;
     }
 
@@ -383,10 +386,19 @@ impl Instance {
         Ok(self.values.calculated.as_deref().unwrap_or(&[]))
     }
 
+    /// Marks the cached outputs stale, keeping their storage for reuse.
+    fn invalidate_outputs(&mut self) {
+        if let Some(v) = self.outputs.take() {
+            self.output_buffer = v;
+        }
+    }
+
     fn outputs(&mut self) -> FmiResult<&[f64]> {
         if self.outputs.is_none() {
             self.ensure_sim()?;
-            let mut out = vec![0.0; OUTPUTS.len()];
+            // Reuse the previous step's buffer: no allocation per communication step.
+            let mut out = std::mem::take(&mut self.output_buffer);
+            out.resize(OUTPUTS.len(), 0.0);
             if let Some(sim) = &self.sim {
                 sim.outputs(&mut out);
             }
@@ -585,7 +597,7 @@ impl Instance {
                 }
             }
             if !touched_inputs.is_empty() {
-                self.outputs = None;
+                self.invalidate_outputs();
             }
         }
         self.values.inputs = inputs;
@@ -666,12 +678,12 @@ impl Instance {
             target = target.min(stop.max(now));
         }
         let target = target.max(now);
+        self.invalidate_outputs();
         let sim = self
             .sim
             .as_mut()
             .ok_or_else(|| FmiError::failed("no model (internal)"))?;
         let was_dropped = sim.dropped();
-        self.outputs = None;
         match sim.step_to(target) {
             Ok(()) => {
                 self.values.last_successful_time = sim.time();
@@ -694,15 +706,26 @@ impl Instance {
                 return Err(FmiError::failed(format!("step to {target} s failed: {e}")));
             }
         }
-        let out = self.outputs()?.to_vec();
-        if let Some((i, x)) = out.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        // Read what is needed from the cached outputs without copying them (no allocation here
+        // beyond the cache itself).
+        let (bad, dropped_now) = {
+            let out = self.outputs()?;
+            (
+                out.iter()
+                    .enumerate()
+                    .find(|(_, x)| !x.is_finite())
+                    .map(|(i, &x)| (i, x)),
+                out[vars::Output::DROPPED as usize] != 0.0,
+            )
+        };
+        if let Some((i, x)) = bad {
             self.values.last_step_status = fmi2Status_fmi2Error;
             return Err(FmiError::failed(format!(
                 "output '{}' is {x} at t = {target} s",
                 OUTPUTS[i].name
             )));
         }
-        if !was_dropped && out[vars::Output::DROPPED as usize] != 0.0 {
+        if !was_dropped && dropped_now {
             self.event(&format!(
                 "drop: the AMBs failed in the step to t = {target} s"
             ));
@@ -747,7 +770,7 @@ impl Instance {
         }
         self.values = s.values.clone();
         self.mode = s.mode;
-        self.outputs = None;
+        self.invalidate_outputs();
         self.event(&format!(
             "FMU state restored (state {:?}, t = {} s)",
             self.mode,
