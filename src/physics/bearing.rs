@@ -15,6 +15,7 @@
 
 use std::f64::consts::PI;
 
+use super::fastmath::{sin_cos, FixedPow};
 use super::{check, PhysicsError};
 
 /// Load floor Q_f [N] added to the dry Hertz ball load when the film is evaluated: it keeps the
@@ -541,6 +542,26 @@ pub struct BallBearing {
     cos_offsets: Vec<f64>,
     sin_offsets: Vec<f64>,
     catalogue: CatalogueUnits,
+    /// The fixed powers of the right-hand side's hot path (see [`super::fastmath`]).
+    powers: HotPowers,
+}
+
+/// `x^0.67` (film speed term), `x^(2/3)` (Eq. 15) and `x^0.55` (Eq. 16), tabulated once.
+#[derive(Debug, Clone, PartialEq)]
+struct HotPowers {
+    film_speed: FixedPow,
+    viscous: FixedPow,
+    load: FixedPow,
+}
+
+impl HotPowers {
+    fn new() -> Self {
+        HotPowers {
+            film_speed: FixedPow::new(0.67),
+            viscous: FixedPow::new(2.0 / 3.0),
+            load: FixedPow::new(0.55),
+        }
+    }
 }
 
 impl BallBearing {
@@ -633,6 +654,7 @@ impl BallBearing {
             cos_offsets,
             sin_offsets,
             catalogue: catalogue_units(spec, lubricant),
+            powers: HotPowers::new(),
         };
         check::positive("BallBearing.stiffness (derived K_tot)", bearing.stiffness)?;
         Ok(bearing)
@@ -726,7 +748,7 @@ impl BallBearing {
         if u_eff <= 0.0 {
             return 0.0;
         }
-        self.film_coefficient * u_eff.powf(0.67)
+        self.film_coefficient * self.powers.film_speed.eval(u_eff)
     }
 
     /// Ball forces and bearing damping, Eqs. (4), (11)–(13).
@@ -762,7 +784,7 @@ impl BallBearing {
         if e_abs + h_max <= self.half_clearance {
             return out;
         }
-        let (s, c) = cage_angle.sin_cos();
+        let (s, c) = sin_cos(cage_angle);
         // e in the cage frame: e_r,i = a cos(2πi/z) + b sin(2πi/z).
         let a = e[0] * c + e[1] * s;
         let b = e[1] * c - e[0] * s;
@@ -824,7 +846,7 @@ impl BallBearing {
     pub fn elastic_energy(&self, e: [f64; 2], cage_angle: f64, ring_speed: f64) -> f64 {
         let speed_factor = self.film_speed_factor(ring_speed);
         let h_max = speed_factor * self.floor_factor;
-        let (s, c) = cage_angle.sin_cos();
+        let (s, c) = sin_cos(cage_angle);
         let a = e[0] * c + e[1] * s;
         let b = e[1] * c - e[0] * s;
         let k = self.stiffness;
@@ -851,12 +873,10 @@ impl BallBearing {
         // (2000^(2/3) = 158.74 ≠ 160, a 0.8 % step): taking the larger of the two makes T_1
         // continuous, with a kink only.
         let vn = cu.viscosity_cst * speed_rpm;
-        // x^(2/3) as cbrt(x)²: a third of the cost of powf in the right-hand side.
-        let cb = vn.cbrt();
-        let t1 = cu.t1_factor * (cb * cb).max(160.0);
+        let t1 = cu.t1_factor * self.powers.viscous.eval(vn).max(160.0);
         // Eq. (16).
         let f = non_negative_or_nan(radial_load_n);
-        let t2 = cu.t2_factor * f * (f * cu.inv_static_load_rating).powf(0.55);
+        let t2 = cu.t2_factor * f * self.powers.load.eval(f * cu.inv_static_load_rating);
         // Eq. (17).
         t1 + t2 + cu.t3
     }

@@ -17,6 +17,7 @@
 pub mod aero;
 pub mod bearing;
 pub mod contact;
+pub mod fastmath;
 pub mod friction;
 
 use std::fmt;

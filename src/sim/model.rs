@@ -28,6 +28,7 @@ use crate::integrate::OdeSystem;
 use crate::physics::aero::AeroTorque;
 use crate::physics::bearing::BallBearing;
 use crate::physics::contact::{ContactState, RingContact};
+use crate::physics::fastmath::sin_cos;
 use crate::physics::friction::FrictionModel;
 use crate::rotor::ModalRotor;
 
@@ -370,7 +371,7 @@ impl OdeSystem for DropModel {
         // Modal forces.
         let amb = self.amb_forces(t);
         let (ub_x, ub_y) = if self.unbalance_me != 0.0 {
-            let (s, c) = (y[ia] + self.unbalance_angle).sin_cos();
+            let (s, c) = sin_cos(y[ia] + self.unbalance_angle);
             let w2 = omega * omega;
             (
                 self.unbalance_me * (w2 * c + omega_dot * s),

@@ -1,0 +1,278 @@
+//! Fast, accurate replacements for the few transcendental functions on the right-hand side's hot
+//! path: `x^p` for a fixed exponent p, and `sin_cos`.
+//!
+//! The drop model's right-hand side runs some 30 000 times per simulated 0.1 s; before these,
+//! `powf` (film speed term u^0.67, Eq. 12 via Hamrock–Dowson; load term (F/C₀)^0.55, Eq. 16),
+//! `cbrt` ((ν₀n)^(2/3), Eq. 15) and `sin_cos` (cage angle, unbalance phase) took about a quarter
+//! of it. Both replacements are deterministic (no libm, same bits on every machine), allocate
+//! nothing per call, and are tested against `std` below:
+//! - [`FixedPow`]: relative error below 1e-12 for every positive normal x, continuous with a
+//!   continuous derivative (a cubic Hermite interpolant of m^p on the mantissa, exact at its 257
+//!   nodes, times an exact power of two per binary exponent);
+//! - [`sin_cos`]: absolute error below 1e-15 for |x| ≤ 1e5 rad (Cody–Waite reduction by π/2 in
+//!   three parts, Taylor polynomials on [−π/4, π/4]); larger arguments go to `std`.
+
+use std::f64::consts::FRAC_PI_2;
+
+/// Mantissa intervals of [`FixedPow`]: the Hermite error bound `max|f⁗| h⁴ / 384` with
+/// h = 1/256 is below 3e-12·|p(p−1)(p−2)(p−3)| relative, i.e. < 1e-12 for |p| ≤ 1.
+const MANTISSA_INTERVALS: usize = 256;
+/// Binary exponents e of x = m·2^e covered by the table; outside it [`FixedPow::eval`] calls
+/// `powf` (|x| beyond 2^±60 does not occur in the model; it stays correct there, only slower).
+const EXP_MIN: i32 = -60;
+const EXP_MAX: i32 = 60;
+const EXP_COUNT: usize = (EXP_MAX - EXP_MIN + 1) as usize;
+/// log2 of [`MANTISSA_INTERVALS`]: the table index is the top 8 of the 52 mantissa bits.
+const INDEX_BITS: u32 = 8;
+const FRACTION_BITS: u32 = 52 - INDEX_BITS;
+
+/// `x ↦ x^p` for one fixed real exponent p, for x ≥ 0.
+///
+/// x = m·2^e with m ∈ [1, 2): `x^p = 2^{ep} · m^p`, the first factor from a table per e, the
+/// second a cubic Hermite interpolant with exact values and slopes at 257 equally spaced nodes
+/// on [1, 2]. Because m^p is interpolated exactly at m = 1 and m = 2 (with slopes p and p·2^{p−1}),
+/// the result is continuous with a continuous first derivative across the binades, up to
+/// round-off. Special values: `0 → 0` for p > 0 (`1` for p = 0, `∞` for p < 0), negative x and
+/// NaN → NaN, `+∞ → powf`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FixedPow {
+    p: f64,
+    /// `[m^p, h·p·m^(p−1)]` at the nodes m = 1 + i h, h = 1/256 (slopes pre-scaled by h).
+    nodes: Box<[[f64; 2]; MANTISSA_INTERVALS + 1]>,
+    /// `2^{ep}` for e = EXP_MIN..=EXP_MAX.
+    scale: Box<[f64; EXP_COUNT]>,
+}
+
+impl FixedPow {
+    /// The table for `x^p`; `p` must be finite.
+    pub fn new(p: f64) -> Self {
+        assert!(p.is_finite(), "FixedPow exponent must be finite, got {p}");
+        assert_eq!(MANTISSA_INTERVALS, 1 << INDEX_BITS);
+        let h = 1.0 / MANTISSA_INTERVALS as f64;
+        let mut nodes = Box::new([[0.0; 2]; MANTISSA_INTERVALS + 1]);
+        for (i, node) in nodes.iter_mut().enumerate() {
+            let m = 1.0 + i as f64 * h;
+            *node = [m.powf(p), h * p * m.powf(p - 1.0)];
+        }
+        let mut scale = Box::new([0.0; EXP_COUNT]);
+        for (k, s) in scale.iter_mut().enumerate() {
+            *s = ((EXP_MIN + k as i32) as f64 * p).exp2();
+        }
+        FixedPow { p, nodes, scale }
+    }
+
+    /// `x^p`.
+    #[inline]
+    pub fn eval(&self, x: f64) -> f64 {
+        let bits = x.to_bits();
+        // Biased exponent; sign bit set (negative x, −0) gives a value above 2047.
+        let biased = (bits >> 52) as i32;
+        let e = biased - 1023;
+        if !(EXP_MIN..=EXP_MAX).contains(&e) {
+            return self.slow(x);
+        }
+        // Mantissa bits → interval i (the top 8 bits) and position t ∈ [0, 1) in it (the other
+        // 44, exactly representable): m = 1 + (i + t)/256.
+        let i = ((bits >> FRACTION_BITS) & (MANTISSA_INTERVALS as u64 - 1)) as usize;
+        let t =
+            (bits & ((1u64 << FRACTION_BITS) - 1)) as f64 * (1.0 / (1u64 << FRACTION_BITS) as f64);
+        let [y0, d0] = self.nodes[i];
+        let [y1, d1] = self.nodes[i + 1];
+        // Cubic Hermite in Horner-like form: y0 + t(d0 + t(c2 + t c3)).
+        let dy = y1 - y0;
+        let c2 = 3.0 * dy - 2.0 * d0 - d1;
+        let c3 = d0 + d1 - 2.0 * dy;
+        let m_p = y0 + t * (d0 + t * (c2 + t * c3));
+        self.scale[(e - EXP_MIN) as usize] * m_p
+    }
+
+    #[cold]
+    fn slow(&self, x: f64) -> f64 {
+        if x == 0.0 {
+            // +0 and −0 alike (powf(−0, 0.5) is +0 as well).
+            return 0.0f64.powf(self.p);
+        }
+        x.powf(self.p)
+    }
+}
+
+/// Largest |x| for the fast [`sin_cos`] path [rad].
+const SIN_COS_FAST_LIMIT: f64 = 1e5;
+
+// π/2 in three parts for Cody–Waite reduction: PIO2_1 and PIO2_2 have 33 significant bits, so
+// k·PIO2_1 and k·PIO2_2 are exact for |k| < 2^20 (|x| < 1.6e6); PIO2_3 is the rest.
+const PIO2_1: f64 = 1.570_796_326_734_125_614_17; // 0x3FF921FB54400000
+const PIO2_2: f64 = 6.077_100_506_303_965_976_6e-11; // 0x3DD0B4611A600000
+const PIO2_3: f64 = 2.022_266_248_795_950_732_4e-21; // 0x3BA3198A2E037073
+
+/// `(sin x, cos x)`, accurate to 1e-15 absolute for |x| ≤ 1e5 and deterministic; beyond that and
+/// for non-finite x it returns `x.sin_cos()` (NaN for ±∞ and NaN).
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if !(x.abs() <= SIN_COS_FAST_LIMIT) {
+        return x.sin_cos();
+    }
+    // Nearest integer to x/(π/2) by the 1.5·2^52 shift (exact for |x/(π/2)| < 2^51; `round`
+    // is a libm call on baseline x86-64). Ties go to even instead of away from zero, which only
+    // picks the other of two equally good quadrants.
+    const SHIFT: f64 = 6_755_399_441_055_744.0; // 1.5 · 2^52
+    let k = (x * (1.0 / FRAC_PI_2) + SHIFT) - SHIFT;
+    let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+    let (s, c) = sin_cos_reduced(r);
+    match (k as i64) & 3 {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    }
+}
+
+/// sin and cos on |r| ≤ π/4 (plus a little round-off) by their Taylor series to r^15 and r^16:
+/// the first omitted terms are below (π/4)^17/17! = 4.5e-17 and (π/4)^18/18! = 2e-18.
+#[inline]
+fn sin_cos_reduced(r: f64) -> (f64, f64) {
+    let z = r * r;
+    // 1/n! for the odd and even terms.
+    const S3: f64 = -1.0 / 6.0;
+    const S5: f64 = 1.0 / 120.0;
+    const S7: f64 = -1.0 / 5040.0;
+    const S9: f64 = 1.0 / 362_880.0;
+    const S11: f64 = -1.0 / 39_916_800.0;
+    const S13: f64 = 1.0 / 6_227_020_800.0;
+    const S15: f64 = -1.0 / 1_307_674_368_000.0;
+    const C2: f64 = -0.5;
+    const C4: f64 = 1.0 / 24.0;
+    const C6: f64 = -1.0 / 720.0;
+    const C8: f64 = 1.0 / 40_320.0;
+    const C10: f64 = -1.0 / 3_628_800.0;
+    const C12: f64 = 1.0 / 479_001_600.0;
+    const C14: f64 = -1.0 / 87_178_291_200.0;
+    const C16: f64 = 1.0 / 20_922_789_888_000.0;
+    let ps = S3 + z * (S5 + z * (S7 + z * (S9 + z * (S11 + z * (S13 + z * S15)))));
+    let s = r + r * z * ps;
+    let pc = C4 + z * (C6 + z * (C8 + z * (C10 + z * (C12 + z * (C14 + z * C16)))));
+    // cos = 1 − z/2 + z² pc, with the large terms summed last for accuracy.
+    let c = 1.0 + (C2 * z + z * z * pc);
+    (s, c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Log-spaced sample points over [lo, hi], plus the node positions and their neighbours in
+    /// a few binades (where the interpolant is exact or changes cubic).
+    fn samples(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+        let (a, b) = (lo.ln(), hi.ln());
+        let mut v: Vec<f64> = (0..n)
+            .map(|i| (a + (b - a) * i as f64 / (n - 1) as f64).exp())
+            .collect();
+        for e in [-3, 0, 7] {
+            for i in 0..=MANTISSA_INTERVALS {
+                let x = (1.0 + i as f64 / MANTISSA_INTERVALS as f64) * 2f64.powi(e);
+                v.extend([x, x.next_up(), x.next_down()]);
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn fixed_pow_matches_powf_to_1e_12_relative() {
+        // The Hermite bound above, 3e-12·|p(p−1)(p−2)(p−3)|, is 2.6e-12 for p = 0.55 at most;
+        // measured errors are smaller (the bound is for the worst interval), and 1e-12 leaves the
+        // round-off of the table's own powf values (~1e-16) far below it.
+        for p in [0.55, 0.67, 2.0 / 3.0, 1.5, -0.067, 0.0] {
+            let f = FixedPow::new(p);
+            let mut worst = 0.0_f64;
+            for x in samples(1e-17, 1e17, 20_001) {
+                let exact = x.powf(p);
+                let rel = ((f.eval(x) - exact) / exact).abs();
+                worst = worst.max(rel);
+            }
+            assert!(worst < 1e-12, "p = {p}: worst relative error {worst:e}");
+        }
+    }
+
+    #[test]
+    fn fixed_pow_is_continuous_and_smooth_across_binades() {
+        // At x = 2^e the two binades' interpolants meet at the exact value and slope: the jump
+        // between the neighbouring doubles is round-off (a few ulps), and the one-sided difference
+        // quotients over 1e-6 relative agree with p x^(p−1) to 1e-6 (the quotient's own O(h)
+        // error).
+        let p = 0.67;
+        let f = FixedPow::new(p);
+        for e in -20..20 {
+            let x = 2f64.powi(e);
+            let (lo, hi) = (f.eval(x.next_down()), f.eval(x));
+            assert!(
+                ((hi - lo) / hi).abs() < 1e-14,
+                "jump at 2^{e}: {lo} vs {hi}"
+            );
+            let h = x * 1e-6;
+            let left = (f.eval(x) - f.eval(x - h)) / h;
+            let right = (f.eval(x + h) - f.eval(x)) / h;
+            let slope = p * x.powf(p - 1.0);
+            assert!(((left - slope) / slope).abs() < 1e-6, "left slope at 2^{e}");
+            assert!(
+                ((right - slope) / slope).abs() < 1e-6,
+                "right slope at 2^{e}"
+            );
+        }
+    }
+
+    #[test]
+    fn fixed_pow_special_values() {
+        let f = FixedPow::new(0.55);
+        assert_eq!(f.eval(0.0), 0.0);
+        assert_eq!(f.eval(-0.0), 0.0);
+        assert!(f.eval(-1.0).is_nan());
+        assert!(f.eval(f64::NAN).is_nan());
+        assert_eq!(f.eval(f64::INFINITY), f64::INFINITY);
+        assert_eq!(f.eval(1.0), 1.0);
+        // Outside the tabulated exponents it is powf itself.
+        assert_eq!(f.eval(1e300), 1e300f64.powf(0.55));
+        assert_eq!(f.eval(1e-300), 1e-300f64.powf(0.55));
+        assert_eq!(f.eval(5e-324), 5e-324f64.powf(0.55));
+        assert_eq!(FixedPow::new(-0.5).eval(0.0), f64::INFINITY);
+    }
+
+    #[test]
+    fn sin_cos_matches_std_to_1e_15() {
+        // The reduction error is |k|·ulp(PIO2_3)-sized (< 1e-20 at |x| = 1e5) plus the
+        // polynomial's 4.5e-17; the rest is the round-off of a dozen operations on values ≤ 1,
+        // a few 1e-16: 1e-15 absolute bounds both with margin.
+        let mut worst = 0.0_f64;
+        let n = 200_000;
+        for i in 0..=n {
+            // Dense near zero and out to the fast-path limit, both signs.
+            let u = i as f64 / n as f64;
+            for x in [u * 7.0, -u * 7.0, u * u * 1e5, -u * u * 1e5, u * 1e3] {
+                let (s, c) = sin_cos(x);
+                let (se, ce) = x.sin_cos();
+                worst = worst.max((s - se).abs()).max((c - ce).abs());
+            }
+        }
+        assert!(worst < 1e-15, "worst absolute error {worst:e}");
+        // Multiples of π/2, where the quadrant changes.
+        for k in -1000..1000 {
+            let x = k as f64 * FRAC_PI_2;
+            for y in [x, x.next_up(), x.next_down()] {
+                let (s, c) = sin_cos(y);
+                let (se, ce) = y.sin_cos();
+                assert!((s - se).abs() < 1e-15 && (c - ce).abs() < 1e-15, "x = {y}");
+            }
+        }
+    }
+
+    #[test]
+    fn sin_cos_beyond_the_fast_range_and_non_finite() {
+        for x in [1e5 + 1.0, -3e7, 1e300] {
+            assert_eq!(sin_cos(x), x.sin_cos());
+        }
+        let (s, c) = sin_cos(f64::NAN);
+        assert!(s.is_nan() && c.is_nan());
+        let (s, c) = sin_cos(f64::INFINITY);
+        assert!(s.is_nan() && c.is_nan());
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+}
