@@ -101,15 +101,15 @@ const SIN_COS_FAST_LIMIT: f64 = 1e5;
 
 // π/2 in three parts for Cody–Waite reduction: PIO2_1 and PIO2_2 have 33 significant bits, so
 // k·PIO2_1 and k·PIO2_2 are exact for |k| < 2^20 (|x| < 1.6e6); PIO2_3 is the rest.
-const PIO2_1: f64 = 1.570_796_326_734_125_614_17; // 0x3FF921FB54400000
-const PIO2_2: f64 = 6.077_100_506_303_965_976_6e-11; // 0x3DD0B4611A600000
-const PIO2_3: f64 = 2.022_266_248_795_950_732_4e-21; // 0x3BA3198A2E037073
+const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000); // 1.57079632673412561417
+const PIO2_2: f64 = f64::from_bits(0x3DD0_B461_1A60_0000); // 6.07710050630396597660e-11
+const PIO2_3: f64 = f64::from_bits(0x3BA3_198A_2E03_7073); // 2.02226624879595063154e-21
 
 /// `(sin x, cos x)`, accurate to 1e-15 absolute for |x| ≤ 1e5 and deterministic; beyond that and
 /// for non-finite x it returns `x.sin_cos()` (NaN for ±∞ and NaN).
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() <= SIN_COS_FAST_LIMIT) {
+    if x.is_nan() || x.abs() > SIN_COS_FAST_LIMIT {
         return x.sin_cos();
     }
     // Nearest integer to x/(π/2) by the 1.5·2^52 shift (exact for |x/(π/2)| < 2^51; `round`
