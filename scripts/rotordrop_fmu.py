@@ -160,13 +160,16 @@ def spectral_peaks(f, amp, count=5, fmin=2.0, min_separation=3.0):
     return [(float(f[i]), float(amp[i])) for i in chosen]
 
 
-def orbit_metrics(r, gap=300e-6, t_window=0.5):
+def orbit_metrics(r, gap=300e-6, t_window=0.4):
     """Peak RB2 displacement, when it happens, and the whirl indicator.
 
-    Whirl indicator (our definition; the paper gives none): over the last `t_window` fraction of
-    the run, the journal is in contact with the inner ring (penetration > 0) at least half of the
-    time AND the contact direction (journal relative to the inner ring) precesses backward
-    (against the +Z spin) by more than one full revolution. Also reported: the precession in
+    Whirl indicator (our definition; the paper gives none), the same as the Rust
+    `rotordrop::sim::bench::whirl_indicator` used by the dynamics tests: over the last `t_window`
+    fraction of the run (0.06-0.1 s of the paper's drop), the journal is in contact with the inner
+    ring (penetration > 0) at least 90 % of the time AND the contact direction (journal relative
+    to the inner ring) precesses backward (against the +Z spin) by at least one full revolution.
+    A whirl in sustained contact has to pass the top of the ring, at least sqrt(g/c_r)/2pi = 29 Hz
+    for the 300 um gap, i.e. 1.15 revolutions in 0.04 s. Also reported: the precession in
     revolutions and the in-contact fraction.
     """
     t = r["time"]
@@ -179,7 +182,7 @@ def orbit_metrics(r, gap=300e-6, t_window=0.5):
     ang = np.unwrap(np.arctan2(ey[late], ex[late]))
     revs = float((ang[-1] - ang[0]) / (2 * math.pi)) if len(ang) > 1 else 0.0
     contact = float(np.mean(r["rb2.contact.penetration"][late] > 0)) if "rb2.contact.penetration" in r else float("nan")
-    whirl = bool(contact >= 0.5 and revs <= -1.0)
+    whirl = bool(contact >= 0.9 and revs <= -1.0)
     return {
         "peak_disp_um": 1e6 * float(d[i]),
         "peak_time_s": float(t[i]),

@@ -473,29 +473,68 @@ fn more_retainer_bearing_drag_lets_coulomb_friction_drive_backward_whirl() {
     assert!(!whirl_with(0.15, &drag, 0.15).whirl);
 }
 
-#[test]
-#[ignore = "FAILS on the current model: no whirl at mu = 0.6 (nor 1.0, 2.0) with the default bearing.f0 = 1.5 - the rings follow the rotor surface within milliseconds and take the slip away; with more ring drag (f0 = 3-5) the threshold falls in the paper's 0.35-0.45 bracket (see more_retainer_bearing_drag_...); validation gap against paper Fig. 10, reported"]
-fn some_coulomb_mu_up_to_0_6_gives_whirl_on_the_papers_drop() {
-    assert!(whirl_at(0.6).whirl);
-}
+/// 17 500 rpm [rad/s].
+const SPEED_17_5_KRPM: f64 = 17_500.0 * std::f64::consts::PI / 30.0;
 
 #[test]
-#[ignore = "bisection of the whirl threshold: eight paper drops; run with --ignored --nocapture"]
-fn whirl_threshold_by_bisection_reported_against_the_papers_0_35_to_0_45_bracket() {
+fn more_ring_angular_momentum_lets_coulomb_friction_drive_backward_whirl() {
+    // Why the paper's drop does not whirl here (see the ignored test below): the inner ring
+    // spins up within the first impact, and the backward friction impulse the journal gets is
+    // the ring's angular momentum over its radius, J_bb,c ω/r_i ≈ 2.8 N s at RB2 and 15 000 rpm,
+    // nearly independent of μ once μ ≥ 0.35. It carries the journal some 145° up the ring, short
+    // of the top; it falls back and bounces. With ~20 % more J_bb,c ω (here: 17 500 rpm, +17 %)
+    // it rolls over the top into a sustained backward whirl (~35 Hz), at μ = 0.45 but not at
+    // μ = 0.15, which cannot spin the ring up within the impact. If this fails, whirl no longer
+    // arises from the ring's spin-up, the mechanism the whole friction study rests on.
+    let fast = [("speed.initial", r(SPEED_17_5_KRPM))];
+    let w = whirl_with(0.45, &fast, 0.1);
+    assert!(w.whirl, "{w:?}");
+    assert!(!whirl_with(0.15, &fast, 0.1).whirl);
+}
+
+/// Bisection of the whirl threshold in μ over [0.15, 0.6] (six halvings, to 0.007) on the
+/// paper's drop with `extra` parameters; `None` if μ = 0.6 does not whirl.
+fn whirl_threshold(extra: &[(&str, Value)]) -> Option<(f64, f64)> {
     let (mut lo, mut hi) = (0.15, 0.6);
-    assert!(!whirl_at(lo).whirl, "whirl already at mu = {lo}");
     assert!(
-        whirl_at(hi).whirl,
-        "no whirl at mu = {hi}: no threshold in [{lo}, {hi}] (paper: between 0.35 and 0.45)"
+        !whirl_with(lo, extra, 0.1).whirl,
+        "whirl already at mu = {lo}"
     );
+    if !whirl_with(hi, extra, 0.1).whirl {
+        return None;
+    }
     for _ in 0..6 {
         let mid = 0.5 * (lo + hi);
-        if whirl_at(mid).whirl {
+        if whirl_with(mid, extra, 0.1).whirl {
             hi = mid;
         } else {
             lo = mid;
         }
     }
+    Some((lo, hi))
+}
+
+#[test]
+fn whirl_threshold_at_17_5_krpm_found_by_bisection() {
+    // Reported, not tuned: the assertion is only that a threshold exists in [0.15, 0.6] and the
+    // bisection brackets it consistently. (Measured: see the closing note of issue 3.)
+    let (lo, hi) = whirl_threshold(&[("speed.initial", r(SPEED_17_5_KRPM))])
+        .expect("no whirl at mu = 0.6 at 17 500 rpm");
+    println!("whirl threshold (Coulomb, 17 500 rpm, 0.1 s): between mu = {lo:.4} and {hi:.4}");
+    assert!(lo < hi && hi - lo < 0.01);
+}
+
+#[test]
+#[ignore = "FAILS on the current model (validation gap against paper Fig. 10, reported): no whirl at mu = 0.6 (nor 1.0, 2.0) at 15 000 rpm - the rings' angular momentum after the first-impact spin-up (J_bb,c omega / r_i = 2.8 N s at RB2) carries the journal to ~145 deg, short of the top of the ring; ~20 % more (17.5 krpm, see more_ring_angular_momentum_...) and the threshold lands in the paper's 0.35-0.45 bracket. No bug found; the paper's ring geometry is not given, and its 'more than 21 %' for the balls' share of Eq. 18 points to a ring no heavier than ours."]
+fn some_coulomb_mu_up_to_0_6_gives_whirl_on_the_papers_drop() {
+    assert!(whirl_at(0.6).whirl);
+}
+
+#[test]
+#[ignore = "bisection of the whirl threshold at the paper's 15 000 rpm: fails while the test above does; run with --ignored --nocapture"]
+fn whirl_threshold_by_bisection_reported_against_the_papers_0_35_to_0_45_bracket() {
+    let (lo, hi) = whirl_threshold(&[])
+        .expect("no whirl at mu = 0.6: no threshold in [0.15, 0.6] (paper: between 0.35 and 0.45)");
     println!(
         "whirl threshold (Coulomb, paper drop, 0.1 s): between mu = {lo:.4} and {hi:.4}; paper: between 0.35 and 0.45"
     );

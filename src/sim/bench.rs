@@ -52,9 +52,14 @@ pub const WHIRL_MIN_CONTACT_FRACTION: f64 = 0.9;
 
 /// Smallest number of full backward revolutions of the contact point in the window for a whirl.
 /// A rotor resting on the retainer bearing with friction climbs the ring to a fixed friction angle
-/// (a fraction of a revolution) and stays there; a whirling journal goes round and round (the
-/// paper's whirl at μ = 0.45 precesses at tens to hundreds of Hz).
-pub const WHIRL_MIN_REVOLUTIONS: f64 = 2.0;
+/// (a fraction of a revolution) and stays there; a journal bouncing around the clearance circle
+/// drifts by about a revolution either way (0.6–0.8 contact fraction, which the contact criterion
+/// already excludes). A whirl in sustained contact must pass the top of the ring, which takes
+/// `c_r ψ̇² > g`, i.e. at least √(g/c_r)/2π = 29 Hz at the 300 µm air gap: over the 0.04 s window
+/// of the paper's drop that is 1.15 revolutions or more, so one revolution separates the cases
+/// (two would miss the 33–38 Hz rolling whirls the model shows at higher speed or ring drag).
+/// The Python study scripts (`scripts/rotordrop_fmu.py::orbit_metrics`) use the same definition.
+pub const WHIRL_MIN_REVOLUTIONS: f64 = 1.0;
 
 /// Whirl indicator at RB2 from a history of outputs, over the samples with `time ≥ from`.
 ///
