@@ -417,8 +417,11 @@ const FILM_TABLE_MAX_LOAD: f64 = 1e5;
 struct FilmLoadTable {
     /// 1 / Δs [m^−½].
     inv_ds: f64,
-    /// (g, Δs·dg/ds) at the nodes.
-    nodes: Vec<[f64; 2]>,
+    /// Per interval the cubic in the local coordinate t ∈ [0, 1): `[c0, c1, c2, c3]` with
+    /// `g = c0 + t(c1 + t(c2 + t c3))`, from the exact g and Δs·dg/ds at both ends (Hermite).
+    /// The Horner form is a shorter dependency chain than the four Hermite basis polynomials;
+    /// the right-hand side evaluates it once per loaded ball.
+    cubics: Vec<[f64; 4]>,
     stiffness: f64,
 }
 
@@ -426,18 +429,23 @@ impl FilmLoadTable {
     fn new(stiffness: f64) -> Self {
         let s_max = (FILM_TABLE_MAX_LOAD / stiffness).cbrt();
         let ds = s_max / FILM_TABLE_INTERVALS as f64;
-        let nodes = (0..=FILM_TABLE_INTERVALS)
+        let node = |i: usize| {
+            let s = i as f64 * ds;
+            let q = stiffness * s * s * s + FILM_LOAD_FLOOR;
+            let g = q.powf(-0.067);
+            let dg_ds = -0.067 * g / q * 3.0 * stiffness * s * s;
+            (g, dg_ds * ds)
+        };
+        let cubics = (0..FILM_TABLE_INTERVALS)
             .map(|i| {
-                let s = i as f64 * ds;
-                let q = stiffness * s * s * s + FILM_LOAD_FLOOR;
-                let g = q.powf(-0.067);
-                let dg_ds = -0.067 * g / q * 3.0 * stiffness * s * s;
-                [g, dg_ds * ds]
+                let ((g0, m0), (g1, m1)) = (node(i), node(i + 1));
+                let dg = g1 - g0;
+                [g0, m0, 3.0 * dg - 2.0 * m0 - m1, m0 + m1 - 2.0 * dg]
             })
             .collect();
         Self {
             inv_ds: 1.0 / ds,
-            nodes,
+            cubics,
             stiffness,
         }
     }
@@ -449,14 +457,8 @@ impl FilmLoadTable {
         if x < FILM_TABLE_INTERVALS as f64 {
             let i = x as usize;
             let t = x - i as f64;
-            let [g0, m0] = self.nodes[i];
-            let [g1, m1] = self.nodes[i + 1];
-            let t2 = t * t;
-            let t3 = t2 * t;
-            (2.0 * t3 - 3.0 * t2 + 1.0) * g0
-                + (t3 - 2.0 * t2 + t) * m0
-                + (-2.0 * t3 + 3.0 * t2) * g1
-                + (t3 - t2) * m1
+            let [c0, c1, c2, c3] = self.cubics[i];
+            c0 + t * (c1 + t * (c2 + t * c3))
         } else {
             // Beyond the table, and NaN (which propagates).
             let s3 = sqrt_delta * sqrt_delta * sqrt_delta;

@@ -157,7 +157,8 @@ impl RingContact {
         // Normal: undefined at e = 0, but then δ = −c_r < 0 and no force acts; any unit vector
         // serves for the slip output.
         let (nx, ny) = if er > 0.0 {
-            (ex / er, ey / er)
+            let inv = 1.0 / er;
+            (ex * inv, ey * inv)
         } else {
             (1.0, 0.0)
         };

@@ -37,8 +37,10 @@ const FRACTION_BITS: u32 = 52 - INDEX_BITS;
 #[derive(Debug, Clone, PartialEq)]
 pub struct FixedPow {
     p: f64,
-    /// `[m^p, h·p·m^(p−1)]` at the nodes m = 1 + i h, h = 1/256 (slopes pre-scaled by h).
-    nodes: Box<[[f64; 2]; MANTISSA_INTERVALS + 1]>,
+    /// Per mantissa interval [1 + i h, 1 + (i+1) h], h = 1/256, the Hermite cubic of m^p in the
+    /// local t ∈ [0, 1) as `[c0, c1, c2, c3]`, `m^p ≈ c0 + t(c1 + t(c2 + t c3))`, from the exact
+    /// values and slopes (pre-scaled by h) at both ends.
+    cubics: Box<[[f64; 4]; MANTISSA_INTERVALS]>,
     /// `2^{ep}` for e = EXP_MIN..=EXP_MAX.
     scale: Box<[f64; EXP_COUNT]>,
 }
@@ -49,16 +51,21 @@ impl FixedPow {
         assert!(p.is_finite(), "FixedPow exponent must be finite, got {p}");
         assert_eq!(MANTISSA_INTERVALS, 1 << INDEX_BITS);
         let h = 1.0 / MANTISSA_INTERVALS as f64;
-        let mut nodes = Box::new([[0.0; 2]; MANTISSA_INTERVALS + 1]);
-        for (i, node) in nodes.iter_mut().enumerate() {
+        let node = |i: usize| {
             let m = 1.0 + i as f64 * h;
-            *node = [m.powf(p), h * p * m.powf(p - 1.0)];
+            (m.powf(p), h * p * m.powf(p - 1.0))
+        };
+        let mut cubics = Box::new([[0.0; 4]; MANTISSA_INTERVALS]);
+        for (i, c) in cubics.iter_mut().enumerate() {
+            let ((y0, d0), (y1, d1)) = (node(i), node(i + 1));
+            let dy = y1 - y0;
+            *c = [y0, d0, 3.0 * dy - 2.0 * d0 - d1, d0 + d1 - 2.0 * dy];
         }
         let mut scale = Box::new([0.0; EXP_COUNT]);
         for (k, s) in scale.iter_mut().enumerate() {
             *s = ((EXP_MIN + k as i32) as f64 * p).exp2();
         }
-        FixedPow { p, nodes, scale }
+        FixedPow { p, cubics, scale }
     }
 
     /// `x^p`.
@@ -76,13 +83,8 @@ impl FixedPow {
         let i = ((bits >> FRACTION_BITS) & (MANTISSA_INTERVALS as u64 - 1)) as usize;
         let t =
             (bits & ((1u64 << FRACTION_BITS) - 1)) as f64 * (1.0 / (1u64 << FRACTION_BITS) as f64);
-        let [y0, d0] = self.nodes[i];
-        let [y1, d1] = self.nodes[i + 1];
-        // Cubic Hermite in Horner-like form: y0 + t(d0 + t(c2 + t c3)).
-        let dy = y1 - y0;
-        let c2 = 3.0 * dy - 2.0 * d0 - d1;
-        let c3 = d0 + d1 - 2.0 * dy;
-        let m_p = y0 + t * (d0 + t * (c2 + t * c3));
+        let [c0, c1, c2, c3] = self.cubics[i];
+        let m_p = c0 + t * (c1 + t * (c2 + t * c3));
         self.scale[(e - EXP_MIN) as usize] * m_p
     }
 
