@@ -273,6 +273,8 @@ pub struct BenchRow {
 pub struct StepCostRow {
     pub modes: usize,
     pub method: String,
+    /// RK4 step, or the adaptive method's maximum step [s].
+    pub step: f64,
     pub calls: usize,
     pub median_us: f64,
     pub p90_us: f64,
@@ -398,13 +400,20 @@ pub fn run_benchmark(quick: bool, mut log: impl FnMut(&str)) -> Result<BenchRepo
         if m > available {
             continue;
         }
-        for (method, step, tol) in [("rk4", PAPER_STEP, 1e-6), ("adaptive", 1e-3, 1e-6)] {
+        // RK4 at the paper's step (a 100 µs call then ends off the grid: 8 steps, two of them
+        // partial) and at 1e-4/7 s, the grid a 10 kHz master should use (7 whole steps per call,
+        // README); the adaptive method.
+        for (method, step, tol) in [
+            ("rk4", PAPER_STEP, 1e-6),
+            ("rk4", INTERVAL / 7.0, 1e-6),
+            ("adaptive", 1e-3, 1e-6),
+        ] {
             if quick && method == "adaptive" {
                 continue;
             }
             let r = step_cost(&paper_params(m as i32, method, step, tol))?;
             log(&format!(
-                "{m:3} modes {method:8} step_to(+100 us): median {:.2} us, p90 {:.2} us, max {:.1} us",
+                "{m:3} modes {method:8} step {step:.3e} step_to(+100 us): median {:.2} us, p90 {:.2} us, max {:.1} us",
                 r.median_us, r.p90_us, r.max_us
             ));
             cost_rows.push(StepCostRow {
@@ -452,6 +461,7 @@ pub fn step_cost(params: &ParamValues) -> Result<StepCostRow, SimError> {
     Ok(StepCostRow {
         modes: params.integer("modes.flexible") as usize,
         method: params.item("solver.method").into(),
+        step: params.real("solver.step"),
         calls: n,
         median_us: q(0.5),
         p90_us: q(0.9),
@@ -501,6 +511,7 @@ impl BenchReport {
                 serde_json::json!({
                     "modes": c.modes,
                     "method": c.method,
+                    "step_s": c.step,
                     "calls": c.calls,
                     "median_us": c.median_us,
                     "p90_us": c.p90_us,
@@ -552,11 +563,11 @@ impl BenchReport {
             ));
         }
         s.push_str("\nstep_to of 100 us (10 kHz controller) over the drop, wall time per call:\n");
-        s.push_str("modes  method    calls  median [us]  p90 [us]  max [us]\n");
+        s.push_str("modes  method    step/max [s]  calls  median [us]  p90 [us]  max [us]\n");
         for c in &self.step_cost {
             s.push_str(&format!(
-                "{:5}  {:8}  {:5}  {:11.2}  {:8.2}  {:8.1}\n",
-                c.modes, c.method, c.calls, c.median_us, c.p90_us, c.max_us
+                "{:5}  {:8}  {:12.3e}  {:5}  {:11.2}  {:8.2}  {:8.1}\n",
+                c.modes, c.method, c.step, c.calls, c.median_us, c.p90_us, c.max_us
             ));
         }
         for n in &self.notes {
