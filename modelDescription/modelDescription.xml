@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{31cc0327-8713-a029-d69e-cb9e3daa8cd7}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{45f8aa28-b68d-342c-07fc-1779027af439}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -181,337 +181,340 @@
       <Real unit="N.s/m" min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="17" description="contact damping C for the Hunt-Crossley reading; at 1000 s/m (no rebound) the damping makes the light inner ring too stiff for RK4 at 1.5e-5 s: use solver.method = adaptive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s/m" min="0" start="1000"/>
+    <ScalarVariable name="contact.dampingOnset" valueReference="17" description="penetration over which the linear contact damper is faded in (smoothstep), so the force does not jump by C times the impact speed at first touch; 0: in full at once" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="friction.model" valueReference="18" description="friction between rotor and inner ring (paper §2.3)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="FrictionModel" start="1"/>
+    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="18" description="contact damping C for the Hunt-Crossley reading; at 1000 s/m (no rebound) the damping makes the light inner ring too stiff for RK4 at 1.5e-5 s: use solver.method = adaptive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="friction.mu" valueReference="19" description="dynamic (sliding) friction coefficient between rotor and inner ring" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.15"/>
+    <ScalarVariable name="friction.model" valueReference="19" description="friction between rotor and inner ring (paper §2.3)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrictionModel" start="1"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="friction.staticIncrease" valueReference="20" description="static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.05"/>
+    <ScalarVariable name="friction.mu" valueReference="20" description="dynamic (sliding) friction coefficient between rotor and inner ring" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="friction.stribeckVelocity" valueReference="21" description="Stribeck velocity of the combined model (friction falls from static to dynamic over it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="0.5"/>
+    <ScalarVariable name="friction.staticIncrease" valueReference="21" description="static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.05"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="friction.regularisationVelocity" valueReference="22" description="slip velocity over which friction is regularised through zero; below about mu*F/9300 m/s the stick damping on the light inner ring exceeds the RK4 stability limit at 1.5e-5 s" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.05"/>
+    <ScalarVariable name="friction.stribeckVelocity" valueReference="22" description="Stribeck velocity of the combined model (friction falls from static to dynamic over it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="0.5"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="bearing.clearanceClass" valueReference="23" description="radial clearance class of both retainer bearings (paper §3.2.4)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ClearanceClass" start="1"/>
+    <ScalarVariable name="friction.regularisationVelocity" valueReference="23" description="slip velocity over which friction is regularised through zero; below about mu*F/9300 m/s the stick damping on the light inner ring exceeds the RK4 stability limit at 1.5e-5 s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.05"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="bearing.clearance" valueReference="24" description="diametral clearance of both retainer bearings when the class is &apos;value&apos; (Table 2: 15 um)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
+    <ScalarVariable name="bearing.clearanceClass" valueReference="24" description="radial clearance class of both retainer bearings (paper §3.2.4)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ClearanceClass" start="1"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="bearing.damping" valueReference="25" description="bearing damping Cb on the relative ring velocity (Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="250"/>
+    <ScalarVariable name="bearing.clearance" valueReference="25" description="diametral clearance of both retainer bearings when the class is &apos;value&apos; (Table 2: 15 um)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="bearing.f0" valueReference="26" description="viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1.5"/>
+    <ScalarVariable name="bearing.damping" valueReference="26" description="bearing damping Cb on the relative ring velocity (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="250"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="bearing.CT" valueReference="27" description="load friction factor C_T of Eq. (16) (paper: 0.0003)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.0003"/>
+    <ScalarVariable name="bearing.f0" valueReference="27" description="viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1.5"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="bearing.seals" valueReference="28" description="number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+    <ScalarVariable name="bearing.CT" valueReference="28" description="load friction factor C_T of Eq. (16) (paper: 0.0003)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.0003"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="lubricant.film" valueReference="29" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="bearing.seals" valueReference="29" description="number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="lubricant.viscosity" valueReference="30" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2/s" displayUnit="cSt" min="0" start="2.5e-5"/>
+    <ScalarVariable name="lubricant.film" valueReference="30" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="lubricant.density" valueReference="31" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0" start="870"/>
+    <ScalarVariable name="lubricant.viscosity" valueReference="31" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s" displayUnit="cSt" min="0" start="2.5e-5"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="lubricant.pressureViscosity" valueReference="32" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/Pa" min="0" start="2e-8"/>
+    <ScalarVariable name="lubricant.density" valueReference="32" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" start="870"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="aero.deceleration" valueReference="33" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.1"/>
+    <ScalarVariable name="lubricant.pressureViscosity" valueReference="33" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/Pa" min="0" start="2e-8"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="gravity" valueReference="34" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="9.81"/>
+    <ScalarVariable name="aero.deceleration" valueReference="34" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="solver.method" valueReference="35" description="time integration method" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SolverMethod" start="1"/>
+    <ScalarVariable name="gravity" valueReference="35" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="solver.step" valueReference="36" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="us" min="0" start="1.5e-5"/>
+    <ScalarVariable name="solver.method" valueReference="36" description="time integration method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="solver.tolerance" valueReference="37" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="1e-6"/>
+    <ScalarVariable name="solver.step" valueReference="37" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="us" min="0" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="rotor.mass" valueReference="38" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="solver.tolerance" valueReference="38" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="1e-6"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="rotor.Ip" valueReference="39" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="rotor.mass" valueReference="39" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="rotor.Id" valueReference="40" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.Ip" valueReference="40" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="rotor.centerOfMass" valueReference="41" description="axial position of the rotor&apos;s centre of mass from the shaft start (z = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="rotor.Id" valueReference="41" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="rotor.freeFree.f1" valueReference="42" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="rotor.centerOfMass" valueReference="42" description="axial position of the rotor&apos;s centre of mass from the shaft start (z = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="rotor.freeFree.f2" valueReference="43" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f1" valueReference="43" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="rotor.freeFree.f3" valueReference="44" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f2" valueReference="44" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="rotor.freeFree.f4" valueReference="45" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f3" valueReference="45" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="rotor.freeFree.f5" valueReference="46" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f4" valueReference="46" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="rotor.freeFree.f6" valueReference="47" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f5" valueReference="47" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="rotor.freeFree.f7" valueReference="48" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f6" valueReference="48" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="rotor.freeFree.f8" valueReference="49" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f7" valueReference="49" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="modes.highestFrequency" valueReference="50" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f8" valueReference="50" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="amb1.Fx" valueReference="51" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+    <ScalarVariable name="modes.highestFrequency" valueReference="51" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="amb1.Fy" valueReference="52" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
+    <ScalarVariable name="amb1.Fx" valueReference="52" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="amb2.Fx" valueReference="53" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
+    <ScalarVariable name="amb1.Fy" valueReference="53" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="amb2.Fy" valueReference="54" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
+    <ScalarVariable name="amb2.Fx" valueReference="54" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="drop" valueReference="55" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="amb2.Fy" valueReference="55" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="rb1.rotor.x" valueReference="56" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="drop" valueReference="56" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="rb1.rotor.y" valueReference="57" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.x" valueReference="57" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="rb1.rotor.vx" valueReference="58" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb1.rotor.y" valueReference="58" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="rb1.rotor.vy" valueReference="59" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.vx" valueReference="59" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="rb2.rotor.x" valueReference="60" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.rotor.vy" valueReference="60" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="rb2.rotor.y" valueReference="61" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.x" valueReference="61" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="rb2.rotor.vx" valueReference="62" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb2.rotor.y" valueReference="62" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="rb2.rotor.vy" valueReference="63" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.vx" valueReference="63" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="amb1.sensor.x" valueReference="64" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb2.rotor.vy" valueReference="64" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="amb1.sensor.y" valueReference="65" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.x" valueReference="65" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="amb1.sensor.vx" valueReference="66" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="amb1.sensor.y" valueReference="66" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="amb1.sensor.vy" valueReference="67" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.vx" valueReference="67" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="amb2.sensor.x" valueReference="68" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="amb1.sensor.vy" valueReference="68" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="amb2.sensor.y" valueReference="69" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.sensor.x" valueReference="69" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="amb2.sensor.vx" valueReference="70" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="amb2.sensor.y" valueReference="70" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="amb2.sensor.vy" valueReference="71" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.sensor.vx" valueReference="71" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="amb1.rotor.x" valueReference="72" description="rotor displacement along X at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="amb2.sensor.vy" valueReference="72" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="amb1.rotor.y" valueReference="73" description="rotor displacement along Y at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.rotor.x" valueReference="73" description="rotor displacement along X at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="amb2.rotor.x" valueReference="74" description="rotor displacement along X at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.rotor.y" valueReference="74" description="rotor displacement along Y at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="amb2.rotor.y" valueReference="75" description="rotor displacement along Y at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.rotor.x" valueReference="75" description="rotor displacement along X at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="rb1.housing.x" valueReference="76" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.rotor.y" valueReference="76" description="rotor displacement along Y at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="rb1.housing.y" valueReference="77" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.housing.x" valueReference="77" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="rb2.housing.x" valueReference="78" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.housing.y" valueReference="78" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="rb2.housing.y" valueReference="79" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.housing.x" valueReference="79" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="rb1.innerRing.x" valueReference="80" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.housing.y" valueReference="80" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="rb1.innerRing.y" valueReference="81" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.x" valueReference="81" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="rb2.innerRing.x" valueReference="82" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.y" valueReference="82" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="rb2.innerRing.y" valueReference="83" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.innerRing.x" valueReference="83" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="rb1.innerRing.speed" valueReference="84" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="rb2.innerRing.y" valueReference="84" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="rb2.innerRing.speed" valueReference="85" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.speed" valueReference="85" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="rotor.speed" valueReference="86" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.innerRing.speed" valueReference="86" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="rotor.angle" valueReference="87" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="rotor.speed" valueReference="87" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="rb1.contact.force" valueReference="88" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="rotor.angle" valueReference="88" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="rb1.contact.Fx" valueReference="89" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.force" valueReference="89" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="rb1.contact.Fy" valueReference="90" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.Fx" valueReference="90" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="rb1.contact.penetration" valueReference="91" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="92" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="rb2.contact.force" valueReference="93" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.Fy" valueReference="91" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="rb1.contact.penetration" valueReference="92" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="93" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="rb2.contact.Fx" valueReference="94" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.force" valueReference="94" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="rb2.contact.Fy" valueReference="95" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.Fx" valueReference="95" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="rb2.contact.penetration" valueReference="96" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb2.contact.Fy" valueReference="96" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="97" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb2.contact.penetration" valueReference="97" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="dropped" valueReference="98" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="98" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="dropped" valueReference="99" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
@@ -553,10 +556,10 @@
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies="56" dependenciesKind="dependent"/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies="57" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
@@ -569,7 +572,7 @@
       <Unknown index="49"/>
       <Unknown index="50"/>
       <Unknown index="51"/>
-      <Unknown index="57"/>
+      <Unknown index="52"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
@@ -612,6 +615,7 @@
       <Unknown index="97"/>
       <Unknown index="98"/>
       <Unknown index="99"/>
+      <Unknown index="100"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

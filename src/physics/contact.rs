@@ -7,9 +7,15 @@
 //! - penetration `δ = e_r − c_r` (Eq. 20) with the air gap `c_r = r_i − r_r` (Eq. 22);
 //! - penetration rate `δ̇ = (v_J − v_R)·n`;
 //! - normal force (Eq. 19), in one of two readings ([`ContactDamping`]): Hertz with linear
-//!   damping `F_r = Kδ^1.5 + Cδ̇` (C in N s/m, the default), or Hunt–Crossley
+//!   damping `F_r = Kδ^1.5 + s(δ/δ_d) Cδ̇` (C in N s/m, the default), or Hunt–Crossley
 //!   `F_r = Kδ^1.5 (1 + 1.5 C δ̇)` (C in s/m, Eq. 19 as printed); in both `F_r = max(0, ·)`, so the
-//!   contact never pulls (Eq. 19's "F_r ≤ 0" case);
+//!   contact never pulls (Eq. 19's "F_r ≤ 0" case). The linear damper is faded in over the first
+//!   δ_d of penetration by the smoothstep `s(x) = x²(3 − 2x)` (x clamped to [0, 1];
+//!   [`ContactSpec::damping_onset_penetration`], 10 µm by default): a dashpot that acts in full
+//!   at first touch makes the force jump by Cδ̇ there (~100 N at the drop's 0.08 m/s), which is
+//!   not physical (there is no contact area yet; Hunt & Crossley's objection to the Kelvin–Voigt
+//!   contact) and costs the integrators their order: RK4's error on the paper's drop stalls
+//!   near 1e-8 m instead of falling 16× per halved step.
 //! - slip of the rotor surface over the ring surface at the contact point
 //!   `v_s = (v_J − v_R)·t + Ω r_r − ω_R r_i` with `r_i = r_r + c_r`;
 //! - friction `F_μ = μ(v_s) F_r` (Eq. 23), μ signed (see [`super::friction`]);
@@ -24,14 +30,18 @@ use super::{check, PhysicsError};
 /// How the damping term of Eq. (19) is read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ContactDamping {
-    /// Hertz plus linear damping `F_r = Kδ^1.5 + C δ̇`, C in N s/m (default: with C = 1000 N s/m a
-    /// 27 kg journal dropping through 300 µm rebounds with a restitution ≈ 0.83).
+    /// Hertz plus linear damping `F_r = Kδ^1.5 + s(δ/δ_d) C δ̇` (faded in over δ_d, see the module
+    /// docs), C in N s/m (default: with C = 1000 N s/m a 27 kg journal dropping through 300 µm
+    /// rebounds with a restitution ≈ 0.83).
     #[default]
     Linear,
     /// Hunt–Crossley `F_r = Kδ^1.5 (1 + 1.5 C δ̇)`, C in s/m (Eq. 19 as printed). With C = 1000 s/m
     /// the impact is heavily over-damped (1.5 C v₀ ≈ 115 at v₀ = 0.077 m/s): no rebound.
     HuntCrossley,
 }
+
+/// Default [`ContactSpec::damping_onset_penetration`] [m].
+pub const DEFAULT_DAMPING_ONSET: f64 = 10e-6;
 
 /// Parameters of one journal–inner-ring contact (Table 1, Eq. 22).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,6 +53,13 @@ pub struct ContactSpec {
     pub damping: f64,
     /// Reading of Eq. (19)'s damping term.
     pub damping_model: ContactDamping,
+    /// Penetration δ_d over which the linear damper is faded in (smoothstep) [m]; 0: in full at
+    /// first touch (the force then jumps by Cδ̇). Unused by Hunt–Crossley, whose damping vanishes
+    /// with δ^1.5 anyway. Default 10 µm: long enough that the fade spans several 15 µs steps at
+    /// impact speeds up to ~0.1 m/s, and short against the 100–250 µm penetrations of the drop,
+    /// so it removes a few per cent of an impact's damping work (the one-mass drop's restitution
+    /// moves from 0.826 to 0.828).
+    pub damping_onset_penetration: f64,
     /// Air gap c_r = r_i − r_r [m], Eq. (22); Table 1: 300 µm.
     pub air_gap: f64,
     /// Journal (rotor) radius r_r [m], Eq. (22): 37.2 mm at RB1, 34.7 mm at RB2 (DESIGN §1).
@@ -57,6 +74,7 @@ impl ContactSpec {
             stiffness: 5e8,
             damping: 1000.0,
             damping_model: ContactDamping::Linear,
+            damping_onset_penetration: DEFAULT_DAMPING_ONSET,
             air_gap: 300e-6,
             journal_radius,
         }
@@ -100,6 +118,8 @@ pub struct RingContact {
     spec: ContactSpec,
     /// Inner-ring bore radius r_i = r_r + c_r [m], Eq. (22).
     ring_radius: f64,
+    /// 1/δ_d [1/m] (+∞ for δ_d = 0: no fade).
+    inv_onset: f64,
 }
 
 impl RingContact {
@@ -107,6 +127,10 @@ impl RingContact {
     pub fn new(spec: &ContactSpec) -> Result<Self, PhysicsError> {
         check::positive("ContactSpec.stiffness", spec.stiffness)?;
         check::non_negative("ContactSpec.damping", spec.damping)?;
+        check::non_negative(
+            "ContactSpec.damping_onset_penetration",
+            spec.damping_onset_penetration,
+        )?;
         check::positive("ContactSpec.air_gap", spec.air_gap)?;
         check::positive("ContactSpec.journal_radius", spec.journal_radius)?;
         if spec.air_gap > spec.journal_radius {
@@ -119,6 +143,7 @@ impl RingContact {
         Ok(Self {
             spec: *spec,
             ring_radius: spec.journal_radius + spec.air_gap,
+            inv_onset: 1.0 / spec.damping_onset_penetration,
         })
     }
 
@@ -177,7 +202,11 @@ impl RingContact {
         let delta_dot = vx * nx + vy * ny;
         let hertz = s.stiffness * penetration * penetration.sqrt();
         let raw = match s.damping_model {
-            ContactDamping::Linear => hertz + s.damping * delta_dot,
+            ContactDamping::Linear => {
+                // Smoothstep fade-in; with δ_d = 0, x = +∞ → 1 (and δ > 0 here, so no 0·∞).
+                let x = (penetration * self.inv_onset).min(1.0);
+                hertz + x * x * (3.0 - 2.0 * x) * s.damping * delta_dot
+            }
             ContactDamping::HuntCrossley => hertz * (1.0 + 1.5 * s.damping * delta_dot),
         };
         // Never pull (Eq. 19); written so that a NaN passes through to the caller's
@@ -332,7 +361,10 @@ mod tests {
     /// 300 µm gap onto a rigid, fixed ring. Returns the restitution |v_out| / v_in measured at
     /// δ = 0, or 0 if the mass has not left the ring within 0.2 s.
     fn drop_restitution(model: ContactDamping) -> f64 {
-        let c = contact(model);
+        drop_restitution_with(contact(model))
+    }
+
+    fn drop_restitution_with(c: RingContact) -> f64 {
         let f = coulomb();
         let m = 27.0;
         let g = 9.81;
@@ -381,6 +413,50 @@ mod tests {
         let e = drop_restitution(ContactDamping::Linear);
         println!("linear-damping restitution: {e:.4}");
         assert!(e > 0.7 && e < 0.9, "e = {e}");
+    }
+
+    #[test]
+    fn damping_fade_in_removes_the_force_jump_and_barely_changes_the_rebound() {
+        // At first touch (δ = 0.1 nm, approaching at 0.08 m/s) the faded damper adds
+        // C·3(δ/δ_d)²·δ̇ ≈ 2e-8 N, against C·δ̇ = 80 N without the fade.
+        let faded = contact(ContactDamping::Linear);
+        let mut spec = ContactSpec::paper_rb2();
+        spec.damping_onset_penetration = 0.0;
+        let sharp = RingContact::new(&spec).unwrap();
+        let touch = |c: &RingContact| {
+            let y = -(300e-6 + 1e-10);
+            c.evaluate(
+                &coulomb(),
+                [0.0, y],
+                [0.0, -0.08],
+                [0.0; 2],
+                [0.0; 2],
+                0.0,
+                0.0,
+            )
+            .normal_force
+        };
+        assert!(touch(&faded) < 1e-6, "{}", touch(&faded));
+        assert!((touch(&sharp) - 80.0).abs() < 1e-3, "{}", touch(&sharp));
+        // Beyond δ_d the two are the same force.
+        let deep = |c: &RingContact| {
+            c.evaluate(
+                &coulomb(),
+                [0.0, -350e-6],
+                [0.0, -0.05],
+                [0.0; 2],
+                [0.0; 2],
+                0.0,
+                0.0,
+            )
+            .normal_force
+        };
+        assert_eq!(deep(&faded), deep(&sharp));
+        // The one-mass drop of the test above: the fade removes the damping work of the first
+        // 10 µm of a 174 µm impact, a few per cent of it, so e changes by well under 1 %.
+        let (e_faded, e_sharp) = (drop_restitution_with(faded), drop_restitution_with(sharp));
+        println!("restitution: faded {e_faded:.4}, sharp {e_sharp:.4}");
+        assert!((e_faded - e_sharp).abs() < 0.01 * e_sharp);
     }
 
     #[test]

@@ -161,6 +161,7 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
             stiffness: params.real("contact.stiffness"),
             damping: contact_damping,
             damping_model,
+            damping_onset_penetration: params.real("contact.dampingOnset"),
             air_gap,
             journal_radius,
         })

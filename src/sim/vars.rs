@@ -266,6 +266,8 @@ pub static PARAMETERS: &[ParamSpec] = &[
         "reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)"),
     real("contact.damping", 1000.0, "N.s/m", "", Some(0.0), None,
         "contact damping C for the linear reading, Table 1"),
+    real("contact.dampingOnset", crate::physics::contact::DEFAULT_DAMPING_ONSET, "m", "um", Some(0.0), None,
+        "penetration over which the linear contact damper is faded in (smoothstep), so the force does not jump by C times the impact speed at first touch; 0: in full at once"),
     real("contact.huntCrossleyDamping", 1000.0, "s/m", "", Some(0.0), None,
         "contact damping C for the Hunt-Crossley reading; at 1000 s/m (no rebound) the damping makes the light inner ring too stiff for RK4 at 1.5e-5 s: use solver.method = adaptive"),
     enumeration("friction.model", &FRICTION_MODEL, "coulomb",
