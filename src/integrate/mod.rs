@@ -239,6 +239,16 @@ impl From<DormandPrince> for Integrator {
 /// Index of the first non-finite entry of `v`, if any.
 #[inline]
 fn first_non_finite(v: &[f64]) -> Option<usize> {
+    // Fast path, branch-free and vectorisable (an integer OR reduction may be reordered, a float
+    // one may not): a double is ±∞ or NaN exactly when its exponent bits are all ones. It runs
+    // after every stage, so the early-exit search is left for the rare failure.
+    const EXP: u64 = 0x7FF0_0000_0000_0000;
+    let any = v
+        .iter()
+        .fold(0u64, |a, x| a | ((x.to_bits() & EXP) == EXP) as u64);
+    if any == 0 {
+        return None;
+    }
     v.iter().position(|x| !x.is_finite())
 }
 

@@ -402,67 +402,81 @@ pub struct BearingForce {
     pub film_thickness: f64,
 }
 
-/// Number of intervals of the film load table (see [`FilmLoadTable`]).
-const FILM_TABLE_INTERVALS: usize = 512;
-
-/// Ball load [N] up to which the film load term is tabulated; heavier balls use `powf`.
-const FILM_TABLE_MAX_LOAD: f64 = 1e5;
+/// Binary exponents of the dry deformation δ [m] covered by [`FilmLoadTable`]: δ from
+/// 2^−44 = 5.7e-14 m (K_tot δ^1.5 ≈ 1e-10 N against the 1 N floor) up to 2^−10 = 9.8e-4 m
+/// (2.4e5 N, beyond any ball load); outside, the formula itself.
+const FILM_EXP_MIN: i32 = -44;
+const FILM_EXP_MAX: i32 = -10;
+/// log2 of the intervals per binade: 16, a relative spacing ≤ 1/16.
+const FILM_SUB_BITS: u32 = 4;
 
 /// The load term of the film as a function of the dry deformation, `g(δ) = (K_tot δ^1.5 + Q_f)^−0.067`,
-/// tabulated at construction on a uniform grid in `s = √δ` (where `K_tot s³` is a polynomial) with
-/// exact slopes, and read back by cubic Hermite interpolation: C¹-smooth, relative error < 3e-7
-/// (1e-12 m on a µm film),
-/// and 3–5× cheaper than the `powf` it replaces for every loaded ball on every call.
+/// tabulated at construction with exact values and slopes, read back by cubic Hermite
+/// interpolation: C¹-smooth, relative error below 5e-8 (measured 2.5e-8; checked in the
+/// tests), and several times cheaper than the `powf` it replaces for every loaded ball on every
+/// call. The grid is uniform within each binade [2^e, 2^(e+1)) of δ (16 intervals), so the
+/// interval and the position in it come straight from the bits of δ: no square root, no
+/// division, no float-to-integer conversion on the right-hand side's longest dependency chain.
+/// Below 2^−44 m, g is interpolated linearly to its value at δ = 0.
 #[derive(Debug, Clone, PartialEq)]
 struct FilmLoadTable {
-    /// 1 / Δs [m^−½].
-    inv_ds: f64,
     /// Per interval the cubic in the local coordinate t ∈ [0, 1): `[c0, c1, c2, c3]` with
-    /// `g = c0 + t(c1 + t(c2 + t c3))`, from the exact g and Δs·dg/ds at both ends (Hermite).
-    /// The Horner form is a shorter dependency chain than the four Hermite basis polynomials;
-    /// the right-hand side evaluates it once per loaded ball.
+    /// `g = c0 + t(c1 + t(c2 + t c3))`, from the exact g and Δδ·dg/dδ at both ends (Hermite).
     cubics: Vec<[f64; 4]>,
+    /// g(0) and g(2^FILM_EXP_MIN).
+    g_zero: f64,
+    g_min: f64,
     stiffness: f64,
 }
 
 impl FilmLoadTable {
     fn new(stiffness: f64) -> Self {
-        let s_max = (FILM_TABLE_MAX_LOAD / stiffness).cbrt();
-        let ds = s_max / FILM_TABLE_INTERVALS as f64;
-        let node = |i: usize| {
-            let s = i as f64 * ds;
-            let q = stiffness * s * s * s + FILM_LOAD_FLOOR;
-            let g = q.powf(-0.067);
-            let dg_ds = -0.067 * g / q * 3.0 * stiffness * s * s;
-            (g, dg_ds * ds)
+        let g = |d: f64| (stiffness * d * d.sqrt() + FILM_LOAD_FLOOR).powf(-0.067);
+        let dg = |d: f64| {
+            let q = stiffness * d * d.sqrt() + FILM_LOAD_FLOOR;
+            -0.067 * q.powf(-1.067) * 1.5 * stiffness * d.sqrt()
         };
-        let cubics = (0..FILM_TABLE_INTERVALS)
-            .map(|i| {
-                let ((g0, m0), (g1, m1)) = (node(i), node(i + 1));
-                let dg = g1 - g0;
-                [g0, m0, 3.0 * dg - 2.0 * m0 - m1, m0 + m1 - 2.0 * dg]
-            })
-            .collect();
+        let per_binade = 1usize << FILM_SUB_BITS;
+        let mut cubics = Vec::with_capacity((FILM_EXP_MAX - FILM_EXP_MIN) as usize * per_binade);
+        for e in FILM_EXP_MIN..FILM_EXP_MAX {
+            let base = 2f64.powi(e);
+            let width = base / per_binade as f64;
+            for j in 0..per_binade {
+                let (d0, d1) = (base + j as f64 * width, base + (j + 1) as f64 * width);
+                let (g0, g1) = (g(d0), g(d1));
+                let (m0, m1) = (dg(d0) * width, dg(d1) * width);
+                let dy = g1 - g0;
+                cubics.push([g0, m0, 3.0 * dy - 2.0 * m0 - m1, m0 + m1 - 2.0 * dy]);
+            }
+        }
         Self {
-            inv_ds: 1.0 / ds,
             cubics,
+            g_zero: g(0.0),
+            g_min: g(2f64.powi(FILM_EXP_MIN)),
             stiffness,
         }
     }
 
-    /// `(K_tot δ^1.5 + Q_f)^−0.067` for a dry deformation δ ≥ 0 given as `sqrt_delta` = √δ.
+    /// `(K_tot δ^1.5 + Q_f)^−0.067` for a dry deformation `delta` = δ ≥ 0 [m]; NaN stays NaN.
     #[inline]
-    fn eval(&self, sqrt_delta: f64) -> f64 {
-        let x = sqrt_delta * self.inv_ds;
-        if x < FILM_TABLE_INTERVALS as f64 {
-            let i = x as usize;
-            let t = x - i as f64;
+    fn eval(&self, delta: f64) -> f64 {
+        let bits = delta.to_bits();
+        // Biased exponent; a set sign bit lands above 2047 and takes the formula (NaN for δ < 0).
+        let e = (bits >> 52) as i32 - 1023;
+        if (FILM_EXP_MIN..FILM_EXP_MAX).contains(&e) {
+            let frac_bits = 52 - FILM_SUB_BITS;
+            let sub = ((bits >> frac_bits) & ((1 << FILM_SUB_BITS) - 1)) as usize;
+            let i = ((e - FILM_EXP_MIN) as usize) << FILM_SUB_BITS | sub;
+            let t = (bits & ((1u64 << frac_bits) - 1)) as f64 * (1.0 / (1u64 << frac_bits) as f64);
             let [c0, c1, c2, c3] = self.cubics[i];
             c0 + t * (c1 + t * (c2 + t * c3))
+        } else if e < FILM_EXP_MIN {
+            // 0, subnormal and tiny δ (≥ 0): linear to g(2^FILM_EXP_MIN), continuous there.
+            let x = delta * 2f64.powi(-FILM_EXP_MIN);
+            self.g_zero + (self.g_min - self.g_zero) * x
         } else {
-            // Beyond the table, and NaN (which propagates).
-            let s3 = sqrt_delta * sqrt_delta * sqrt_delta;
-            (self.stiffness * s3 + FILM_LOAD_FLOOR).powf(-0.067)
+            // Beyond the table, negative δ and NaN (which propagate).
+            (self.stiffness * delta * delta.sqrt() + FILM_LOAD_FLOOR).powf(-0.067)
         }
     }
 }
@@ -802,7 +816,7 @@ impl BallBearing {
                 continue;
             }
             let h = if dry > 0.0 && speed_factor > 0.0 {
-                speed_factor * self.film_table.eval(dry.sqrt())
+                speed_factor * self.film_table.eval(dry)
             } else {
                 h_max
             };
@@ -856,7 +870,7 @@ impl BallBearing {
         for (&ci, &si) in self.cos_offsets.iter().zip(&self.sin_offsets) {
             let dry = a * ci + b * si - self.half_clearance;
             let h = if dry > 0.0 && speed_factor > 0.0 {
-                speed_factor * self.film_table.eval(dry.sqrt())
+                speed_factor * self.film_table.eval(dry)
             } else {
                 h_max
             };
@@ -1196,22 +1210,38 @@ mod tests {
     }
 
     #[test]
-    fn film_load_table_matches_powf_within_1e_6() {
-        // The film is an empirical fit (±10 %); 1e-6 relative (3 pm on a 3 µm film) is far below
-        // anything physical; the table achieves 2.8e-7, worst where the load rises through the
-        // 1 N floor. Checked from 0 to beyond the table end (1e5 N), where it switches to powf.
+    fn film_load_table_matches_powf_within_5e_8() {
+        // The film is an empirical fit (±10 %); 5e-8 relative (1.5e-13 m on a 3 µm film) is far
+        // below anything physical. The Hermite bound on a binade interval of relative width 1/16
+        // is (1/16)^4/384 · |δ⁴ g⁗/g| ≈ 4e-8 · O(1) (measured 2.5e-8); checked densely from 0 to 600 µm, on a log
+        // sweep from 1e-16 m to 1 mm (both table ends), at the binade edges, and at the tiny-δ
+        // segment, where the linear interpolation to g(0) is exact to K δ^1.5/Q_f ≈ 1e-10.
         let b = BallBearing::new(&BallBearingSpec::rb1(), &Lubricant::default(), true).unwrap();
         let k = b.stiffness();
+        let exact = |d: f64| (k * d.powf(1.5) + FILM_LOAD_FLOOR).powf(-0.067);
         let mut worst = 0.0_f64;
+        let mut check = |d: f64| {
+            let rel = (b.film_table.eval(d) - exact(d)).abs() / exact(d);
+            worst = worst.max(rel);
+        };
         for i in 0..200_000 {
-            let delta = i as f64 * 3e-9; // 0 .. 600 µm (table ends at 541 µm)
-            let exact = (k * delta.powf(1.5) + FILM_LOAD_FLOOR).powf(-0.067);
-            let fast = b.film_table.eval(delta.sqrt());
-            worst = worst.max((fast - exact).abs() / exact);
+            check(i as f64 * 3e-9);
         }
+        for i in 0..=100_000 {
+            check(10f64.powf(-16.0 + 13.0 * i as f64 / 100_000.0));
+        }
+        for e in (FILM_EXP_MIN - 2)..=(FILM_EXP_MAX + 1) {
+            let d = 2f64.powi(e);
+            for x in [d, d.next_up(), d.next_down()] {
+                check(x);
+            }
+        }
+        check(0.0);
+        check(5e-324);
         println!("film table worst relative error {worst:.2e}");
-        assert!(worst < 1e-6);
+        assert!(worst < 5e-8, "{worst:e}");
         assert!(b.film_table.eval(f64::NAN).is_nan());
+        assert!(b.film_table.eval(-1e-6).is_nan());
     }
 
     #[test]
