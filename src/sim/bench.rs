@@ -334,8 +334,8 @@ pub fn run_benchmark(quick: bool, mut log: impl FnMut(&str)) -> Result<BenchRepo
     mode_list.retain(|&m| m <= available);
     let ref_step = if quick { 3e-6 } else { 1.5e-6 };
     // Adaptive: the maximum step is left large (1e-3 s) so that the error control alone chooses
-    // the step; tolerances bracketing RK4's error at 1.5e-5 s.
-    let tolerances: &[f64] = if quick { &[1e-6] } else { &[1e-5, 1e-6, 1e-7] };
+    // the step; tolerances bracketing RK4's error at 1.5e-5 s (a few 1e-10 m).
+    let tolerances: &[f64] = if quick { &[1e-5] } else { &[1e-4, 1e-5, 1e-6] };
     let adaptive_max_step = 1e-3;
     let mut rows = Vec::new();
     let mut notes = Vec::new();
@@ -391,6 +391,10 @@ pub fn run_benchmark(quick: bool, mut log: impl FnMut(&str)) -> Result<BenchRepo
             }
         };
         push("rk4", PAPER_STEP, f64::NAN, &mut rows);
+        // RK4 at 1e-4/3 s: 2.2x the paper's step, three whole steps per output interval, still
+        // inside the stability limit of the stiff inner ring on its balls (~11 kHz, ωh = 2.3)
+        // for the mode counts whose highest mode allows it (the others are refused up front).
+        push("rk4", INTERVAL / 3.0, f64::NAN, &mut rows);
         for &tol in tolerances {
             push("adaptive", adaptive_max_step, tol, &mut rows);
         }
