@@ -8,14 +8,15 @@
 //!
 //! What it measures:
 //! - the paper's drop (defaults: 15 000 rpm, μ = 0.15 Coulomb, 0.1 s) for 4, 8, 16, 32 flexible
-//!   modes and all the mesh has, with RK4 at the paper's 1.5e-5 s and with the adaptive
-//!   Dormand–Prince method at a few tolerances; per run the real-time factor (simulated s per
+//!   modes and all the mesh has, with RK4 at the paper's 1.5e-5 s and at 1e-4/3 s, and with the
+//!   adaptive Dormand–Prince method at a few tolerances; per run the real-time factor (simulated s per
 //!   wall s of the run, build excluded), the build time, the integrator's steps and rejected
 //!   steps, and `max_error_m`: the largest distance, over the output times (every 100 µs), of the
 //!   RB2 journal position (x, y) from that of a reference run with the same modes — RK4 at a
 //!   ten times smaller step (1.5e-6 s; 3e-6 s with `--quick`);
-//! - the wall cost of one `step_to` of 100 µs (a 10 kHz controller) over the paper's drop:
-//!   median, 90th percentile and maximum, for 8 and 32 modes.
+//! - the wall cost of one `step_to` of 100 µs plus the outputs (a 10 kHz controller) over the
+//!   paper's drop: median, 90th percentile and maximum, for 8 and 32 modes, with RK4 at 1.5e-5 s
+//!   and on the 1e-4/7 s grid, and with the adaptive method.
 
 use std::time::Instant;
 
