@@ -120,6 +120,16 @@ def main(argv=None):
                  "The paper gives no ring geometry, but its 'more than 21 %' for the balls' share of Eq. (18) implies a ring "
                  "no heavier than ours (17 %), so a heavier ring is not the explanation; f0 (0.7-2), seals, housing mass, "
                  "friction regularisation, contact damping reading and film were all tried and do not make it whirl."))
+    fast = s10.get("fast") or []
+    if fast:
+        by_mu = {c["mu"]: c for c in fast}
+        ok_fast = (0.45 in by_mu and by_mu[0.45]["whirl"]) and (0.15 in by_mu and not by_mu[0.15]["whirl"])
+        rows.append((f"Whirl mechanism (ours): at {fast[0]['rpm']:.0f} rpm mu = 0.45 whirls, 0.15 does not",
+                     "(not in the paper)",
+                     " / ".join(f"mu {c['mu']:g}: {'whirl' if c['whirl'] else 'no whirl'}, precession "
+                                f"{c['precession_rev']:+.2f} rev, contact {c['contact_fraction']:.2f}" for c in fast),
+                     yes(ok_fast),
+                     "about 20 % more inner-ring angular momentum than at 15 000 rpm; fig10_11/fig10_fast.png"))
     coul = sorted((c["mu"], c["peak_disp_um"]) for c in cases if c["model"] == "coulomb")
     grows = all(b[1] >= a[1] for a, b in zip(coul, coul[1:]))
     rows.append(("Figs. 10/11: orbit grows with mu (Coulomb)", "grows",
@@ -197,9 +207,11 @@ def main(argv=None):
             ("Fig. 7 deceleration response", "fig7_8/fig7_response.png"), ("Fig. 8 spectrum", "fig7_8/fig8_spectrum.png"),
             ("Fig. 9 critical speed map", "fig9/fig9_critical_speed_map.png"),
             ("Fig. 10 Coulomb", "fig10_11/fig10_coulomb.png"), ("Fig. 11 combined", "fig10_11/fig11_combined.png"),
+            ("Whirl mechanism check", "fig10_11/fig10_fast.png"),
             ("Fig. 12 contact force", "fig12/fig12_contact_force.png"), ("Fig. 12 force vs time", "fig12/force_time.png")]
     for title, p in figs:
-        lines += [f"### {title}", "", f"![{title}]({p})", ""]
+        if os.path.exists(os.path.join(out, p)):
+            lines += [f"### {title}", "", f"![{title}]({p})", ""]
     lines += ["## Mode convergence (Fig. 6)", "", "| modes | highest mode [Hz] | RMS diff (rel.) | max diff [µm] | peak [µm] |",
               "|---|---|---|---|---|"]
     for r in s6["rows"]:
