@@ -227,12 +227,42 @@ impl DropModel {
     pub fn bearing_snapshot(&self, b: usize, y: &[f64]) -> BearingSnapshot {
         let n = self.n;
         let s = &self.bearings[b];
-        let i = self.bearing_index(b);
         let journal = [Self::dot(&s.row, &y[0..n]), Self::dot(&s.row, &y[n..2 * n])];
         let journal_vel = [
             Self::dot(&s.row, &y[2 * n..3 * n]),
             Self::dot(&s.row, &y[3 * n..4 * n]),
         ];
+        self.bearing_snapshot_at(b, y, journal, journal_vel)
+    }
+
+    /// Journal positions and velocities `[x, y, vx, vy]` at both bearing stations: the eight
+    /// dot products of [`Self::bearing_snapshot`] in one pass, each summed over k ascending as
+    /// there (so bit-identical), with eight independent sums in flight instead of one.
+    fn journal_states(&self, y: &[f64]) -> [[f64; 4]; 2] {
+        let n = self.n;
+        let (r0, r1) = (&self.bearings[0].row[..n], &self.bearings[1].row[..n]);
+        let (px, py, vx, vy) = (&y[0..n], &y[n..2 * n], &y[2 * n..3 * n], &y[3 * n..4 * n]);
+        let mut a = [[0.0; 4]; 2];
+        for k in 0..n {
+            let q = [px[k], py[k], vx[k], vy[k]];
+            for c in 0..4 {
+                a[0][c] += r0[k] * q[c];
+                a[1][c] += r1[k] * q[c];
+            }
+        }
+        a
+    }
+
+    /// [`Self::bearing_snapshot`] with the journal state at station `b` given.
+    fn bearing_snapshot_at(
+        &self,
+        b: usize,
+        y: &[f64],
+        journal: [f64; 2],
+        journal_vel: [f64; 2],
+    ) -> BearingSnapshot {
+        let s = &self.bearings[b];
+        let i = self.bearing_index(b);
         let ring = [y[i + rb::RING_X], y[i + rb::RING_Y]];
         let ring_vel = [y[i + rb::RING_VX], y[i + rb::RING_VY]];
         let omega_ring = y[i + rb::RING_SPEED];
@@ -311,6 +341,31 @@ impl DropModel {
     }
 }
 
+/// Rows `k0..k0 + R` of `B·wy` and `B·wx` for the symmetric n×n `B` (row-major, so row k is
+/// column k): 2R sums in registers, each over j ascending.
+#[inline(always)]
+fn gyro_rows<const R: usize>(
+    gyro: &[f64],
+    n: usize,
+    k0: usize,
+    wy: &[f64],
+    wx: &[f64],
+    b_wy: &mut [f64],
+    b_wx: &mut [f64],
+) {
+    let (mut ay, mut ax) = ([0.0; R], [0.0; R]);
+    for j in 0..n {
+        let c = &gyro[j * n + k0..j * n + k0 + R];
+        let (cy, cx) = (wy[j], wx[j]);
+        for r in 0..R {
+            ay[r] += c[r] * cy;
+            ax[r] += c[r] * cx;
+        }
+    }
+    b_wy[k0..k0 + R].copy_from_slice(&ay);
+    b_wx[k0..k0 + R].copy_from_slice(&ax);
+}
+
 impl OdeSystem for DropModel {
     fn dim(&self) -> usize {
         self.state_len()
@@ -327,8 +382,10 @@ impl OdeSystem for DropModel {
         // Bearings first: their contact forces and torques drive the rotor.
         let mut rotor_torque = 0.0;
         let mut journal_forces = [[0.0; 2]; 2];
+        let journals = self.journal_states(y);
         for (b, journal_force) in journal_forces.iter_mut().enumerate() {
-            let snap = self.bearing_snapshot(b, y);
+            let [jx, jy, jvx, jvy] = journals[b];
+            let snap = self.bearing_snapshot_at(b, y, [jx, jy], [jvx, jvy]);
             let s = &self.bearings[b];
             let i = self.bearing_index(b);
             *journal_force = snap.contact.force_on_journal;
@@ -395,8 +452,11 @@ impl OdeSystem for DropModel {
         let (p, rest) = y.split_at(2 * n);
         let (px, py) = p.split_at(n);
         let (vx, vy) = rest[..2 * n].split_at(n);
-        // Gyroscopic terms Ω B ṗ + Ω̇ B p = B (Ω ṗ + Ω̇ p): two products with B instead of four,
-        // as column sweeps (B is symmetric) so that each inner loop is a vectorisable axpy.
+        // Gyroscopic terms Ω B ṗ + Ω̇ B p = B (Ω ṗ + Ω̇ p): two products with B instead of four.
+        // B is symmetric, so row k is column k (contiguous): rows are taken eight (then four) at
+        // a time with their sums held in registers while j runs over the columns, which reads B once
+        // and stores each result once. Every sum still runs over j in ascending order, so the
+        // result is the same, bit for bit, as the plain column sweep.
         let (wx, tail) = self.gyro_scratch.split_at_mut(n);
         let (wy, tail) = tail.split_at_mut(n);
         let (b_wy, b_wx) = tail.split_at_mut(n);
@@ -404,15 +464,24 @@ impl OdeSystem for DropModel {
             wx[k] = omega * vx[k] + omega_dot * px[k];
             wy[k] = omega * vy[k] + omega_dot * py[k];
         }
-        b_wy.fill(0.0);
-        b_wx.fill(0.0);
-        for j in 0..n {
-            let col = &self.gyro[j * n..(j + 1) * n];
-            let (cy, cx) = (wy[j], wx[j]);
-            for ((g, by), bx) in col.iter().zip(b_wy.iter_mut()).zip(b_wx.iter_mut()) {
-                *by += g * cy;
-                *bx += g * cx;
+        let mut k0 = 0;
+        while k0 + 8 <= n {
+            gyro_rows::<8>(&self.gyro, n, k0, wy, wx, b_wy, b_wx);
+            k0 += 8;
+        }
+        if k0 + 4 <= n {
+            gyro_rows::<4>(&self.gyro, n, k0, wy, wx, b_wy, b_wx);
+            k0 += 4;
+        }
+        for k in k0..n {
+            let (mut sy, mut sx) = (0.0, 0.0);
+            for j in 0..n {
+                let g = self.gyro[j * n + k];
+                sy += g * wy[j];
+                sx += g * wx[j];
             }
+            b_wy[k] = sy;
+            b_wx[k] = sx;
         }
         for k in 0..n {
             dy[k] = vx[k];
