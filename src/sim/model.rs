@@ -116,6 +116,8 @@ pub struct DropModel {
     fx: Vec<f64>,
     fy: Vec<f64>,
     gyro_scratch: Vec<f64>,
+    /// The CPU has AVX for the gyroscopic products (bit-identical either way).
+    simd: bool,
 }
 
 impl DropModel {
@@ -161,6 +163,7 @@ impl DropModel {
             fx: vec![0.0; n],
             fy: vec![0.0; n],
             gyro_scratch: vec![0.0; 4 * n],
+            simd: simd_available(),
         }
     }
 
@@ -366,6 +369,83 @@ fn gyro_rows<const R: usize>(
     b_wx[k0..k0 + R].copy_from_slice(&ax);
 }
 
+/// `b_wy = B·wy`, `b_wx = B·wx` for the symmetric n×n gyroscopic block `B`, in row blocks of
+/// 8, 4, 2 and 1 (every sum over j ascending, so any blocking gives the same bits).
+#[inline(always)]
+fn gyro_products_generic(
+    gyro: &[f64],
+    n: usize,
+    wy: &[f64],
+    wx: &[f64],
+    b_wy: &mut [f64],
+    b_wx: &mut [f64],
+) {
+    let mut k0 = 0;
+    while k0 + 8 <= n {
+        gyro_rows::<8>(gyro, n, k0, wy, wx, b_wy, b_wx);
+        k0 += 8;
+    }
+    if k0 + 4 <= n {
+        gyro_rows::<4>(gyro, n, k0, wy, wx, b_wy, b_wx);
+        k0 += 4;
+    }
+    if k0 + 2 <= n {
+        gyro_rows::<2>(gyro, n, k0, wy, wx, b_wy, b_wx);
+        k0 += 2;
+    }
+    if k0 < n {
+        gyro_rows::<1>(gyro, n, k0, wy, wx, b_wy, b_wx);
+    }
+}
+
+/// [`gyro_products_generic`] compiled for AVX: four-wide multiplies and adds instead of two.
+/// AVX alone, not FMA: the same IEEE products and sums in the same order as the baseline
+/// (SSE2) build, so the results are bit-identical on machines with and without AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn gyro_products_avx(
+    gyro: &[f64],
+    n: usize,
+    wy: &[f64],
+    wx: &[f64],
+    b_wy: &mut [f64],
+    b_wx: &mut [f64],
+) {
+    gyro_products_generic(gyro, n, wy, wx, b_wy, b_wx)
+}
+
+/// Whether this CPU runs [`gyro_products_avx`] (checked once, when the model is built).
+fn simd_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+#[inline]
+fn gyro_products(
+    simd: bool,
+    gyro: &[f64],
+    n: usize,
+    wy: &[f64],
+    wx: &[f64],
+    b_wy: &mut [f64],
+    b_wx: &mut [f64],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if simd {
+        // SAFETY: `simd` is `simd_available()`, i.e. this CPU supports AVX.
+        unsafe { gyro_products_avx(gyro, n, wy, wx, b_wy, b_wx) };
+        return;
+    }
+    let _ = simd;
+    gyro_products_generic(gyro, n, wy, wx, b_wy, b_wx)
+}
+
 impl OdeSystem for DropModel {
     fn dim(&self) -> usize {
         self.state_len()
@@ -464,30 +544,65 @@ impl OdeSystem for DropModel {
             wx[k] = omega * vx[k] + omega_dot * px[k];
             wy[k] = omega * vy[k] + omega_dot * py[k];
         }
-        let mut k0 = 0;
-        while k0 + 8 <= n {
-            gyro_rows::<8>(&self.gyro, n, k0, wy, wx, b_wy, b_wx);
-            k0 += 8;
-        }
-        if k0 + 4 <= n {
-            gyro_rows::<4>(&self.gyro, n, k0, wy, wx, b_wy, b_wx);
-            k0 += 4;
-        }
-        for k in k0..n {
-            let (mut sy, mut sx) = (0.0, 0.0);
-            for j in 0..n {
-                let g = self.gyro[j * n + k];
-                sy += g * wy[j];
-                sx += g * wx[j];
-            }
-            b_wy[k] = sy;
-            b_wx[k] = sx;
-        }
+        gyro_products(self.simd, &self.gyro, n, wy, wx, b_wy, b_wx);
         for k in 0..n {
             dy[k] = vx[k];
             dy[n + k] = vy[k];
             dy[2 * n + k] = self.fx[k] - self.damping[k] * vx[k] - self.omega2[k] * px[k] - b_wy[k];
             dy[3 * n + k] = self.fy[k] - self.damping[k] * vy[k] - self.omega2[k] * py[k] + b_wx[k];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A deterministic pseudo-random symmetric n×n matrix and two vectors, entries of mixed
+    /// sign and magnitude (so that the order of the sums matters to the last bit).
+    fn problem(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            (2.0 * u - 1.0) * 10f64.powi((state % 7) as i32 - 3)
+        };
+        let mut b = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..=i {
+                let v = next();
+                b[i * n + j] = v;
+                b[j * n + i] = v;
+            }
+        }
+        let wy = (0..n).map(|_| next()).collect();
+        let wx = (0..n).map(|_| next()).collect();
+        (b, wy, wx)
+    }
+
+    #[test]
+    fn gyro_products_equal_plain_column_sweeps_bit_for_bit_with_and_without_simd() {
+        // The reference is the straightforward sweep: b += B[:, j] w[j] for j ascending. Every
+        // blocked variant, and the AVX build where the CPU has it, must give the same bits
+        // (same IEEE operations in the same order), for sizes hitting every block remainder.
+        for n in 1..=31 {
+            let (b, wy, wx) = problem(n);
+            let (mut ry, mut rx) = (vec![0.0; n], vec![0.0; n]);
+            for j in 0..n {
+                for k in 0..n {
+                    ry[k] += b[j * n + k] * wy[j];
+                    rx[k] += b[j * n + k] * wx[j];
+                }
+            }
+            for simd in [false, simd_available()] {
+                let (mut gy, mut gx) = (vec![f64::NAN; n], vec![f64::NAN; n]);
+                gyro_products(simd, &b, n, &wy, &wx, &mut gy, &mut gx);
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&gy), bits(&ry), "n = {n}, simd = {simd}");
+                assert_eq!(bits(&gx), bits(&rx), "n = {n}, simd = {simd}");
+            }
         }
     }
 }
