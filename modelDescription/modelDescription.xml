@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{45f8aa28-b68d-342c-07fc-1779027af439}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{7f3b60bc-e2c6-17de-00e0-f344075b35f1}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -75,7 +75,7 @@
     </SimpleType>
     <SimpleType name="ContactDamping">
       <Enumeration>
-        <Item name="linear" value="1" description="Hertz plus linear damping: K d^1.5 + C dd/dt, C in N s/m"/>
+        <Item name="linear" value="1" description="Hertz plus linear damping: K d^1.5 + s(d/contact.dampingOnset) C dd/dt (s: smoothstep fade-in), C in N s/m"/>
         <Item name="huntCrossley" value="2" description="Hunt-Crossley: K d^1.5 (1 + 1.5 C dd/dt), C in s/m"/>
       </Enumeration>
     </SimpleType>

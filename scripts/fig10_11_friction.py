@@ -12,7 +12,8 @@ indicator of rotordrop_fmu.orbit_metrics, peak contact force) and DIR/summary.js
 Coulomb/combined peak ratio per mu and the smallest whirling mu per model).
 
 Mechanism check (not in the paper; off with --quick or --fast-rpm 0): the Coulomb cases mu = 0.15
-and 0.45 again at --fast-rpm (default 17 500 rpm), over the paper's 0.1 s. At the paper's 15 000 rpm RotorDrop does not
+and 0.5 at --fast-rpm (default 17 500 rpm), over the paper's 0.1 s (0.5 rather than the paper's
+0.45: the threshold at 17 500 rpm is 0.44, too close to 0.45 for a robust check). At the paper's 15 000 rpm RotorDrop does not
 whirl (see README, "Whirl"): the first impact spins the inner ring up, and the ring's angular
 momentum is the backward friction impulse the journal gets; about 20 % more of it carries the
 journal over the top of the ring into backward whirl. Writes DIR/fig10_fast.png and the cases
@@ -98,7 +99,7 @@ def main(argv=None):
     fast = []
     if fast_rpm > 0:
         fig, axes = plt.subplots(1, 2, figsize=(8, 4.3), squeeze=False)
-        for ax, mu in zip(axes[0], (0.15, 0.45)):
+        for ax, mu in zip(axes[0], (0.15, 0.5)):
             r = run.run({"friction.model": "coulomb", "friction.mu": mu,
                          "speed.initial": fast_rpm * np.pi / 30.0}, stop_time=FAST_STOP, output_interval=1e-4)
             m = rf.orbit_metrics(r)

@@ -167,10 +167,10 @@ def orbit_metrics(r, gap=300e-6, t_window=0.4):
     `rotordrop::sim::bench::whirl_indicator` used by the dynamics tests: over the last `t_window`
     fraction of the run (0.06-0.1 s of the paper's drop), the journal is in contact with the inner
     ring (penetration > 0) at least 90 % of the time AND the contact direction (journal relative
-    to the inner ring) precesses backward (against the +Z spin) by at least one full revolution.
-    A whirl in sustained contact has to pass the top of the ring, at least sqrt(g/c_r)/2pi = 29 Hz
-    for the 300 um gap, i.e. 1.15 revolutions in 0.04 s. Also reported: the precession in
-    revolutions and the in-contact fraction.
+    to the inner ring) precesses backward (against the rotor's spin) by at least one full
+    revolution. A whirl in sustained contact has to pass the top of the ring: at least
+    sqrt(g/r)/2pi = 25 Hz with the journal centre on r = c_r + delta = 410 um, one revolution in
+    0.04 s. Also reported: the precession in revolutions and the in-contact fraction.
     """
     t = r["time"]
     x, y = r["rb2.rotor.x"], r["rb2.rotor.y"]
@@ -180,7 +180,9 @@ def orbit_metrics(r, gap=300e-6, t_window=0.4):
     ex = x - r.get("rb2.innerRing.x", 0.0 * x)
     ey = y - r.get("rb2.innerRing.y", 0.0 * y)
     ang = np.unwrap(np.arctan2(ey[late], ex[late]))
-    revs = float((ang[-1] - ang[0]) / (2 * math.pi)) if len(ang) > 1 else 0.0
+    spin = np.sign(np.mean(r["rotor.speed"][late])) if "rotor.speed" in r else 1.0
+    spin = spin if spin != 0 else 1.0
+    revs = float(spin * (ang[-1] - ang[0]) / (2 * math.pi)) if len(ang) > 1 else 0.0
     contact = float(np.mean(r["rb2.contact.penetration"][late] > 0)) if "rb2.contact.penetration" in r else float("nan")
     whirl = bool(contact >= 0.9 and revs <= -1.0)
     return {

@@ -113,7 +113,7 @@ def main(argv=None):
                  "" if ok45 else f"RotorDrop's first whirling mu (tested up to {max(s10['mus'])}): "
                  f"Coulomb {first.get('coulomb')}, combined {first.get('combined')}. No bug found (Eqs. 14-24 hand-checked: "
                  "T1 = 0.40 N m, J_bb,c = 5.95e-5 kg m2 at RB2). The whirl is decided at the first impact: the inner ring "
-                 "spins up within it and its angular momentum J_bb,c*omega/r_i (about 2.8 N s at RB2) is the backward "
+                 "spins up within it and its angular momentum J_bb,c*omega/r_i (about 2.7 N s at RB2) is the backward "
                  "friction impulse the journal gets; at 15 000 rpm that carries it to about 145 deg up the ring, short of "
                  "the top, and it falls back and bounces. About 20 % more J_bb,c*omega (17.5 krpm, or a ring 1.2x heavier) "
                  "and it rolls over the top into backward whirl, with the threshold then in the paper's 0.35-0.45 bracket. "
@@ -123,8 +123,8 @@ def main(argv=None):
     fast = s10.get("fast") or []
     if fast:
         by_mu = {c["mu"]: c for c in fast}
-        ok_fast = (0.45 in by_mu and by_mu[0.45]["whirl"]) and (0.15 in by_mu and not by_mu[0.15]["whirl"])
-        rows.append((f"Whirl mechanism (ours): at {fast[0]['rpm']:.0f} rpm mu = 0.45 whirls, 0.15 does not",
+        ok_fast = (0.5 in by_mu and by_mu[0.5]["whirl"]) and (0.15 in by_mu and not by_mu[0.15]["whirl"])
+        rows.append((f"Whirl mechanism (ours): at {fast[0]['rpm']:.0f} rpm mu = 0.5 whirls, 0.15 does not",
                      "(not in the paper)",
                      " / ".join(f"mu {c['mu']:g}: {'whirl' if c['whirl'] else 'no whirl'}, precession "
                                 f"{c['precession_rev']:+.2f} rev, contact {c['contact_fraction']:.2f}" for c in fast),
@@ -198,7 +198,8 @@ def main(argv=None):
              + ", ".join(f"{k} {v:.1f}" for k, v in walls.items()) + ".", "",
              "Whirl indicator (ours; the paper gives none): over the last 40 % of the run the RB2 journal is in contact "
              "with the inner ring ≥ 90 % of the time and the contact direction precesses backward by at least one "
-             "revolution (a sustained whirl must pass the top of the ring, at least sqrt(g/c_r)/2pi = 29 Hz).", "",
+             "revolution (a sustained whirl must pass the top of the ring: at least sqrt(g/r)/2pi = 25 Hz with the journal "
+             "centre on r = c_r + delta = 410 um).", "",
              "| Claim (DESIGN §6 / paper) | Paper | RotorDrop | Agrees | Why, where not |", "|---|---|---|---|---|"]
     for r in rows:
         lines.append("| " + " | ".join(str(x).replace("|", "/") for x in r) + " |")

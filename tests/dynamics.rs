@@ -439,7 +439,8 @@ fn whirl_with(
     sets.extend(extra.iter().cloned());
     let p = params(&sets);
     let h = run(&p, stop, 1e-4);
-    let w = whirl_indicator(&h, 0.06);
+    // The last 40 % of the run, as in the Python study scripts (rotordrop_fmu.orbit_metrics).
+    let w = whirl_indicator(&h, 0.6 * stop);
     println!(
         "mu = {mu:.4}: contact {:.0} %, precession {:+.1} rev ({:+.0} Hz), mean penetration {:.1} um, max force {:.0} N, whirl: {}",
         100.0 * w.contact_fraction,
@@ -464,12 +465,12 @@ fn more_retainer_bearing_drag_lets_coulomb_friction_drive_backward_whirl() {
     // the rotor surface (and the journal's whirl) within milliseconds, so the slip that lets
     // friction push the journal backward vanishes. A larger drag torque on the ring (Eq. 15 with
     // f0 = 5, above the paper's 0.7-2 range) keeps a tangential friction force on the journal:
-    // then μ = 0.45 whirls backward (full contact, several revolutions in 0.09 s) while μ = 0.15
+    // then μ = 0.45 whirls backward (full contact, about 2.5 revolutions in 0.06 s) while μ = 0.15
     // cannot even spin the ring up and only slides. If this fails, whirl can no longer arise in
     // the model at all, or it arises without drag.
     let drag = [("bearing.f0", r(5.0))];
     let w = whirl_with(0.45, &drag, 0.15);
-    assert!(w.whirl && w.precession_revolutions < -2.0, "{w:?}");
+    assert!(w.whirl && w.precession_revolutions < -1.5, "{w:?}");
     assert!(!whirl_with(0.15, &drag, 0.15).whirl);
 }
 
@@ -480,14 +481,16 @@ const SPEED_17_5_KRPM: f64 = 17_500.0 * std::f64::consts::PI / 30.0;
 fn more_ring_angular_momentum_lets_coulomb_friction_drive_backward_whirl() {
     // Why the paper's drop does not whirl here (see the ignored test below): the inner ring
     // spins up within the first impact, and the backward friction impulse the journal gets is
-    // the ring's angular momentum over its radius, J_bb,c ω/r_i ≈ 2.8 N s at RB2 and 15 000 rpm,
+    // the ring's angular momentum over its radius, J_bb,c ω/r_i ≈ 2.7 N s at RB2 and 15 000 rpm,
     // nearly independent of μ once μ ≥ 0.35. It carries the journal some 145° up the ring, short
     // of the top; it falls back and bounces. With ~20 % more J_bb,c ω (here: 17 500 rpm, +17 %)
-    // it rolls over the top into a sustained backward whirl (~35 Hz), at μ = 0.45 but not at
-    // μ = 0.15, which cannot spin the ring up within the impact. If this fails, whirl no longer
-    // arises from the ring's spin-up, the mechanism the whole friction study rests on.
+    // it rolls over the top into a sustained backward whirl (~35 Hz), at μ = 0.5 but not at
+    // μ = 0.15, which cannot spin the ring up within the impact. (μ = 0.5, not the paper's 0.45:
+    // the threshold at this speed is 0.438–0.445, see the bisection below, and a case that close
+    // to it would flip with any small change.) If this fails, whirl no longer arises from the
+    // ring's spin-up, the mechanism the whole friction study rests on.
     let fast = [("speed.initial", r(SPEED_17_5_KRPM))];
-    let w = whirl_with(0.45, &fast, 0.1);
+    let w = whirl_with(0.5, &fast, 0.1);
     assert!(w.whirl, "{w:?}");
     assert!(!whirl_with(0.15, &fast, 0.1).whirl);
 }
@@ -516,16 +519,19 @@ fn whirl_threshold(extra: &[(&str, Value)]) -> Option<(f64, f64)> {
 
 #[test]
 fn whirl_threshold_at_17_5_krpm_found_by_bisection() {
-    // Reported, not tuned: the assertion is only that a threshold exists in [0.15, 0.6] and the
-    // bisection brackets it consistently. (Measured: see the closing note of issue 3.)
-    let (lo, hi) = whirl_threshold(&[("speed.initial", r(SPEED_17_5_KRPM))])
-        .expect("no whirl at mu = 0.6 at 17 500 rpm");
+    // Reported, not tuned to the paper: what is asserted is that a threshold exists in
+    // (0.15, 0.6) (no whirl at 0.15, whirl at 0.6, inside whirl_threshold) and that it is a
+    // threshold, not an isolated flip of the indicator: 0.05 below the bracket there is no whirl,
+    // 0.05 above it there is. (Measured: 0.438–0.445; see the closing note of issue 3.)
+    let fast = [("speed.initial", r(SPEED_17_5_KRPM))];
+    let (lo, hi) = whirl_threshold(&fast).expect("no whirl at mu = 0.6 at 17 500 rpm");
     println!("whirl threshold (Coulomb, 17 500 rpm, 0.1 s): between mu = {lo:.4} and {hi:.4}");
-    assert!(lo < hi && hi - lo < 0.01);
+    assert!(!whirl_with((lo - 0.05).max(0.15), &fast, 0.1).whirl);
+    assert!(whirl_with((hi + 0.05).min(0.6), &fast, 0.1).whirl);
 }
 
 #[test]
-#[ignore = "FAILS on the current model (validation gap against paper Fig. 10, reported): no whirl at mu = 0.6 (nor 1.0, 2.0) at 15 000 rpm - the rings' angular momentum after the first-impact spin-up (J_bb,c omega / r_i = 2.8 N s at RB2) carries the journal to ~145 deg, short of the top of the ring; ~20 % more (17.5 krpm, see more_ring_angular_momentum_...) and the threshold lands in the paper's 0.35-0.45 bracket. No bug found; the paper's ring geometry is not given, and its 'more than 21 %' for the balls' share of Eq. 18 points to a ring no heavier than ours."]
+#[ignore = "FAILS on the current model (validation gap against paper Fig. 10, reported): no whirl at mu = 0.6 (nor 1.0, 2.0) at 15 000 rpm - the rings' angular momentum after the first-impact spin-up (J_bb,c omega / r_i = 2.7 N s at RB2) carries the journal to ~145 deg, short of the top of the ring; ~20 % more (17.5 krpm, see more_ring_angular_momentum_...) and the threshold lands in the paper's 0.35-0.45 bracket. No bug found; the paper's ring geometry is not given, and its 'more than 21 %' for the balls' share of Eq. 18 points to a ring no heavier than ours."]
 fn some_coulomb_mu_up_to_0_6_gives_whirl_on_the_papers_drop() {
     assert!(whirl_at(0.6).whirl);
 }
@@ -538,8 +544,10 @@ fn whirl_threshold_by_bisection_reported_against_the_papers_0_35_to_0_45_bracket
     println!(
         "whirl threshold (Coulomb, paper drop, 0.1 s): between mu = {lo:.4} and {hi:.4}; paper: between 0.35 and 0.45"
     );
-    // Not tuned to the paper: only the consistency of the bisection is asserted.
-    assert!(lo < hi && hi - lo < 0.01);
+    // Not tuned to the paper: the paper's bracket is what this reports against, and the one
+    // thing asserted beyond the endpoints (inside whirl_threshold) is that it is a threshold.
+    assert!(!whirl_at((lo - 0.05).max(0.15)).whirl);
+    assert!(whirl_at((hi + 0.05).min(0.6)).whirl);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -558,8 +558,9 @@ pub struct BallBearing {
     cos_offsets: Vec<f64>,
     sin_offsets: Vec<f64>,
     catalogue: CatalogueUnits,
-    /// The fixed powers of the right-hand side's hot path (see [`super::fastmath`]).
-    powers: HotPowers,
+    /// The fixed powers of the right-hand side's hot path (see [`super::fastmath`]), shared by
+    /// every bearing (one copy of the ~27 KB of tables in the cache).
+    powers: &'static HotPowers,
 }
 
 /// `x^0.67` (film speed term), `x^(2/3)` (Eq. 15) and `x^0.55` (Eq. 16), tabulated once.
@@ -571,12 +572,14 @@ struct HotPowers {
 }
 
 impl HotPowers {
-    fn new() -> Self {
-        HotPowers {
+    /// The process-wide tables, built on first use (they depend on nothing but the exponents).
+    fn shared() -> &'static Self {
+        static POWERS: std::sync::OnceLock<HotPowers> = std::sync::OnceLock::new();
+        POWERS.get_or_init(|| HotPowers {
             film_speed: FixedPow::new(0.67),
             viscous: FixedPow::new(2.0 / 3.0),
             load: FixedPow::new(0.55),
-        }
+        })
     }
 }
 
@@ -670,7 +673,7 @@ impl BallBearing {
             cos_offsets,
             sin_offsets,
             catalogue: catalogue_units(spec, lubricant),
-            powers: HotPowers::new(),
+            powers: HotPowers::shared(),
         };
         check::positive("BallBearing.stiffness (derived K_tot)", bearing.stiffness)?;
         Ok(bearing)

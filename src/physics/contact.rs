@@ -12,10 +12,12 @@
 //!   contact never pulls (Eq. 19's "F_r ≤ 0" case). The linear damper is faded in over the first
 //!   δ_d of penetration by the smoothstep `s(x) = x²(3 − 2x)` (x clamped to [0, 1];
 //!   [`ContactSpec::damping_onset_penetration`], 10 µm by default): a dashpot that acts in full
-//!   at first touch makes the force jump by Cδ̇ there (~100 N at the drop's 0.08 m/s), which is
-//!   not physical (there is no contact area yet; Hunt & Crossley's objection to the Kelvin–Voigt
-//!   contact) and costs the integrators their order: RK4's error on the paper's drop stalls
-//!   near 1e-8 m instead of falling 16× per halved step.
+//!   at first touch makes the force jump by Cδ̇ there (77 N at the first impact's 0.077 m/s),
+//!   which is not physical (there is no contact area yet; Hunt & Crossley's objection to the
+//!   Kelvin–Voigt contact) and costs the integrators accuracy at every impact: with the jump,
+//!   RK4's RB2 error on the paper's drop is 3.8e-7 m at 1.5e-5 s and still 1.8e-8 m at 1/8 of that
+//!   step; with the fade 3.7e-10 m and 5.8e-12 m. (The force is then C¹ at touchdown, not smoother,
+//!   so the error still does not fall a clean 16× per halved step.)
 //! - slip of the rotor surface over the ring surface at the contact point
 //!   `v_s = (v_J − v_R)·t + Ω r_r − ω_R r_i` with `r_i = r_r + c_r`;
 //! - friction `F_μ = μ(v_s) F_r` (Eq. 23), μ signed (see [`super::friction`]);

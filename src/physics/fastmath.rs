@@ -4,9 +4,12 @@
 //! The drop model's right-hand side runs some 30 000 times per simulated 0.1 s; before these,
 //! `powf` (film speed term u^0.67, Eq. 12 via Hamrock–Dowson; load term (F/C₀)^0.55, Eq. 16),
 //! `cbrt` ((ν₀n)^(2/3), Eq. 15) and `sin_cos` (cage angle, unbalance phase) took about a quarter
-//! of it. Both replacements are deterministic (no libm, same bits on every machine), allocate
-//! nothing per call, and are tested against `std` below:
-//! - [`FixedPow`]: relative error below 1e-12 for every positive normal x, continuous with a
+//! of it. Both are deterministic and allocate nothing per call; the hot path calls no libm (the
+//! FixedPow tables are built once with the platform's `powf`/`exp2`, and `sin_cos` hands
+//! |x| > 1e5 rad — a rotor angle after about a minute at 15 000 rpm — to `std`). Tested against
+//! `std` below:
+//! - [`FixedPow`]: relative error below 1e-12 for every positive normal x and the model's
+//!   exponents (0.55, 0.67, 2/3; measured 5e-13), continuous with a
 //!   continuous derivative (a cubic Hermite interpolant of m^p on the mantissa, exact at its 257
 //!   nodes, times an exact power of two per binary exponent);
 //! - [`sin_cos`]: absolute error below 1e-15 for |x| ≤ 1e5 rad (Cody–Waite reduction by π/2 in
@@ -15,7 +18,8 @@
 use std::f64::consts::FRAC_PI_2;
 
 /// Mantissa intervals of [`FixedPow`]: the Hermite error bound `max|f⁗| h⁴ / 384` with
-/// h = 1/256 is below 3e-12·|p(p−1)(p−2)(p−3)| relative, i.e. < 1e-12 for |p| ≤ 1.
+/// h = 1/256 is 6.1e-13·|p(p−1)(p−2)(p−3)| relative (at m = 1), i.e. < 1e-12 for roughly
+/// −0.2 ≤ p ≤ 3 (5.3e-13 for p = 0.55; 1.4e-11 for p = −1).
 const MANTISSA_INTERVALS: usize = 256;
 /// Binary exponents e of x = m·2^e covered by the table; outside it [`FixedPow::eval`] calls
 /// `powf` (|x| beyond 2^±60 does not occur in the model; it stays correct there, only slower).
@@ -32,8 +36,8 @@ const FRACTION_BITS: u32 = 52 - INDEX_BITS;
 /// second a cubic Hermite interpolant with exact values and slopes at 257 equally spaced nodes
 /// on [1, 2]. Because m^p is interpolated exactly at m = 1 and m = 2 (with slopes p and p·2^{p−1}),
 /// the result is continuous with a continuous first derivative across the binades, up to
-/// round-off. Special values: `0 → 0` for p > 0 (`1` for p = 0, `∞` for p < 0), negative x and
-/// NaN → NaN, `+∞ → powf`.
+/// round-off. Special values: `±0 → 0^p` (0 for p > 0, 1 for p = 0, ∞ for p < 0); negative x
+/// (−∞ included) and NaN → NaN for every p; `+∞ → ∞^p`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FixedPow {
     p: f64,
@@ -93,6 +97,10 @@ impl FixedPow {
         if x == 0.0 {
             // +0 and −0 alike (powf(−0, 0.5) is +0 as well).
             return 0.0f64.powf(self.p);
+        }
+        if x.is_nan() || x < 0.0 {
+            // powf would give a real value for integer p and 1 for p = 0; x^p here is for x ≥ 0.
+            return f64::NAN;
         }
         x.powf(self.p)
     }
@@ -180,9 +188,9 @@ mod tests {
 
     #[test]
     fn fixed_pow_matches_powf_to_1e_12_relative() {
-        // The Hermite bound above, 3e-12·|p(p−1)(p−2)(p−3)|, is 2.6e-12 for p = 0.55 at most;
-        // measured errors are smaller (the bound is for the worst interval), and 1e-12 leaves the
-        // round-off of the table's own powf values (~1e-16) far below it.
+        // The Hermite bound above, 6.1e-13·|p(p−1)(p−2)(p−3)|: 5.3e-13 for p = 0.55, 4e-13 for
+        // 0.67 and 2/3, 2.6e-13 for 1.5, 9e-14 for −0.067 (and 0 for p = 0); 1e-12 leaves room
+        // for the round-off of the tables' own powf values (~1e-16).
         for p in [0.55, 0.67, 2.0 / 3.0, 1.5, -0.067, 0.0] {
             let f = FixedPow::new(p);
             let mut worst = 0.0_f64;
@@ -228,6 +236,9 @@ mod tests {
         assert_eq!(f.eval(0.0), 0.0);
         assert_eq!(f.eval(-0.0), 0.0);
         assert!(f.eval(-1.0).is_nan());
+        assert!(f.eval(f64::NEG_INFINITY).is_nan());
+        assert!(FixedPow::new(2.0).eval(-3.0).is_nan());
+        assert!(FixedPow::new(0.0).eval(-3.0).is_nan());
         assert!(f.eval(f64::NAN).is_nan());
         assert_eq!(f.eval(f64::INFINITY), f64::INFINITY);
         assert_eq!(f.eval(1.0), 1.0);

@@ -56,9 +56,10 @@ pub const WHIRL_MIN_CONTACT_FRACTION: f64 = 0.9;
 /// (a fraction of a revolution) and stays there; a journal bouncing around the clearance circle
 /// drifts by about a revolution either way (0.6–0.8 contact fraction, which the contact criterion
 /// already excludes). A whirl in sustained contact must pass the top of the ring, which takes
-/// `c_r ψ̇² > g`, i.e. at least √(g/c_r)/2π = 29 Hz at the 300 µm air gap: over the 0.04 s window
-/// of the paper's drop that is 1.15 revolutions or more, so one revolution separates the cases
-/// (two would miss the 33–38 Hz rolling whirls the model shows at higher speed or ring drag).
+/// `r ψ̇² > g` with the journal centre on a circle of r = c_r + δ ≈ 410 µm (300 µm gap, ~110 µm
+/// mean penetration in whirl), i.e. at least √(g/r)/2π ≈ 25 Hz: one revolution in the 0.04 s
+/// window of the paper's drop. The whirls the model shows (at higher speed or ring drag) run at
+/// 32–41 Hz, 1.3–1.6 revolutions there; two revolutions would miss them all.
 /// The Python study scripts (`scripts/rotordrop_fmu.py::orbit_metrics`) use the same definition.
 pub const WHIRL_MIN_REVOLUTIONS: f64 = 1.0;
 
@@ -335,7 +336,8 @@ pub fn run_benchmark(quick: bool, mut log: impl FnMut(&str)) -> Result<BenchRepo
     mode_list.retain(|&m| m <= available);
     let ref_step = if quick { 3e-6 } else { 1.5e-6 };
     // Adaptive: the maximum step is left large (1e-3 s) so that the error control alone chooses
-    // the step; tolerances bracketing RK4's error at 1.5e-5 s (a few 1e-10 m).
+    // the step; tolerances bracketing RK4's error at 1.5e-5 s (4e-10 m with 8 modes, 8e-9 m with
+    // 32 and more).
     let tolerances: &[f64] = if quick { &[1e-5] } else { &[1e-4, 1e-5, 1e-6] };
     let adaptive_max_step = 1e-3;
     let mut rows = Vec::new();
@@ -393,8 +395,10 @@ pub fn run_benchmark(quick: bool, mut log: impl FnMut(&str)) -> Result<BenchRepo
         };
         push("rk4", PAPER_STEP, f64::NAN, &mut rows);
         // RK4 at 1e-4/3 s: 2.2x the paper's step, three whole steps per output interval, still
-        // inside the stability limit of the stiff inner ring on its balls (~11 kHz, ωh = 2.3)
-        // for the mode counts whose highest mode allows it (the others are refused up front).
+        // inside the stability limit of the stiff inner ring on its balls (~11 kHz, ωh ≈ 2.3 on
+        // the balls alone; the contact damper's fade-in adds some stiffness during impacts, and
+        // the measured runs stay stable up to about 4e-5 s) for the mode counts whose highest
+        // mode allows it (the others are refused up front).
         push("rk4", INTERVAL / 3.0, f64::NAN, &mut rows);
         for &tol in tolerances {
             push("adaptive", adaptive_max_step, tol, &mut rows);

@@ -62,7 +62,7 @@ pub static CONTACT_DAMPING: EnumType = EnumType {
     items: &[
         (
             "linear",
-            "Hertz plus linear damping: K d^1.5 + C dd/dt, C in N s/m",
+            "Hertz plus linear damping: K d^1.5 + s(d/contact.dampingOnset) C dd/dt (s: smoothstep fade-in), C in N s/m",
         ),
         (
             "huntCrossley",
