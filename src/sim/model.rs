@@ -116,8 +116,6 @@ pub struct DropModel {
     fx: Vec<f64>,
     fy: Vec<f64>,
     gyro_scratch: Vec<f64>,
-    /// The CPU has AVX for the gyroscopic products (bit-identical either way).
-    simd: bool,
 }
 
 impl DropModel {
@@ -163,7 +161,6 @@ impl DropModel {
             fx: vec![0.0; n],
             fy: vec![0.0; n],
             gyro_scratch: vec![0.0; 4 * n],
-            simd: simd_available(),
         }
     }
 
@@ -372,7 +369,7 @@ fn gyro_rows<const R: usize>(
 /// `b_wy = B·wy`, `b_wx = B·wx` for the symmetric n×n gyroscopic block `B`, in row blocks of
 /// 8, 4, 2 and 1 (every sum over j ascending, so any blocking gives the same bits).
 #[inline(always)]
-fn gyro_products_generic(
+fn gyro_products(
     gyro: &[f64],
     n: usize,
     wy: &[f64],
@@ -396,54 +393,6 @@ fn gyro_products_generic(
     if k0 < n {
         gyro_rows::<1>(gyro, n, k0, wy, wx, b_wy, b_wx);
     }
-}
-
-/// [`gyro_products_generic`] compiled for AVX: four-wide multiplies and adds instead of two.
-/// AVX alone, not FMA: the same IEEE products and sums in the same order as the baseline
-/// (SSE2) build, so the results are bit-identical on machines with and without AVX.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx")]
-fn gyro_products_avx(
-    gyro: &[f64],
-    n: usize,
-    wy: &[f64],
-    wx: &[f64],
-    b_wy: &mut [f64],
-    b_wx: &mut [f64],
-) {
-    gyro_products_generic(gyro, n, wy, wx, b_wy, b_wx)
-}
-
-/// Whether this CPU runs [`gyro_products_avx`] (checked once, when the model is built).
-fn simd_available() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
-}
-
-#[inline]
-fn gyro_products(
-    simd: bool,
-    gyro: &[f64],
-    n: usize,
-    wy: &[f64],
-    wx: &[f64],
-    b_wy: &mut [f64],
-    b_wx: &mut [f64],
-) {
-    #[cfg(target_arch = "x86_64")]
-    if simd {
-        // SAFETY: `simd` is `simd_available()`, i.e. this CPU supports AVX.
-        unsafe { gyro_products_avx(gyro, n, wy, wx, b_wy, b_wx) };
-        return;
-    }
-    let _ = simd;
-    gyro_products_generic(gyro, n, wy, wx, b_wy, b_wx)
 }
 
 impl OdeSystem for DropModel {
@@ -544,7 +493,7 @@ impl OdeSystem for DropModel {
             wx[k] = omega * vx[k] + omega_dot * px[k];
             wy[k] = omega * vy[k] + omega_dot * py[k];
         }
-        gyro_products(self.simd, &self.gyro, n, wy, wx, b_wy, b_wx);
+        gyro_products(&self.gyro, n, wy, wx, b_wy, b_wx);
         for k in 0..n {
             dy[k] = vx[k];
             dy[n + k] = vy[k];
@@ -583,10 +532,10 @@ mod tests {
     }
 
     #[test]
-    fn gyro_products_equal_plain_column_sweeps_bit_for_bit_with_and_without_simd() {
-        // The reference is the straightforward sweep: b += B[:, j] w[j] for j ascending. Every
-        // blocked variant, and the AVX build where the CPU has it, must give the same bits
-        // (same IEEE operations in the same order), for sizes hitting every block remainder.
+    fn gyro_products_equal_plain_column_sweeps_bit_for_bit() {
+        // The reference is the straightforward sweep: b += B[:, j] w[j] for j ascending. The
+        // blocked kernel must give the same bits (same IEEE operations in the same order), for
+        // sizes hitting every block remainder.
         for n in 1..=31 {
             let (b, wy, wx) = problem(n);
             let (mut ry, mut rx) = (vec![0.0; n], vec![0.0; n]);
@@ -596,13 +545,11 @@ mod tests {
                     rx[k] += b[j * n + k] * wx[j];
                 }
             }
-            for simd in [false, simd_available()] {
-                let (mut gy, mut gx) = (vec![f64::NAN; n], vec![f64::NAN; n]);
-                gyro_products(simd, &b, n, &wy, &wx, &mut gy, &mut gx);
-                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-                assert_eq!(bits(&gy), bits(&ry), "n = {n}, simd = {simd}");
-                assert_eq!(bits(&gx), bits(&rx), "n = {n}, simd = {simd}");
-            }
+            let (mut gy, mut gx) = (vec![f64::NAN; n], vec![f64::NAN; n]);
+            gyro_products(&b, n, &wy, &wx, &mut gy, &mut gx);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&gy), bits(&ry), "n = {n}");
+            assert_eq!(bits(&gx), bits(&rx), "n = {n}");
         }
     }
 }
