@@ -807,3 +807,60 @@ fn force_inputs_mode_ignores_a_drop_time_at_the_start_and_honours_a_later_one() 
         .unwrap()
         .dropped());
 }
+
+/// RB2 journal (x, y) at every output of a run.
+fn rb2_orbit(h: &History) -> Vec<[f64; 2]> {
+    let (x, y) = (Output::RB2_ROTOR_X as usize, Output::RB2_ROTOR_Y as usize);
+    h.rows.iter().map(|r| [r[x], r[y]]).collect()
+}
+
+#[test]
+fn modal_rk4_runs_all_modes_beyond_the_rk4_mode_limit_close_to_the_paper_step_run() {
+    // All 56 modes: classic RK4 needs h < 1.93e-5 s for the 23 kHz pair; the modal form
+    // propagates the modes exactly and runs at 1e-4/3 s, where only the inner rings on their
+    // balls (~11 kHz, explicit) limit it. Its RB2 orbit is within 2e-6 m of RK4 at the paper's
+    // 1.5e-5 s (measured 7e-7 m; RK4 itself is 8e-9 m from an rtol 1e-10 reference): the
+    // integrating-factor error grows with ωh of the high modes it couples through the contacts,
+    // which here is up to 5. (The band is 0.5 % of the 300 µm gap: a loose check that the
+    // method is right, not a statement that it is as accurate as RK4 at 1.5e-5 s.)
+    let h = 1e-4 / 3.0;
+    let classic = params(&[("modes.flexible", i(56)), ("solver.step", r(h))]);
+    assert!(Simulation::new(&classic, None, 0.0).is_err());
+    let modal = params(&[
+        ("modes.flexible", i(56)),
+        ("solver.step", r(h)),
+        ("solver.method", Value::String("rk4Modal".into())),
+    ]);
+    let reference = params(&[("modes.flexible", i(56))]);
+    let (a, b) = (run(&modal, 0.1, 1e-4), run(&reference, 0.1, 1e-4));
+    let (oa, ob) = (rb2_orbit(&a), rb2_orbit(&b));
+    let d = oa
+        .iter()
+        .zip(&ob)
+        .map(|(p, q)| (p[0] - q[0]).hypot(p[1] - q[1]))
+        .fold(0.0, f64::max);
+    println!("56 modes: modal RK4 at 1e-4/3 s vs RK4 at 1.5e-5 s: max RB2 distance {d:e} m");
+    assert!(d < 2e-6, "{d:e}");
+}
+
+#[test]
+fn modal_rk4_is_classic_rk4_while_the_rotor_is_held() {
+    // Before a later drop the ideal hold keeps the rotor still: the model then declares no
+    // oscillators (their exact propagation would let the held static shape oscillate), so the
+    // modal form must take classic steps: bit-identical states up to the drop.
+    let base = [("modes.flexible", i(8)), ("drop.time", r(0.003))];
+    let mut sets = base.to_vec();
+    sets.push(("solver.method", Value::String("rk4Modal".into())));
+    let (pa, pb) = (params(&base), params(&sets));
+    let (mut a, mut b) = (
+        Simulation::new(&pa, None, 0.0).unwrap(),
+        Simulation::new(&pb, None, 0.0).unwrap(),
+    );
+    a.step_to(0.0025).unwrap();
+    b.step_to(0.0025).unwrap();
+    assert_eq!(state_bits(&a), state_bits(&b));
+    // After the drop they part (different methods), but stay close over a few ms.
+    a.step_to(0.006).unwrap();
+    b.step_to(0.006).unwrap();
+    assert_ne!(state_bits(&a), state_bits(&b));
+}

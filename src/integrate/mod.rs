@@ -6,6 +6,9 @@
 //! - [`Rk4`]: the paper's classic fourth-order Runge–Kutta with a fixed step (Δt = 1.5e-5 s in the
 //!   paper), stepping on a global grid `t_k = t_origin + k·h` so that results do not depend on how the
 //!   caller partitions time (see [`rk4`]);
+//!   With [`Rk4::new_modal`] the same grid stepping runs the integrating-factor (Lawson) form of
+//!   RK4, which propagates the system's linear [`Oscillators`] exactly and so has no stability
+//!   limit from them;
 //! - [`DormandPrince`]: the adaptive Dormand–Prince 5(4) pair with FSAL and Hairer's PI step-size
 //!   controller (Dormand & Prince 1980; Hairer, Nørsett & Wanner, *Solving ODEs I*, Table II.5.2),
 //!   see [`dopri`].
@@ -38,7 +41,9 @@ pub mod dopri;
 pub mod rk4;
 
 pub use dopri::{DopriSettings, DormandPrince};
-pub use rk4::{rk4_max_stable_step, rk4_real_axis_limit, rk4_stability_limit, Rk4};
+pub use rk4::{
+    oscillator_propagator, rk4_max_stable_step, rk4_real_axis_limit, rk4_stability_limit, Rk4,
+};
 
 /// A first-order ODE system `dy/dt = f(t, y)` of fixed dimension.
 pub trait OdeSystem {
@@ -46,6 +51,22 @@ pub trait OdeSystem {
     fn dim(&self) -> usize;
     /// dy/dt at (t, y), written into dy; must not allocate.
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
+    /// Uncoupled linear oscillators inside `f` that an integrator may propagate exactly
+    /// ([`Rk4::new_modal`]); `None` (the default) if there are none or they must not be used now.
+    fn oscillators(&self) -> Option<Oscillators<'_>> {
+        None
+    }
+}
+
+/// Linear oscillators `ẋ = v + N_x`, `v̇ = −ω² x − c v + N_v` contained in an [`OdeSystem`]:
+/// for every plane `(x0, v0)` in `planes` and every `k < omega2.len()`, position `x0 + k` and
+/// velocity `v0 + k` with `ω² = omega2[k]`, `c = damping[k]` (both ≥ 0); `N` is whatever else the
+/// right-hand side contains. The system's `rhs` still returns the whole `f`, linear part included.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Oscillators<'a> {
+    pub omega2: &'a [f64],
+    pub damping: &'a [f64],
+    pub planes: &'a [(usize, usize)],
 }
 
 /// Why an integration call failed. All variants carry `Copy` data only (no allocation on the
@@ -190,9 +211,10 @@ impl Integrator {
         }
     }
 
-    /// Short method name for logs: `"rk4"` or `"dopri5"`.
+    /// Short method name for logs: `"rk4"`, `"rk4-modal"` or `"dopri5"`.
     pub fn name(&self) -> &'static str {
         match self {
+            Integrator::Rk4(m) if m.is_modal() => "rk4-modal",
             Integrator::Rk4(_) => "rk4",
             Integrator::DormandPrince(_) => "dopri5",
         }

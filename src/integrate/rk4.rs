@@ -25,8 +25,113 @@
 //! DESIGN §5 is the *negative real axis* limit (root of `x³ − 4x² + 12x − 24 = 0`,
 //! [`rk4_real_axis_limit`]); it is conservative for lightly damped modes, but not the imaginary-axis
 //! value. For a damped mode use [`rk4_max_stable_step`].
+//!
+//! **Modal (integrating-factor) form.** [`Rk4::new_modal`] builds the same grid integrator, but
+//! for a system that declares [`Oscillators`] it takes Lawson's integrating-factor RK4 step
+//! (Lawson 1967; Hochbruck & Ostermann, *Exponential integrators*, Acta Numerica 2010, §2.5):
+//! with `f = L y + N(t, y)`, L the block-diagonal oscillator matrix and `E(τ) = e^{τL}` its exact
+//! propagator (2×2 per oscillator, [`oscillator_propagator`]),
+//! `k₁ = N(t, y)`, `k₂ = N(t + h/2, E(h/2)(y + h/2 k₁))`, `k₃ = N(t + h/2, E(h/2) y + h/2 k₂)`,
+//! `k₄ = N(t + h, E(h) y + h E(h/2) k₃)`,
+//! `y⁺ = E(h) y + h/6 [E(h) k₁ + 2 E(h/2)(k₂ + k₃) + k₄]`
+//! (classic RK4 applied to `u = E(−t) y`). It is fourth order for a non-stiff N and exact for the
+//! oscillators alone, so the step is no longer limited by the highest retained mode, only by
+//! what stays in N. `N = f − L y` is formed from the system's full `rhs`. Components outside the
+//! oscillators see E = identity, i.e. classic RK4. When the system declares no oscillators (e.g.
+//! a rotor held by its drive before the drop), the step is classic RK4.
 
-use super::{check_call, first_non_finite, IntegrationError, OdeSystem, Stats, INTERNAL_STATE_LEN};
+use super::{
+    check_call, first_non_finite, IntegrationError, OdeSystem, Oscillators, Stats,
+    INTERNAL_STATE_LEN,
+};
+
+/// `e^{τA}` for `A = [[0, 1], [−ω², −c]]` (ω² = `omega2` ≥ 0, c = `damping` ≥ 0): the exact
+/// propagator of `ẍ + c ẋ + ω² x = 0` over τ, row-major `[m11, m12, m21, m22]` acting on (x, v).
+///
+/// With σ = c/2 and λ² = ω² − σ²: `e^{−στ} [[C + σS, S], [−ω² S, C − σS]]`, where `C = cos λτ`,
+/// `S = sin(λτ)/λ` (underdamped), `cosh`/`sinh` with |λ| (overdamped), and their series in λ²τ²
+/// when |λ²τ²| < 1e-6 (rigid-body modes, critical damping; the first omitted term is below 1e-19).
+pub fn oscillator_propagator(omega2: f64, damping: f64, tau: f64) -> [f64; 4] {
+    let sigma = 0.5 * damping;
+    let lam2 = omega2 - sigma * sigma;
+    let z = lam2 * tau * tau;
+    let (c, s) = if z.abs() < 1e-6 {
+        // C = 1 − z/2 + z²/24, S = τ(1 − z/6 + z²/120).
+        (
+            1.0 - z / 2.0 + z * z / 24.0,
+            tau * (1.0 - z / 6.0 + z * z / 120.0),
+        )
+    } else if lam2 > 0.0 {
+        let l = lam2.sqrt();
+        ((l * tau).cos(), (l * tau).sin() / l)
+    } else {
+        let m = (-lam2).sqrt();
+        ((m * tau).cosh(), (m * tau).sinh() / m)
+    };
+    let e = (-sigma * tau).exp();
+    [
+        e * (c + sigma * s),
+        e * s,
+        -e * omega2 * s,
+        e * (c - sigma * s),
+    ]
+}
+
+/// `(x, v) ← M (x, v)` for a row-major 2×2 `m`.
+#[inline(always)]
+fn apply(m: &[f64; 4], x: f64, v: f64) -> (f64, f64) {
+    (m[0] * x + m[1] * v, m[2] * x + m[3] * v)
+}
+
+/// Oscillator propagators E(h/2), E(h) for one step size, and the oscillators they were made for.
+#[derive(Debug, Clone, Default)]
+struct Propagators {
+    hs: f64,
+    omega2: Vec<f64>,
+    damping: Vec<f64>,
+    half: Vec<[f64; 4]>,
+    full: Vec<[f64; 4]>,
+}
+
+impl Propagators {
+    fn with_capacity(n: usize) -> Self {
+        Propagators {
+            hs: f64::NAN,
+            omega2: Vec::with_capacity(n),
+            damping: Vec::with_capacity(n),
+            half: Vec::with_capacity(n),
+            full: Vec::with_capacity(n),
+        }
+    }
+
+    /// Make these the propagators of `osc` for step `hs`; recomputed only if either changed.
+    /// Stays within the capacity reserved at construction, so it never allocates.
+    fn prepare(&mut self, osc: &Oscillators<'_>, hs: f64) {
+        if hs == self.hs && self.omega2 == osc.omega2 && self.damping == osc.damping {
+            return;
+        }
+        self.hs = hs;
+        self.omega2.clear();
+        self.omega2.extend_from_slice(osc.omega2);
+        self.damping.clear();
+        self.damping.extend_from_slice(osc.damping);
+        self.half.clear();
+        self.full.clear();
+        for (&w2, &c) in osc.omega2.iter().zip(osc.damping) {
+            self.half.push(oscillator_propagator(w2, c, 0.5 * hs));
+            self.full.push(oscillator_propagator(w2, c, hs));
+        }
+    }
+}
+
+/// What the modal form keeps between steps: the propagators for the grid step and for the last
+/// off-grid (shortened) step, and the oscillator planes.
+#[derive(Debug, Clone)]
+struct ModalCache {
+    grid: Propagators,
+    partial: Propagators,
+    planes: Vec<(usize, usize)>,
+}
 
 /// Relative (to h) snap tolerance of the time grid; see the module docs.
 const GRID_SNAP_REL: f64 = 1e-9;
@@ -120,9 +225,28 @@ pub struct Rk4 {
     ytmp: Vec<f64>,
     ynew: Vec<f64>,
     stats: Stats,
+    /// Integrating-factor form ([`Rk4::new_modal`]); `None` for classic RK4.
+    modal: Option<Box<ModalCache>>,
 }
 
 impl Rk4 {
+    /// The modal (integrating-factor) form of RK4 for `dim` states with step `h` [s]: see the
+    /// module docs. Work space for up to `dim` oscillators is reserved here.
+    pub fn new_modal(dim: usize, h: f64) -> Result<Self, IntegrationError> {
+        let mut rk = Rk4::new(dim, h)?;
+        rk.modal = Some(Box::new(ModalCache {
+            grid: Propagators::with_capacity(dim),
+            partial: Propagators::with_capacity(dim),
+            planes: Vec::with_capacity(dim),
+        }));
+        Ok(rk)
+    }
+
+    /// Whether this is the modal (integrating-factor) form.
+    pub fn is_modal(&self) -> bool {
+        self.modal.is_some()
+    }
+
     /// An RK4 integrator for `dim` states with step `h` [s] (> 0, finite).
     pub fn new(dim: usize, h: f64) -> Result<Self, IntegrationError> {
         if !(h.is_finite() && h > 0.0) {
@@ -140,6 +264,7 @@ impl Rk4 {
             ytmp: vec![0.0; dim],
             ynew: vec![0.0; dim],
             stats: Stats::default(),
+            modal: None,
         })
     }
 
@@ -278,8 +403,156 @@ impl Rk4 {
     }
 
     /// One RK4 step of size `hs` from `(t0, y)`, written back into `y` only if everything is
-    /// finite. `t_report` is the caller's current time, named in a failure.
+    /// finite. `t_report` is the caller's current time, named in a failure. The modal form takes
+    /// the integrating-factor step whenever the system declares oscillators.
     fn step<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t_report: f64,
+        t0: f64,
+        hs: f64,
+        y: &mut [f64],
+    ) -> Result<(), IntegrationError> {
+        let Some(mut cache) = self.modal.take() else {
+            return self.classic_step(sys, t_report, t0, hs, y);
+        };
+        let result = match sys.oscillators() {
+            Some(osc) => {
+                let grid = hs == self.h;
+                if grid {
+                    cache.grid.prepare(&osc, hs);
+                } else {
+                    cache.partial.prepare(&osc, hs);
+                }
+                if cache.planes.as_slice() != osc.planes {
+                    cache.planes.clear();
+                    cache.planes.extend_from_slice(osc.planes);
+                }
+                let props = if grid { &cache.grid } else { &cache.partial };
+                self.lawson_step(props, &cache.planes, sys, t_report, t0, hs, y)
+            }
+            None => self.classic_step(sys, t_report, t0, hs, y),
+        };
+        // The box moves back (no allocation), on success and on error alike.
+        self.modal = Some(cache);
+        result
+    }
+
+    /// The integrating-factor (Lawson) RK4 step of the module docs, with the oscillators'
+    /// propagators `props` for this step size and their `planes`.
+    #[allow(clippy::too_many_arguments)]
+    fn lawson_step<S: OdeSystem + ?Sized>(
+        &mut self,
+        props: &Propagators,
+        planes: &[(usize, usize)],
+        sys: &mut S,
+        t_report: f64,
+        t0: f64,
+        hs: f64,
+        y: &mut [f64],
+    ) -> Result<(), IntegrationError> {
+        let half = 0.5 * hs;
+        let h6 = hs / 6.0;
+        let fail = |index: usize, what: &'static str| IntegrationError::NonFinite {
+            time: t_report,
+            index,
+            what,
+        };
+        // N = f − L y at the stage state `ys`: L y is (v, −ω² x − c v) on each oscillator.
+        let nonlinear = |k: &mut [f64], ys: &[f64]| {
+            for &(x0, v0) in planes {
+                for (i, (&w2, &c)) in props.omega2.iter().zip(&props.damping).enumerate() {
+                    let (x, v) = (ys[x0 + i], ys[v0 + i]);
+                    k[x0 + i] -= v;
+                    k[v0 + i] += w2 * x + c * v;
+                }
+            }
+        };
+        // Stage 1 at y; stage 2 at E(h/2)(y + h/2 k1).
+        self.stats.rhs_evals += 1;
+        sys.rhs(t0, y, &mut self.k1);
+        nonlinear(&mut self.k1, y);
+        if let Some(i) = first_non_finite(&self.k1) {
+            return Err(fail(i, "derivative"));
+        }
+        for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k1) {
+            *yt = yi + half * ki;
+        }
+        for &(x0, v0) in planes {
+            for (i, eh) in props.half.iter().enumerate() {
+                let (x, v) = (x0 + i, v0 + i);
+                (self.ytmp[x], self.ytmp[v]) =
+                    apply(eh, y[x] + half * self.k1[x], y[v] + half * self.k1[v]);
+            }
+        }
+        self.stats.rhs_evals += 1;
+        sys.rhs(t0 + half, &self.ytmp, &mut self.k2);
+        nonlinear(&mut self.k2, &self.ytmp);
+        if let Some(i) = first_non_finite(&self.k2) {
+            return Err(fail(i, "derivative"));
+        }
+        // Stage 3 at E(h/2) y + h/2 k2.
+        for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k2) {
+            *yt = yi + half * ki;
+        }
+        for &(x0, v0) in planes {
+            for (i, eh) in props.half.iter().enumerate() {
+                let (x, v) = (x0 + i, v0 + i);
+                let (ex, ev) = apply(eh, y[x], y[v]);
+                (self.ytmp[x], self.ytmp[v]) = (ex + half * self.k2[x], ev + half * self.k2[v]);
+            }
+        }
+        self.stats.rhs_evals += 1;
+        sys.rhs(t0 + half, &self.ytmp, &mut self.k3);
+        nonlinear(&mut self.k3, &self.ytmp);
+        if let Some(i) = first_non_finite(&self.k3) {
+            return Err(fail(i, "derivative"));
+        }
+        // Stage 4 at E(h) y + h E(h/2) k3.
+        for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k3) {
+            *yt = yi + hs * ki;
+        }
+        for &(x0, v0) in planes {
+            for (i, (eh, ef)) in props.half.iter().zip(&props.full).enumerate() {
+                let (x, v) = (x0 + i, v0 + i);
+                let (ex, ev) = apply(ef, y[x], y[v]);
+                let (kx, kv) = apply(eh, self.k3[x], self.k3[v]);
+                (self.ytmp[x], self.ytmp[v]) = (ex + hs * kx, ev + hs * kv);
+            }
+        }
+        self.stats.rhs_evals += 1;
+        sys.rhs(t0 + hs, &self.ytmp, &mut self.k4);
+        nonlinear(&mut self.k4, &self.ytmp);
+        if let Some(i) = first_non_finite(&self.k4) {
+            return Err(fail(i, "derivative"));
+        }
+        // y⁺ = E(h)(y + h/6 k1) + h/6 (2 E(h/2)(k2 + k3) + k4).
+        let stages = self.k1.iter().zip(&self.k2).zip(&self.k3).zip(&self.k4);
+        for ((yn, &yi), (((&a, &b), &c), &d)) in self.ynew.iter_mut().zip(y.iter()).zip(stages) {
+            *yn = yi + h6 * (a + 2.0 * (b + c) + d);
+        }
+        for &(x0, v0) in planes {
+            for (i, (eh, ef)) in props.half.iter().zip(&props.full).enumerate() {
+                let (x, v) = (x0 + i, v0 + i);
+                let (ax, av) = apply(ef, y[x] + h6 * self.k1[x], y[v] + h6 * self.k1[v]);
+                let (bx, bv) = apply(eh, self.k2[x] + self.k3[x], self.k2[v] + self.k3[v]);
+                (self.ynew[x], self.ynew[v]) = (
+                    ax + h6 * (2.0 * bx + self.k4[x]),
+                    av + h6 * (2.0 * bv + self.k4[v]),
+                );
+            }
+        }
+        if let Some(i) = first_non_finite(&self.ynew) {
+            return Err(fail(i, "state"));
+        }
+        y.copy_from_slice(&self.ynew);
+        self.stats.steps += 1;
+        self.stats.last_step = hs;
+        Ok(())
+    }
+
+    /// The classic RK4 step (Kutta's tableau, see the module docs).
+    fn classic_step<S: OdeSystem + ?Sized>(
         &mut self,
         sys: &mut S,
         t_report: f64,
@@ -631,5 +904,238 @@ mod tests {
             })
         );
         assert_eq!(t, 1.0);
+    }
+
+    /// A test system with its linear oscillators declared for the modal form: `inner` with
+    /// oscillators `omega2`/`damping` in `planes` (or none).
+    struct Declared<S> {
+        inner: S,
+        omega2: Vec<f64>,
+        damping: Vec<f64>,
+        planes: Vec<(usize, usize)>,
+        declare: bool,
+    }
+
+    impl<S: OdeSystem> OdeSystem for Declared<S> {
+        fn dim(&self) -> usize {
+            self.inner.dim()
+        }
+        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+            self.inner.rhs(t, y, dy)
+        }
+        fn oscillators(&self) -> Option<Oscillators<'_>> {
+            self.declare.then_some(Oscillators {
+                omega2: &self.omega2,
+                damping: &self.damping,
+                planes: &self.planes,
+            })
+        }
+    }
+
+    fn modal_run<S: OdeSystem>(sys: &mut S, y0: &[f64], t_end: f64, n: u32) -> Vec<f64> {
+        let mut m = Rk4::new_modal(y0.len(), t_end / n as f64).unwrap();
+        assert!(m.is_modal());
+        let mut y = y0.to_vec();
+        let mut t = 0.0;
+        m.advance(sys, &mut t, &mut y, t_end).unwrap();
+        assert_eq!(t, t_end);
+        y
+    }
+
+    #[test]
+    fn oscillator_propagator_is_the_exact_flow() {
+        // Against the closed form of DampedOscillator (underdamped) and a classic RK4 run at a
+        // tiny step (overdamped, critical, rigid): the RK4 error at ωh ≤ 1e-3 is ~1e-13
+        // relative, so 1e-10 bounds both. Also M(a)M(b) = M(a + b) (the group property the
+        // step relies on) to 1e-13, and the rigid-body case is exactly [[1, τ], [0, 1]].
+        let cases = [
+            (4.0 * std::f64::consts::PI.powi(2), 0.2, 0.37),
+            (1e6, 0.5, 1.3e-3),
+            (4.0, 10.0, 0.8),
+            (4.0, 4.0, 0.8),
+            (0.0, 0.0, 2.0),
+            (0.0, 3.0, 0.5),
+        ];
+        for (w2, c, tau) in cases {
+            let m = oscillator_propagator(w2, c, tau);
+            let mut sys = FreeOsc { w2, c };
+            for y0 in [[1.0, 0.0], [0.0, 1.0]] {
+                let n = 100_000;
+                let mut rk = Rk4::new(2, tau / n as f64).unwrap();
+                let (mut t, mut y) = (0.0, y0.to_vec());
+                rk.advance(&mut sys, &mut t, &mut y, tau).unwrap();
+                let (x, v) = apply(&m, y0[0], y0[1]);
+                let scale = 1.0 + y[0].abs().max(y[1].abs());
+                assert!(
+                    (x - y[0]).abs() < 1e-10 * scale,
+                    "{w2} {c} {tau}: x {x} vs {}",
+                    y[0]
+                );
+                assert!(
+                    (v - y[1]).abs() < 1e-10 * scale,
+                    "{w2} {c} {tau}: v {v} vs {}",
+                    y[1]
+                );
+            }
+            let (a, b) = (0.3 * tau, 0.7 * tau);
+            let (ma, mb) = (
+                oscillator_propagator(w2, c, a),
+                oscillator_propagator(w2, c, b),
+            );
+            let prod = [
+                ma[0] * mb[0] + ma[1] * mb[2],
+                ma[0] * mb[1] + ma[1] * mb[3],
+                ma[2] * mb[0] + ma[3] * mb[2],
+                ma[2] * mb[1] + ma[3] * mb[3],
+            ];
+            let big = m.iter().fold(1.0_f64, |s, x| s.max(x.abs()));
+            for (p, q) in prod.iter().zip(&m) {
+                assert!((p - q).abs() < 1e-13 * big, "group property {w2} {c} {tau}");
+            }
+        }
+        assert_eq!(oscillator_propagator(0.0, 0.0, 0.25), [1.0, 0.25, 0.0, 1.0]);
+    }
+
+    /// ẍ + c ẋ + ω² x = 0 as an ODE system.
+    struct FreeOsc {
+        w2: f64,
+        c: f64,
+    }
+
+    impl OdeSystem for FreeOsc {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = y[1];
+            dy[1] = -self.w2 * y[0] - self.c * y[1];
+        }
+    }
+
+    #[test]
+    fn modal_rk4_is_exact_on_declared_oscillators_far_beyond_the_rk4_limit() {
+        // ω h = 50 (classic RK4 is unstable beyond 2.83): with the oscillator declared, N = 0 up
+        // to rounding and the step is the exact propagator; 20 steps of it accumulate ~1e-14.
+        let osc = DampedOscillator {
+            omega: 1000.0,
+            zeta: 0.01,
+        };
+        let exact = osc.exact([1.0, 0.0], 1.0);
+        let mut sys = Declared {
+            omega2: vec![1e6],
+            damping: vec![2.0 * 0.01 * 1000.0],
+            planes: vec![(0, 1)],
+            declare: true,
+            inner: osc,
+        };
+        let y = modal_run(&mut sys, &[1.0, 0.0], 1.0, 20);
+        let err = max_err(&y, &exact);
+        println!("modal RK4, omega h = 50: error {err:e}");
+        assert!(err < 1e-10, "{err:e}");
+    }
+
+    #[test]
+    fn modal_rk4_error_falls_16x_per_halving_on_the_gyroscopic_pair() {
+        // GyroPair with ω = 200 rad/s declared as two oscillators and the gyroscopic coupling
+        // Ω = 20 rad/s left in N. The integrating-factor form is fourth order, but its error
+        // constant carries the oscillators' frequency (RK4 runs on E(−t) N E(t), which turns at
+        // up to 2ω), so the ratio approaches 16 only for ωh well below 1: measured 16.7, 21.8,
+        // 21.8, 18.6, 15.0 from ωh = 2 down to 0.0625; the last two are asserted within
+        // 16 ± 20 % as for classic RK4 (errors ≥ 2e-8, far above rounding).
+        let gp = GyroPair {
+            omega: 200.0,
+            spin: 20.0,
+        };
+        let y0 = [1e-3, 0.0, 0.0, 0.1];
+        let t_end = 2.0;
+        let exact = gp.exact(y0, t_end);
+        let mut sys = Declared {
+            omega2: vec![4e4, 4e4],
+            damping: vec![0.0, 0.0],
+            planes: vec![(0, 2)],
+            declare: true,
+            inner: gp,
+        };
+        let e: Vec<f64> = [200, 400, 800, 1600, 3200, 6400]
+            .iter()
+            .map(|&n| max_err(&modal_run(&mut sys, &y0, t_end, n), &exact))
+            .collect();
+        let ratios: Vec<f64> = e.windows(2).map(|w| w[0] / w[1]).collect();
+        println!("modal RK4 on the gyroscopic pair, omega h = 2 ... 0.0625: errors {e:?}, ratios {ratios:?}");
+        for &r in &ratios[3..] {
+            assert!((12.8..=19.2).contains(&r), "ratio {r}");
+        }
+    }
+
+    #[test]
+    fn modal_rk4_without_declared_oscillators_is_classic_rk4_bit_for_bit() {
+        let gp = GyroPair {
+            omega: 3.0,
+            spin: 1.0,
+        };
+        let y0 = [1.0, 0.0, 0.0, 1.0];
+        let mut sys = Declared {
+            omega2: vec![9.0, 9.0],
+            damping: vec![0.0, 0.0],
+            planes: vec![(0, 2)],
+            declare: false,
+            inner: gp,
+        };
+        let modal = modal_run(&mut sys, &y0, 1.7, 300);
+        let mut rk = Rk4::new(4, 1.7 / 300.0).unwrap();
+        let (mut t, mut y) = (0.0, y0.to_vec());
+        rk.advance(&mut sys, &mut t, &mut y, 1.7).unwrap();
+        assert_eq!(modal, y);
+    }
+
+    #[test]
+    fn modal_rk4_lands_on_off_grid_ends_and_rejoins_the_grid_like_rk4() {
+        // The same grid logic as classic RK4: one call to T equals a sequence of on-grid calls
+        // bit for bit, and off-grid calls (which use the partial-step propagators) stay within
+        // the method's error of the one-call run (h = 4 ms, ωh = 0.8).
+        let mk = || Declared {
+            omega2: vec![4e4, 4e4],
+            damping: vec![0.0, 0.0],
+            planes: vec![(0, 2)],
+            declare: true,
+            inner: GyroPair {
+                omega: 200.0,
+                spin: 20.0,
+            },
+        };
+        let y0 = [1e-3, 0.0, 0.0, 0.1];
+        let h = 0.004;
+        let one = {
+            let mut sys = mk();
+            let mut m = Rk4::new_modal(4, h).unwrap();
+            let (mut t, mut y) = (0.0, y0.to_vec());
+            m.advance(&mut sys, &mut t, &mut y, 1.0).unwrap();
+            y
+        };
+        let mut sys = mk();
+        let mut m = Rk4::new_modal(4, h).unwrap();
+        let (mut t, mut y) = (0.0, y0.to_vec());
+        for k in 1..=50 {
+            m.advance(&mut sys, &mut t, &mut y, k as f64 * 5.0 * h)
+                .unwrap();
+        }
+        assert_eq!(y, one);
+        let mut m = Rk4::new_modal(4, h).unwrap();
+        let (mut t, mut y) = (0.0, y0.to_vec());
+        for k in 1..=70 {
+            let te = (k as f64 / 70.0).min(1.0);
+            m.advance(&mut sys, &mut t, &mut y, te).unwrap();
+            assert_eq!(t, te);
+        }
+        // Off-grid, the steps differ (shortened ones onto each end, then back to the grid), so
+        // the runs differ by the method's error: within twice the one-call run's own error.
+        let exact = GyroPair {
+            omega: 200.0,
+            spin: 20.0,
+        }
+        .exact(y0, 1.0);
+        let (d, e_one) = (max_err(&y, &one), max_err(&one, &exact));
+        println!("off-grid calls vs one call: {d:e} (one-call error {e_one:e})");
+        assert!(d < 2.0 * e_one, "{d:e} vs {e_one:e}");
     }
 }

@@ -269,6 +269,10 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
             ));
         }
         Integrator::Rk4(Rk4::new(n_state, h).map_err(model_err)?)
+    } else if method == "rk4Modal" {
+        // The modes are propagated exactly: no limit from them. What stays explicit (the inner
+        // rings on their balls, ~11 kHz) still limits the step, to about 4e-5 s.
+        Integrator::Rk4(Rk4::new_modal(n_state, h).map_err(model_err)?)
     } else {
         let atol = absolute_tolerances(&model, &modal, params.real("solver.tolerance"));
         let settings = DopriSettings {

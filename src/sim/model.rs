@@ -116,6 +116,8 @@ pub struct DropModel {
     fx: Vec<f64>,
     fy: Vec<f64>,
     gyro_scratch: Vec<f64>,
+    /// The two planes of modal oscillators `(p start, ṗ start)` for [`OdeSystem::oscillators`].
+    planes: [(usize, usize); 2],
 }
 
 impl DropModel {
@@ -161,6 +163,7 @@ impl DropModel {
             fx: vec![0.0; n],
             fy: vec![0.0; n],
             gyro_scratch: vec![0.0; 4 * n],
+            planes: [(0, 2 * n), (n, 3 * n)],
         }
     }
 
@@ -398,6 +401,16 @@ fn gyro_products(
 impl OdeSystem for DropModel {
     fn dim(&self) -> usize {
         self.state_len()
+    }
+
+    /// The modal oscillators `p̈ + 2ζω ṗ + ω² p` of both planes, while the rotor is free; none
+    /// while the ideal hold keeps it still (its coordinates must then not move at all).
+    fn oscillators(&self) -> Option<crate::integrate::Oscillators<'_>> {
+        (!self.held()).then_some(crate::integrate::Oscillators {
+            omega2: &self.omega2,
+            damping: &self.damping,
+            planes: &self.planes,
+        })
     }
 
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {

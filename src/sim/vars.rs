@@ -91,6 +91,10 @@ pub static SOLVER_METHOD: EnumType = EnumType {
             "adaptive",
             "Dormand-Prince 5(4) with error control at solver.tolerance",
         ),
+        (
+            "rk4Modal",
+            "RK4 at the fixed step solver.step with the modal oscillators (stiffness, modal damping) propagated exactly (integrating-factor form): no stability limit from the highest mode",
+        ),
     ],
 };
 pub static AMB_MODE: EnumType = EnumType {
