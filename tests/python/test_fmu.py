@@ -113,6 +113,25 @@ def test_irregular_adaptive_steps_end_within_tolerance_of_regular_steps(fmu, md)
     np.testing.assert_allclose(a, b, rtol=1e-5, atol=1e-9)
 
 
+def test_modal_rk4_runs_all_modes_at_a_step_classic_rk4_refuses(fmu, md):
+    """solver.method = 3 (rk4Modal, the third item of SolverMethod) through fmpy: all 56 modes at
+    1e-4/3 s, which classic RK4 refuses at initialisation (23 kHz mode), run to 2 ms; the RB2
+    displacement stays within 2e-6 m of classic RK4 at the paper's 1.5e-5 s (the Rust test
+    measures 7e-7 m over the whole 0.1 s drop)."""
+    enum = next(t for t in md.typeDefinitions if t.name == "SolverMethod")
+    assert [i.name for i in enum.items][2] == "rk4Modal"
+    points = [k * 1e-4 for k in range(21)]
+    modal = _run_slave(fmu, md, points, {"modes.flexible": 56, "solver.method": 3, "solver.step": 1e-4 / 3})
+    classic = _run_slave(fmu, md, points, {"modes.flexible": 56})
+    assert np.all(np.isfinite(modal))
+    names = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    i, j = names.index("rb2.rotor.x"), names.index("rb2.rotor.y")
+    d = math.hypot(modal[i] - classic[i], modal[j] - classic[j])
+    assert d < 2e-6, d
+    with pytest.raises(Exception):
+        _run_slave(fmu, md, points, {"modes.flexible": 56, "solver.step": 1e-4 / 3})
+
+
 def test_pausing_through_the_fmu_state_gives_the_same_result(fmu, md):
     outs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
     vr = {v.name: v.valueReference for v in md.modelVariables}
