@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{0222a592-2e9f-1ec0-5b0b-79552e21b2ba}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{456c68f9-91ae-746b-7250-38334edaee1e}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -92,7 +92,7 @@
       <Enumeration>
         <Item name="rk4" value="1" description="classic 4th-order Runge-Kutta at the fixed step solver.step (the paper&apos;s method)"/>
         <Item name="adaptive" value="2" description="Dormand-Prince 5(4) with error control at solver.tolerance"/>
-        <Item name="rk4Modal" value="3" description="RK4 at the fixed step solver.step with the modal oscillators (stiffness, modal damping) propagated exactly (integrating-factor form): no stability limit from the highest mode"/>
+        <Item name="rk4Modal" value="3" description="exponential RK4 (Cox-Matthews ETDRK4) at the fixed step solver.step: the modal oscillators (stiffness, modal damping) are propagated exactly, so the highest mode no longer limits the step (the inner rings on their balls still do, to about 4e-5 s)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="AmbMode">

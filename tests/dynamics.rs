@@ -816,13 +816,11 @@ fn rb2_orbit(h: &History) -> Vec<[f64; 2]> {
 
 #[test]
 fn modal_rk4_runs_all_modes_beyond_the_rk4_mode_limit_close_to_the_paper_step_run() {
-    // All 56 modes: classic RK4 needs h < 1.93e-5 s for the 23 kHz pair; the modal form
-    // propagates the modes exactly and runs at 1e-4/3 s, where only the inner rings on their
-    // balls (~11 kHz, explicit) limit it. Its RB2 orbit is within 2e-6 m of RK4 at the paper's
-    // 1.5e-5 s (measured 7e-7 m; RK4 itself is 8e-9 m from an rtol 1e-10 reference): the
-    // integrating-factor error grows with ωh of the high modes it couples through the contacts,
-    // which here is up to 5. (The band is 0.5 % of the 300 µm gap: a loose check that the
-    // method is right, not a statement that it is as accurate as RK4 at 1.5e-5 s.)
+    // All 56 modes: classic RK4 needs h < 1.93e-5 s for the 23 kHz pair; the modal
+    // (exponential) form propagates the modes exactly and runs at 1e-4/3 s, where only the inner
+    // rings on their balls (~11 kHz, explicit) limit it. Against an rtol 1e-10 reference both it
+    // and RK4 at the paper's 1.5e-5 s are about 1e-8 m off (9.8e-9 and 7.9e-9 m), so the two
+    // runs agree to a few 1e-8 m: asserted within 5e-8 m (0.02 % of the 300 µm gap).
     let h = 1e-4 / 3.0;
     let classic = params(&[("modes.flexible", i(56)), ("solver.step", r(h))]);
     assert!(Simulation::new(&classic, None, 0.0).is_err());
@@ -840,7 +838,7 @@ fn modal_rk4_runs_all_modes_beyond_the_rk4_mode_limit_close_to_the_paper_step_ru
         .map(|(p, q)| (p[0] - q[0]).hypot(p[1] - q[1]))
         .fold(0.0, f64::max);
     println!("56 modes: modal RK4 at 1e-4/3 s vs RK4 at 1.5e-5 s: max RB2 distance {d:e} m");
-    assert!(d < 2e-6, "{d:e}");
+    assert!(d < 5e-8, "{d:e}");
 }
 
 #[test]

@@ -6,9 +6,9 @@
 //! - [`Rk4`]: the paper's classic fourth-order Runge–Kutta with a fixed step (Δt = 1.5e-5 s in the
 //!   paper), stepping on a global grid `t_k = t_origin + k·h` so that results do not depend on how the
 //!   caller partitions time (see [`rk4`]);
-//!   With [`Rk4::new_modal`] the same grid stepping runs the integrating-factor (Lawson) form of
-//!   RK4, which propagates the system's linear [`Oscillators`] exactly and so has no stability
-//!   limit from them;
+//!   With [`Rk4::new_modal`] the same grid stepping runs exponential RK4 (Cox–Matthews ETDRK4),
+//!   which propagates the system's linear [`Oscillators`] exactly and so has no stability limit
+//!   from them;
 //! - [`DormandPrince`]: the adaptive Dormand–Prince 5(4) pair with FSAL and Hairer's PI step-size
 //!   controller (Dormand & Prince 1980; Hairer, Nørsett & Wanner, *Solving ODEs I*, Table II.5.2),
 //!   see [`dopri`].

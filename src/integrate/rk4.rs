@@ -26,19 +26,23 @@
 //! [`rk4_real_axis_limit`]); it is conservative for lightly damped modes, but not the imaginary-axis
 //! value. For a damped mode use [`rk4_max_stable_step`].
 //!
-//! **Modal (integrating-factor) form.** [`Rk4::new_modal`] builds the same grid integrator, but
-//! for a system that declares [`Oscillators`] it takes Lawson's integrating-factor RK4 step
-//! (Lawson 1967; Hochbruck & Ostermann, *Exponential integrators*, Acta Numerica 2010, §2.5):
-//! with `f = L y + N(t, y)`, L the block-diagonal oscillator matrix and `E(τ) = e^{τL}` its exact
-//! propagator (2×2 per oscillator, [`oscillator_propagator`]),
-//! `k₁ = N(t, y)`, `k₂ = N(t + h/2, E(h/2)(y + h/2 k₁))`, `k₃ = N(t + h/2, E(h/2) y + h/2 k₂)`,
-//! `k₄ = N(t + h, E(h) y + h E(h/2) k₃)`,
-//! `y⁺ = E(h) y + h/6 [E(h) k₁ + 2 E(h/2)(k₂ + k₃) + k₄]`
-//! (classic RK4 applied to `u = E(−t) y`). It is fourth order for a non-stiff N and exact for the
-//! oscillators alone, so the step is no longer limited by the highest retained mode, only by
-//! what stays in N. `N = f − L y` is formed from the system's full `rhs`. Components outside the
-//! oscillators see E = identity, i.e. classic RK4. When the system declares no oscillators (e.g.
-//! a rotor held by its drive before the drop), the step is classic RK4.
+//! **Modal (exponential) form.** [`Rk4::new_modal`] builds the same grid integrator, but for a
+//! system that declares [`Oscillators`] it takes the exponential RK4 step of Cox & Matthews
+//! (*Exponential time differencing for stiff systems*, J. Comput. Phys. 176, 2002, "ETDRK4"; in
+//! the φ-function form of Hochbruck & Ostermann, *Exponential integrators*, Acta Numerica 2010):
+//! with `f = L y + N(t, y)`, L the block-diagonal oscillator matrix, `E(τ) = e^{τL}` and
+//! `φₖ` as in [`oscillator_phi`] (2×2 per oscillator),
+//! `k₁ = N(t, y)`, `a = E(h/2) y + (h/2)φ₁(hL/2) k₁`, `k₂ = N(t + h/2, a)`,
+//! `b = E(h/2) y + (h/2)φ₁(hL/2) k₂`, `k₃ = N(t + h/2, b)`,
+//! `c = E(h/2) a + (h/2)φ₁(hL/2)(2k₃ − k₁)`, `k₄ = N(t + h, c)`,
+//! `y⁺ = E(h) y + h[(φ₁ − 3φ₂ + 4φ₃) k₁ + (2φ₂ − 4φ₃)(k₂ + k₃) + (−φ₂ + 4φ₃) k₄]` (φ at hL).
+//! It is exact for the oscillators alone and for constant forcing of them (the quasi-static
+//! response of a stiff mode comes out right at any ωh, which the simpler integrating-factor
+//! (Lawson) form gets wrong: tried first, 40–70× less accurate on the drop), fourth order for a
+//! non-stiff N, and reduces to classic RK4 where L = 0. The step is then no longer limited by the
+//! highest retained mode, only by what stays in N. `N = f − L y` is formed from the system's full
+//! `rhs`. When the system declares no oscillators (e.g. a rotor held by its drive before the
+//! drop), the step is classic RK4.
 
 use super::{
     check_call, first_non_finite, IntegrationError, OdeSystem, Oscillators, Stats,
@@ -83,14 +87,104 @@ fn apply(m: &[f64; 4], x: f64, v: f64) -> (f64, f64) {
     (m[0] * x + m[1] * v, m[2] * x + m[3] * v)
 }
 
-/// Oscillator propagators E(h/2), E(h) for one step size, and the oscillators they were made for.
+/// Row-major 2×2 product `a·b`.
+fn mat_mul(a: &[f64; 4], b: &[f64; 4]) -> [f64; 4] {
+    [
+        a[0] * b[0] + a[1] * b[2],
+        a[0] * b[1] + a[1] * b[3],
+        a[2] * b[0] + a[3] * b[2],
+        a[2] * b[1] + a[3] * b[3],
+    ]
+}
+
+/// `Σ cᵢ Mᵢ` of row-major 2×2 matrices.
+fn mat_comb(terms: &[(f64, &[f64; 4])]) -> [f64; 4] {
+    let mut r = [0.0; 4];
+    for (c, m) in terms {
+        for (ri, mi) in r.iter_mut().zip(m.iter()) {
+            *ri += c * mi;
+        }
+    }
+    r
+}
+
+const IDENTITY: [f64; 4] = [1.0, 0.0, 0.0, 1.0];
+
+/// `φ₀ … φ₃` of τA for the oscillator matrix `A = [[0, 1], [−ω², −c]]`, row-major on (x, v):
+/// `φ₀(z) = e^z`, `φₖ(z) = (φₖ₋₁(z) − 1/(k−1)!)/z`, i.e. `φₖ(M) = Σⱼ Mʲ/(j+k)!`.
+///
+/// Computed on the balanced matrix `M = τ S A S⁻¹ = τ[[0, ω], [−ω, −c]]` (S = diag(1, 1/ω),
+/// ‖M‖ ~ ωτ, where τA itself has the entry τω², large even for slow modes): by the Taylor series
+/// (30 terms) when ‖M‖ < 0.5 or ω = 0 (then M = τA, ‖M‖ ≤ τ max(1, c)), else by the recurrence
+/// `φₖ = M⁻¹(φₖ₋₁ − I/(k−1)!)` from the exact exponential ([`oscillator_propagator`]), which
+/// is well conditioned for ‖M‖ ≥ 0.5; then transformed back with S.
+pub fn oscillator_phi(omega2: f64, damping: f64, tau: f64) -> [[f64; 4]; 4] {
+    let w = omega2.sqrt();
+    let m = if w > 0.0 {
+        [0.0, w * tau, -w * tau, -damping * tau]
+    } else {
+        [0.0, tau, 0.0, -damping * tau]
+    };
+    let norm = m.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let scaled: [[f64; 4]; 4] = if norm < 0.5 || w == 0.0 {
+        let mut phi = [[0.0; 4]; 4];
+        let mut power = IDENTITY;
+        // inv_fact[n] = 1/n!
+        let mut inv_fact = [1.0; 34];
+        for n in 1..inv_fact.len() {
+            inv_fact[n] = inv_fact[n - 1] / n as f64;
+        }
+        for j in 0..30 {
+            for (k, p) in phi.iter_mut().enumerate() {
+                for (pi, qi) in p.iter_mut().zip(power.iter()) {
+                    *pi += qi * inv_fact[j + k];
+                }
+            }
+            power = mat_mul(&power, &m);
+        }
+        phi
+    } else {
+        let e = oscillator_propagator(omega2, damping, tau);
+        let e = [e[0], e[1] * w, e[2] / w, e[3]];
+        let det = m[0] * m[3] - m[1] * m[2];
+        let inv = [m[3] / det, -m[1] / det, -m[2] / det, m[0] / det];
+        let p1 = mat_mul(&inv, &mat_comb(&[(1.0, &e), (-1.0, &IDENTITY)]));
+        let p2 = mat_mul(&inv, &mat_comb(&[(1.0, &p1), (-1.0, &IDENTITY)]));
+        let p3 = mat_mul(&inv, &mat_comb(&[(1.0, &p2), (-0.5, &IDENTITY)]));
+        [e, p1, p2, p3]
+    };
+    if w > 0.0 {
+        scaled.map(|x| [x[0], x[1] / w, x[2] * w, x[3]])
+    } else {
+        scaled
+    }
+}
+
+/// The exponential-RK4 coefficients of one oscillator for one step h, row-major 2×2 each:
+/// `[E(h/2), (h/2)φ₁(hA/2), E(h), h(φ₁ − 3φ₂ + 4φ₃), h(2φ₂ − 4φ₃), h(−φ₂ + 4φ₃)]` (the last
+/// three at hA), see the module docs.
+fn etd_coefficients(omega2: f64, damping: f64, h: f64) -> [[f64; 4]; 6] {
+    let half = oscillator_phi(omega2, damping, 0.5 * h);
+    let full = oscillator_phi(omega2, damping, h);
+    let [_, p1, p2, p3] = &full;
+    [
+        half[0],
+        mat_comb(&[(0.5 * h, &half[1])]),
+        full[0],
+        mat_comb(&[(h, p1), (-3.0 * h, p2), (4.0 * h, p3)]),
+        mat_comb(&[(2.0 * h, p2), (-4.0 * h, p3)]),
+        mat_comb(&[(-h, p2), (4.0 * h, p3)]),
+    ]
+}
+
+/// Exponential-RK4 coefficients of every oscillator for one step size, and the oscillators they
+/// were made for.
 #[derive(Debug, Clone, Default)]
 struct Propagators {
     hs: f64,
     omega2: Vec<f64>,
     damping: Vec<f64>,
-    half: Vec<[f64; 4]>,
-    full: Vec<[f64; 4]>,
+    coef: Vec<[[f64; 4]; 6]>,
 }
 
 impl Propagators {
@@ -99,12 +193,11 @@ impl Propagators {
             hs: f64::NAN,
             omega2: Vec::with_capacity(n),
             damping: Vec::with_capacity(n),
-            half: Vec::with_capacity(n),
-            full: Vec::with_capacity(n),
+            coef: Vec::with_capacity(n),
         }
     }
 
-    /// Make these the propagators of `osc` for step `hs`; recomputed only if either changed.
+    /// Make these the coefficients of `osc` for step `hs`; recomputed only if either changed.
     /// Stays within the capacity reserved at construction, so it never allocates.
     fn prepare(&mut self, osc: &Oscillators<'_>, hs: f64) {
         if hs == self.hs && self.omega2 == osc.omega2 && self.damping == osc.damping {
@@ -115,11 +208,9 @@ impl Propagators {
         self.omega2.extend_from_slice(osc.omega2);
         self.damping.clear();
         self.damping.extend_from_slice(osc.damping);
-        self.half.clear();
-        self.full.clear();
+        self.coef.clear();
         for (&w2, &c) in osc.omega2.iter().zip(osc.damping) {
-            self.half.push(oscillator_propagator(w2, c, 0.5 * hs));
-            self.full.push(oscillator_propagator(w2, c, hs));
+            self.coef.push(etd_coefficients(w2, c, hs));
         }
     }
 }
@@ -131,6 +222,8 @@ struct ModalCache {
     grid: Propagators,
     partial: Propagators,
     planes: Vec<(usize, usize)>,
+    /// The oscillators' part of the second stage state, kept for the fourth.
+    stage_a: Vec<[f64; 2]>,
 }
 
 /// Relative (to h) snap tolerance of the time grid; see the module docs.
@@ -230,7 +323,7 @@ pub struct Rk4 {
 }
 
 impl Rk4 {
-    /// The modal (integrating-factor) form of RK4 for `dim` states with step `h` [s]: see the
+    /// The modal (exponential, ETDRK4) form of RK4 for `dim` states with step `h` [s]: see the
     /// module docs. Work space for up to `dim` oscillators is reserved here.
     pub fn new_modal(dim: usize, h: f64) -> Result<Self, IntegrationError> {
         let mut rk = Rk4::new(dim, h)?;
@@ -238,11 +331,12 @@ impl Rk4 {
             grid: Propagators::with_capacity(dim),
             partial: Propagators::with_capacity(dim),
             planes: Vec::with_capacity(dim),
+            stage_a: Vec::with_capacity(dim),
         }));
         Ok(rk)
     }
 
-    /// Whether this is the modal (integrating-factor) form.
+    /// Whether this is the modal (exponential) form.
     pub fn is_modal(&self) -> bool {
         self.modal.is_some()
     }
@@ -404,7 +498,7 @@ impl Rk4 {
 
     /// One RK4 step of size `hs` from `(t0, y)`, written back into `y` only if everything is
     /// finite. `t_report` is the caller's current time, named in a failure. The modal form takes
-    /// the integrating-factor step whenever the system declares oscillators.
+    /// the exponential step whenever the system declares oscillators.
     fn step<S: OdeSystem + ?Sized>(
         &mut self,
         sys: &mut S,
@@ -428,8 +522,14 @@ impl Rk4 {
                     cache.planes.clear();
                     cache.planes.extend_from_slice(osc.planes);
                 }
-                let props = if grid { &cache.grid } else { &cache.partial };
-                self.lawson_step(props, &cache.planes, sys, t_report, t0, hs, y)
+                let ModalCache {
+                    grid: g,
+                    partial,
+                    planes,
+                    stage_a,
+                } = &mut *cache;
+                let props = if grid { &*g } else { &*partial };
+                self.etd_step(props, planes, stage_a, sys, t_report, t0, hs, y)
             }
             None => self.classic_step(sys, t_report, t0, hs, y),
         };
@@ -438,13 +538,14 @@ impl Rk4 {
         result
     }
 
-    /// The integrating-factor (Lawson) RK4 step of the module docs, with the oscillators'
-    /// propagators `props` for this step size and their `planes`.
+    /// The exponential RK4 step of the module docs, with the oscillators' coefficients `props`
+    /// for this step size, their `planes`, and `stage_a` to keep the second stage in.
     #[allow(clippy::too_many_arguments)]
-    fn lawson_step<S: OdeSystem + ?Sized>(
+    fn etd_step<S: OdeSystem + ?Sized>(
         &mut self,
         props: &Propagators,
         planes: &[(usize, usize)],
+        stage_a: &mut Vec<[f64; 2]>,
         sys: &mut S,
         t_report: f64,
         t0: f64,
@@ -468,7 +569,9 @@ impl Rk4 {
                 }
             }
         };
-        // Stage 1 at y; stage 2 at E(h/2)(y + h/2 k1).
+        let n_osc = props.coef.len();
+
+        // Stage 1 at y; stage 2 at a = E(h/2) y + (h/2)φ₁ k1 (classic: y + h/2 k1).
         self.stats.rhs_evals += 1;
         sys.rhs(t0, y, &mut self.k1);
         nonlinear(&mut self.k1, y);
@@ -478,11 +581,14 @@ impl Rk4 {
         for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k1) {
             *yt = yi + half * ki;
         }
+        stage_a.clear();
         for &(x0, v0) in planes {
-            for (i, eh) in props.half.iter().enumerate() {
+            for (i, c) in props.coef.iter().enumerate() {
                 let (x, v) = (x0 + i, v0 + i);
-                (self.ytmp[x], self.ytmp[v]) =
-                    apply(eh, y[x] + half * self.k1[x], y[v] + half * self.k1[v]);
+                let (ex, ev) = apply(&c[0], y[x], y[v]);
+                let (px, pv) = apply(&c[1], self.k1[x], self.k1[v]);
+                (self.ytmp[x], self.ytmp[v]) = (ex + px, ev + pv);
+                stage_a.push([self.ytmp[x], self.ytmp[v]]);
             }
         }
         self.stats.rhs_evals += 1;
@@ -491,15 +597,16 @@ impl Rk4 {
         if let Some(i) = first_non_finite(&self.k2) {
             return Err(fail(i, "derivative"));
         }
-        // Stage 3 at E(h/2) y + h/2 k2.
+        // Stage 3 at b = E(h/2) y + (h/2)φ₁ k2 (classic: y + h/2 k2).
         for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k2) {
             *yt = yi + half * ki;
         }
         for &(x0, v0) in planes {
-            for (i, eh) in props.half.iter().enumerate() {
+            for (i, c) in props.coef.iter().enumerate() {
                 let (x, v) = (x0 + i, v0 + i);
-                let (ex, ev) = apply(eh, y[x], y[v]);
-                (self.ytmp[x], self.ytmp[v]) = (ex + half * self.k2[x], ev + half * self.k2[v]);
+                let (ex, ev) = apply(&c[0], y[x], y[v]);
+                let (px, pv) = apply(&c[1], self.k2[x], self.k2[v]);
+                (self.ytmp[x], self.ytmp[v]) = (ex + px, ev + pv);
             }
         }
         self.stats.rhs_evals += 1;
@@ -508,16 +615,21 @@ impl Rk4 {
         if let Some(i) = first_non_finite(&self.k3) {
             return Err(fail(i, "derivative"));
         }
-        // Stage 4 at E(h) y + h E(h/2) k3.
+        // Stage 4 at E(h/2) a + (h/2)φ₁ (2 k3 − k1) (classic: y + h k3).
         for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k3) {
             *yt = yi + hs * ki;
         }
-        for &(x0, v0) in planes {
-            for (i, (eh, ef)) in props.half.iter().zip(&props.full).enumerate() {
+        for (p, &(x0, v0)) in planes.iter().enumerate() {
+            for (i, c) in props.coef.iter().enumerate() {
                 let (x, v) = (x0 + i, v0 + i);
-                let (ex, ev) = apply(ef, y[x], y[v]);
-                let (kx, kv) = apply(eh, self.k3[x], self.k3[v]);
-                (self.ytmp[x], self.ytmp[v]) = (ex + hs * kx, ev + hs * kv);
+                let [ax, av] = stage_a[p * n_osc + i];
+                let (ex, ev) = apply(&c[0], ax, av);
+                let (px, pv) = apply(
+                    &c[1],
+                    2.0 * self.k3[x] - self.k1[x],
+                    2.0 * self.k3[v] - self.k1[v],
+                );
+                (self.ytmp[x], self.ytmp[v]) = (ex + px, ev + pv);
             }
         }
         self.stats.rhs_evals += 1;
@@ -526,20 +638,19 @@ impl Rk4 {
         if let Some(i) = first_non_finite(&self.k4) {
             return Err(fail(i, "derivative"));
         }
-        // y⁺ = E(h)(y + h/6 k1) + h/6 (2 E(h/2)(k2 + k3) + k4).
+        // y⁺ = E(h) y + B₁ k1 + B₂ (k2 + k3) + B₄ k4 (classic: y + h/6 (k1 + 2 k2 + 2 k3 + k4)).
         let stages = self.k1.iter().zip(&self.k2).zip(&self.k3).zip(&self.k4);
         for ((yn, &yi), (((&a, &b), &c), &d)) in self.ynew.iter_mut().zip(y.iter()).zip(stages) {
             *yn = yi + h6 * (a + 2.0 * (b + c) + d);
         }
         for &(x0, v0) in planes {
-            for (i, (eh, ef)) in props.half.iter().zip(&props.full).enumerate() {
+            for (i, c) in props.coef.iter().enumerate() {
                 let (x, v) = (x0 + i, v0 + i);
-                let (ax, av) = apply(ef, y[x] + h6 * self.k1[x], y[v] + h6 * self.k1[v]);
-                let (bx, bv) = apply(eh, self.k2[x] + self.k3[x], self.k2[v] + self.k3[v]);
-                (self.ynew[x], self.ynew[v]) = (
-                    ax + h6 * (2.0 * bx + self.k4[x]),
-                    av + h6 * (2.0 * bv + self.k4[v]),
-                );
+                let (ex, ev) = apply(&c[2], y[x], y[v]);
+                let (b1x, b1v) = apply(&c[3], self.k1[x], self.k1[v]);
+                let (b2x, b2v) = apply(&c[4], self.k2[x] + self.k3[x], self.k2[v] + self.k3[v]);
+                let (b4x, b4v) = apply(&c[5], self.k4[x], self.k4[v]);
+                (self.ynew[x], self.ynew[v]) = (ex + b1x + b2x + b4x, ev + b1v + b2v + b4v);
             }
         }
         if let Some(i) = first_non_finite(&self.ynew) {
@@ -1034,14 +1145,106 @@ mod tests {
         assert!(err < 1e-10, "{err:e}");
     }
 
+    /// ẍ + c ẋ + ω² x = F (constant) as an ODE system.
+    struct ForcedOsc {
+        w2: f64,
+        c: f64,
+        force: f64,
+    }
+
+    impl OdeSystem for ForcedOsc {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = y[1];
+            dy[1] = self.force - self.w2 * y[0] - self.c * y[1];
+        }
+    }
+
+    #[test]
+    fn modal_rk4_is_exact_for_a_constantly_forced_stiff_oscillator() {
+        // N = F constant: the exponential form is exact at any ωh (here 20), so a stiff mode
+        // pushed by a slowly varying force gets its quasi-static deflection F/ω² right; the
+        // solution is x_s + E(t)(y0 − x_s) with x_s = (F/ω², 0). 1e-12 relative: 50 steps of
+        // round-off on O(1) coefficients.
+        let (w2, c, force) = (4e6, 40.0, 3e3);
+        let xs = force / w2;
+        let t_end = 0.5;
+        let e = oscillator_propagator(w2, c, t_end);
+        let (dx, dv) = apply(&e, 0.0 - xs, 0.2);
+        let exact = [xs + dx, dv];
+        let mut sys = Declared {
+            omega2: vec![w2],
+            damping: vec![c],
+            planes: vec![(0, 1)],
+            declare: true,
+            inner: ForcedOsc { w2, c, force },
+        };
+        let y = modal_run(&mut sys, &[0.0, 0.2], t_end, 50);
+        let scale = xs.abs().max(0.2 / w2.sqrt());
+        assert!(
+            max_err(&y[..1], &exact[..1]) < 1e-12 * scale.max(1e-3),
+            "{y:?} vs {exact:?}"
+        );
+        assert!((y[1] - exact[1]).abs() < 1e-9, "{y:?} vs {exact:?}");
+    }
+
+    #[test]
+    fn oscillator_phi_matches_its_series_and_recurrence_definitions() {
+        // φ₁ and φ₂ against ∫ quadratures of the exact propagator: φ₁(τA) = (1/τ)∫₀^τ E(s) ds and
+        // φ₂(τA) = (1/τ²)∫₀^τ (τ − s) E(s) ds (Simpson, 2000 intervals: error ~1e-12 for these
+        // smooth integrands), on both sides of the series/recurrence switch (‖M‖ = 0.5) and for
+        // a rigid-body mode.
+        for (w2, c, tau) in [
+            (1.0e4, 2.0, 1e-3),
+            (1.0e4, 2.0, 0.2),
+            (4e8, 30.0, 3.3e-5),
+            (0.0, 0.0, 0.1),
+        ] {
+            let phi = oscillator_phi(w2, c, tau);
+            let n = 2000;
+            let ds = tau / n as f64;
+            let (mut q1, mut q2) = ([0.0; 4], [0.0; 4]);
+            for k in 0..=n {
+                let s = k as f64 * ds;
+                let wgt = if k == 0 || k == n {
+                    1.0
+                } else if k % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                let e = oscillator_propagator(w2, c, s);
+                for j in 0..4 {
+                    q1[j] += wgt * e[j] * ds / 3.0 / tau;
+                    q2[j] += wgt * (tau - s) * e[j] * ds / 3.0 / (tau * tau);
+                }
+            }
+            for j in 0..4 {
+                let scale = 1.0 + q1[j].abs();
+                assert!(
+                    (phi[1][j] - q1[j]).abs() < 1e-9 * scale,
+                    "phi1 {w2} {c} {tau}: {:?} vs {q1:?}",
+                    phi[1]
+                );
+                let scale = 1.0 + q2[j].abs();
+                assert!(
+                    (phi[2][j] - q2[j]).abs() < 1e-9 * scale,
+                    "phi2 {w2} {c} {tau}: {:?} vs {q2:?}",
+                    phi[2]
+                );
+            }
+        }
+    }
+
     #[test]
     fn modal_rk4_error_falls_16x_per_halving_on_the_gyroscopic_pair() {
         // GyroPair with ω = 200 rad/s declared as two oscillators and the gyroscopic coupling
-        // Ω = 20 rad/s left in N. The integrating-factor form is fourth order, but its error
-        // constant carries the oscillators' frequency (RK4 runs on E(−t) N E(t), which turns at
-        // up to 2ω), so the ratio approaches 16 only for ωh well below 1: measured 16.7, 21.8,
-        // 21.8, 18.6, 15.0 from ωh = 2 down to 0.0625; the last two are asserted within
-        // 16 ± 20 % as for classic RK4 (errors ≥ 2e-8, far above rounding).
+        // Ω = 20 rad/s left in N (which depends on the fast velocities, so the error constant
+        // still grows with ωh): measured ratios 12.4, 14.0, 15.2, 15.7, 15.9 from ωh = 2 down to
+        // 0.0625, fourth order from ωh = 1 on; those four are asserted within 16 ± 20 % as for
+        // classic RK4 (errors ≥ 6e-8, far above rounding).
         let gp = GyroPair {
             omega: 200.0,
             spin: 20.0,
@@ -1062,7 +1265,7 @@ mod tests {
             .collect();
         let ratios: Vec<f64> = e.windows(2).map(|w| w[0] / w[1]).collect();
         println!("modal RK4 on the gyroscopic pair, omega h = 2 ... 0.0625: errors {e:?}, ratios {ratios:?}");
-        for &r in &ratios[3..] {
+        for &r in &ratios[1..] {
             assert!((12.8..=19.2).contains(&r), "ratio {r}");
         }
     }

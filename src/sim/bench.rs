@@ -9,7 +9,7 @@
 //! What it measures:
 //! - the paper's drop (defaults: 15 000 rpm, μ = 0.15 Coulomb, 0.1 s) for 4, 8, 16, 32 flexible
 //!   modes and all the mesh has, with RK4 at the paper's 1.5e-5 s and at 1e-4/3 s, the modal
-//!   (integrating-factor) RK4 at 1e-4/3 s, and the adaptive Dormand–Prince method at a few
+//!   (exponential) RK4 at 1e-4/3 s, and the adaptive Dormand–Prince method at a few
 //!   tolerances; per run the real-time factor (simulated s per
 //!   wall s of the run, build excluded), the build time, the integrator's steps and rejected
 //!   steps, and `max_error_m`: the largest distance, over the output times (every 100 µs), of the
@@ -401,7 +401,7 @@ pub fn run_benchmark(quick: bool, mut log: impl FnMut(&str)) -> Result<BenchRepo
         // the measured runs stay stable up to about 4e-5 s) for the mode counts whose highest
         // mode allows it (the others are refused up front).
         push("rk4", INTERVAL / 3.0, f64::NAN, &mut rows);
-        // The modal (integrating-factor) RK4 at the same 1e-4/3 s: no limit from the modes.
+        // The modal (exponential, ETDRK4) RK4 at the same 1e-4/3 s: no limit from the modes.
         push("rk4Modal", INTERVAL / 3.0, f64::NAN, &mut rows);
         for &tol in tolerances {
             push("adaptive", adaptive_max_step, tol, &mut rows);

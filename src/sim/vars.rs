@@ -93,7 +93,7 @@ pub static SOLVER_METHOD: EnumType = EnumType {
         ),
         (
             "rk4Modal",
-            "RK4 at the fixed step solver.step with the modal oscillators (stiffness, modal damping) propagated exactly (integrating-factor form): no stability limit from the highest mode",
+            "exponential RK4 (Cox-Matthews ETDRK4) at the fixed step solver.step: the modal oscillators (stiffness, modal damping) are propagated exactly, so the highest mode no longer limits the step (the inner rings on their balls still do, to about 4e-5 s)",
         ),
     ],
 };

@@ -116,8 +116,8 @@ def test_irregular_adaptive_steps_end_within_tolerance_of_regular_steps(fmu, md)
 def test_modal_rk4_runs_all_modes_at_a_step_classic_rk4_refuses(fmu, md):
     """solver.method = 3 (rk4Modal, the third item of SolverMethod) through fmpy: all 56 modes at
     1e-4/3 s, which classic RK4 refuses at initialisation (23 kHz mode), run to 2 ms; the RB2
-    displacement stays within 2e-6 m of classic RK4 at the paper's 1.5e-5 s (the Rust test
-    measures 7e-7 m over the whole 0.1 s drop)."""
+    displacement stays within 5e-8 m of classic RK4 at the paper's 1.5e-5 s (both are ~1e-8 m
+    from a tight reference over the whole 0.1 s drop)."""
     enum = next(t for t in md.typeDefinitions if t.name == "SolverMethod")
     assert [i.name for i in enum.items][2] == "rk4Modal"
     points = [k * 1e-4 for k in range(21)]
@@ -127,7 +127,7 @@ def test_modal_rk4_runs_all_modes_at_a_step_classic_rk4_refuses(fmu, md):
     names = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
     i, j = names.index("rb2.rotor.x"), names.index("rb2.rotor.y")
     d = math.hypot(modal[i] - classic[i], modal[j] - classic[j])
-    assert d < 2e-6, d
+    assert d < 5e-8, d
     with pytest.raises(Exception):
         _run_slave(fmu, md, points, {"modes.flexible": 56, "solver.step": 1e-4 / 3})
 
