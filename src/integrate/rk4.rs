@@ -215,6 +215,47 @@ impl Propagators {
     }
 }
 
+/// Whether the oscillator windows `[x0, x0 + m)` and `[v0, v0 + m)` of every plane lie inside a
+/// state of length `dim`, do not overlap each other or those of another plane, and the
+/// coefficient arrays have one entry per oscillator: what [`two_windows`] and the stage buffer
+/// rely on. At most four planes.
+fn planes_fit(osc: &Oscillators<'_>, dim: usize) -> bool {
+    let m = osc.omega2.len();
+    if osc.damping.len() != m {
+        return false;
+    }
+    if m == 0 {
+        return true;
+    }
+    let mut windows: [(usize, usize); 8] = [(0, 0); 8];
+    if 2 * osc.planes.len() > windows.len() {
+        return false;
+    }
+    for (p, &(x0, v0)) in osc.planes.iter().enumerate() {
+        windows[2 * p] = (x0, x0.saturating_add(m));
+        windows[2 * p + 1] = (v0, v0.saturating_add(m));
+    }
+    let w = &windows[..2 * osc.planes.len()];
+    w.iter().all(|&(a, b)| b <= dim && a <= b)
+        && w.iter()
+            .enumerate()
+            .all(|(i, &(a, b))| w[i + 1..].iter().all(|&(c, d)| b <= c || d <= a))
+}
+
+/// The two disjoint windows `s[a..a + m]` and `s[b..b + m]` (mutable), for `a ≠ b` that
+/// [`planes_fit`] has checked.
+#[inline(always)]
+fn two_windows(s: &mut [f64], a: usize, b: usize, m: usize) -> (&mut [f64], &mut [f64]) {
+    if a < b {
+        let (lo, hi) = s.split_at_mut(b);
+        (&mut lo[a..a + m], &mut hi[..m])
+    } else {
+        let (lo, hi) = s.split_at_mut(a);
+        let (wb, wa) = (&mut lo[b..b + m], &mut hi[..m]);
+        (wa, wb)
+    }
+}
+
 /// What the modal form keeps between steps: the propagators for the grid step and for the last
 /// off-grid (shortened) step, and the oscillator planes.
 #[derive(Debug, Clone)]
@@ -511,6 +552,9 @@ impl Rk4 {
             return self.classic_step(sys, t_report, t0, hs, y);
         };
         let result = match sys.oscillators() {
+            Some(osc) if !planes_fit(&osc, self.k1.len()) => Err(IntegrationError::InvalidSettings {
+                what: "declared oscillators do not fit the state (windows out of range or overlapping)",
+            }),
             Some(osc) => {
                 let grid = hs == self.h;
                 if grid {
@@ -539,7 +583,9 @@ impl Rk4 {
     }
 
     /// The exponential RK4 step of the module docs, with the oscillators' coefficients `props`
-    /// for this step size, their `planes`, and `stage_a` to keep the second stage in.
+    /// for this step size, their `planes` (checked by [`planes_fit`]), and `stage_a` to keep the
+    /// second stage in. The oscillator loops run over windows of the state vectors, one per
+    /// plane, so that they index without bounds checks.
     #[allow(clippy::too_many_arguments)]
     fn etd_step<S: OdeSystem + ?Sized>(
         &mut self,
@@ -559,17 +605,22 @@ impl Rk4 {
             index,
             what,
         };
+        let m = props.coef.len();
+        let coef = &props.coef[..m];
+        let (omega2, damping) = (&props.omega2[..m], &props.damping[..m]);
         // N = f − L y at the stage state `ys`: L y is (v, −ω² x − c v) on each oscillator.
         let nonlinear = |k: &mut [f64], ys: &[f64]| {
             for &(x0, v0) in planes {
-                for (i, (&w2, &c)) in props.omega2.iter().zip(&props.damping).enumerate() {
-                    let (x, v) = (ys[x0 + i], ys[v0 + i]);
-                    k[x0 + i] -= v;
-                    k[v0 + i] += w2 * x + c * v;
+                let (kx, kv) = two_windows(k, x0, v0, m);
+                let (yx, yv) = (&ys[x0..x0 + m], &ys[v0..v0 + m]);
+                for i in 0..m {
+                    kx[i] -= yv[i];
+                    kv[i] += omega2[i] * yx[i] + damping[i] * yv[i];
                 }
             }
         };
-        let n_osc = props.coef.len();
+        stage_a.clear();
+        stage_a.resize(planes.len() * m, [0.0; 2]);
 
         // Stage 1 at y; stage 2 at a = E(h/2) y + (h/2)φ₁ k1 (classic: y + h/2 k1).
         self.stats.rhs_evals += 1;
@@ -581,14 +632,16 @@ impl Rk4 {
         for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k1) {
             *yt = yi + half * ki;
         }
-        stage_a.clear();
-        for &(x0, v0) in planes {
-            for (i, c) in props.coef.iter().enumerate() {
-                let (x, v) = (x0 + i, v0 + i);
-                let (ex, ev) = apply(&c[0], y[x], y[v]);
-                let (px, pv) = apply(&c[1], self.k1[x], self.k1[v]);
-                (self.ytmp[x], self.ytmp[v]) = (ex + px, ev + pv);
-                stage_a.push([self.ytmp[x], self.ytmp[v]]);
+        for (p, &(x0, v0)) in planes.iter().enumerate() {
+            let (tx, tv) = two_windows(&mut self.ytmp, x0, v0, m);
+            let (yx, yv) = (&y[x0..x0 + m], &y[v0..v0 + m]);
+            let (kx, kv) = (&self.k1[x0..x0 + m], &self.k1[v0..v0 + m]);
+            let sa = &mut stage_a[p * m..(p + 1) * m];
+            for i in 0..m {
+                let (ex, ev) = apply(&coef[i][0], yx[i], yv[i]);
+                let (px, pv) = apply(&coef[i][1], kx[i], kv[i]);
+                (tx[i], tv[i]) = (ex + px, ev + pv);
+                sa[i] = [tx[i], tv[i]];
             }
         }
         self.stats.rhs_evals += 1;
@@ -602,11 +655,13 @@ impl Rk4 {
             *yt = yi + half * ki;
         }
         for &(x0, v0) in planes {
-            for (i, c) in props.coef.iter().enumerate() {
-                let (x, v) = (x0 + i, v0 + i);
-                let (ex, ev) = apply(&c[0], y[x], y[v]);
-                let (px, pv) = apply(&c[1], self.k2[x], self.k2[v]);
-                (self.ytmp[x], self.ytmp[v]) = (ex + px, ev + pv);
+            let (tx, tv) = two_windows(&mut self.ytmp, x0, v0, m);
+            let (yx, yv) = (&y[x0..x0 + m], &y[v0..v0 + m]);
+            let (kx, kv) = (&self.k2[x0..x0 + m], &self.k2[v0..v0 + m]);
+            for i in 0..m {
+                let (ex, ev) = apply(&coef[i][0], yx[i], yv[i]);
+                let (px, pv) = apply(&coef[i][1], kx[i], kv[i]);
+                (tx[i], tv[i]) = (ex + px, ev + pv);
             }
         }
         self.stats.rhs_evals += 1;
@@ -620,16 +675,15 @@ impl Rk4 {
             *yt = yi + hs * ki;
         }
         for (p, &(x0, v0)) in planes.iter().enumerate() {
-            for (i, c) in props.coef.iter().enumerate() {
-                let (x, v) = (x0 + i, v0 + i);
-                let [ax, av] = stage_a[p * n_osc + i];
-                let (ex, ev) = apply(&c[0], ax, av);
-                let (px, pv) = apply(
-                    &c[1],
-                    2.0 * self.k3[x] - self.k1[x],
-                    2.0 * self.k3[v] - self.k1[v],
-                );
-                (self.ytmp[x], self.ytmp[v]) = (ex + px, ev + pv);
+            let (tx, tv) = two_windows(&mut self.ytmp, x0, v0, m);
+            let (k1x, k1v) = (&self.k1[x0..x0 + m], &self.k1[v0..v0 + m]);
+            let (k3x, k3v) = (&self.k3[x0..x0 + m], &self.k3[v0..v0 + m]);
+            let sa = &stage_a[p * m..(p + 1) * m];
+            for i in 0..m {
+                let [ax, av] = sa[i];
+                let (ex, ev) = apply(&coef[i][0], ax, av);
+                let (px, pv) = apply(&coef[i][1], 2.0 * k3x[i] - k1x[i], 2.0 * k3v[i] - k1v[i]);
+                (tx[i], tv[i]) = (ex + px, ev + pv);
             }
         }
         self.stats.rhs_evals += 1;
@@ -644,13 +698,19 @@ impl Rk4 {
             *yn = yi + h6 * (a + 2.0 * (b + c) + d);
         }
         for &(x0, v0) in planes {
-            for (i, c) in props.coef.iter().enumerate() {
-                let (x, v) = (x0 + i, v0 + i);
-                let (ex, ev) = apply(&c[2], y[x], y[v]);
-                let (b1x, b1v) = apply(&c[3], self.k1[x], self.k1[v]);
-                let (b2x, b2v) = apply(&c[4], self.k2[x] + self.k3[x], self.k2[v] + self.k3[v]);
-                let (b4x, b4v) = apply(&c[5], self.k4[x], self.k4[v]);
-                (self.ynew[x], self.ynew[v]) = (ex + b1x + b2x + b4x, ev + b1v + b2v + b4v);
+            let (nx, nv) = two_windows(&mut self.ynew, x0, v0, m);
+            let (yx, yv) = (&y[x0..x0 + m], &y[v0..v0 + m]);
+            let (k1x, k1v) = (&self.k1[x0..x0 + m], &self.k1[v0..v0 + m]);
+            let (k2x, k2v) = (&self.k2[x0..x0 + m], &self.k2[v0..v0 + m]);
+            let (k3x, k3v) = (&self.k3[x0..x0 + m], &self.k3[v0..v0 + m]);
+            let (k4x, k4v) = (&self.k4[x0..x0 + m], &self.k4[v0..v0 + m]);
+            for i in 0..m {
+                let c = &coef[i];
+                let (ex, ev) = apply(&c[2], yx[i], yv[i]);
+                let (b1x, b1v) = apply(&c[3], k1x[i], k1v[i]);
+                let (b2x, b2v) = apply(&c[4], k2x[i] + k3x[i], k2v[i] + k3v[i]);
+                let (b4x, b4v) = apply(&c[5], k4x[i], k4v[i]);
+                (nx[i], nv[i]) = (ex + b1x + b2x + b4x, ev + b1v + b2v + b4v);
             }
         }
         if let Some(i) = first_non_finite(&self.ynew) {
