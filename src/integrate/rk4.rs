@@ -1401,4 +1401,33 @@ mod tests {
         println!("off-grid calls vs one call: {d:e} (one-call error {e_one:e})");
         assert!(d < 2.0 * e_one, "{d:e} vs {e_one:e}");
     }
+
+    #[test]
+    fn modal_rk4_refuses_oscillator_declarations_that_do_not_fit_the_state() {
+        // Windows out of range, overlapping, or coefficient arrays of different lengths are a
+        // typed error at the first step (never an out-of-bounds access), with y and t unchanged.
+        let bad: [(Vec<f64>, Vec<f64>, Vec<(usize, usize)>); 4] = [
+            (vec![1.0], vec![0.0], vec![(0, 2)]), // v window past the end (dim 2)
+            (vec![1.0, 1.0], vec![0.0, 0.0], vec![(0, 1)]), // x and v windows overlap
+            (vec![1.0], vec![0.0, 0.0], vec![(0, 1)]), // damping longer than omega2
+            (vec![1.0], vec![0.0], vec![(0, 1), (1, 0)]), // two planes on the same states
+        ];
+        for (omega2, damping, planes) in bad {
+            let mut sys = Declared {
+                omega2,
+                damping,
+                planes,
+                declare: true,
+                inner: FreeOsc { w2: 1.0, c: 0.0 },
+            };
+            let mut m = Rk4::new_modal(2, 0.01).unwrap();
+            let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+            let r = m.advance(&mut sys, &mut t, &mut y, 0.1);
+            assert!(
+                matches!(r, Err(IntegrationError::InvalidSettings { .. })),
+                "{r:?}"
+            );
+            assert_eq!((t, y), (0.0, vec![1.0, 0.0]));
+        }
+    }
 }
