@@ -844,8 +844,8 @@ fn modal_rk4_runs_all_modes_beyond_the_rk4_mode_limit_close_to_the_paper_step_ru
 #[test]
 fn modal_rk4_is_classic_rk4_while_the_rotor_is_held() {
     // Before a later drop the ideal hold keeps the rotor still: the model then declares no
-    // oscillators (their exact propagation would let the held static shape oscillate), so the
-    // modal form must take classic steps: bit-identical states up to the drop.
+    // oscillators, so the modal form takes classic steps: bit-identical states up to the drop.
+    // After it the two methods part, by about their errors (~1e-9 m at RB2 in a few ms).
     let base = [("modes.flexible", i(8)), ("drop.time", r(0.003))];
     let mut sets = base.to_vec();
     sets.push(("solver.method", Value::String("rk4Modal".into())));
@@ -861,4 +861,11 @@ fn modal_rk4_is_classic_rk4_while_the_rotor_is_held() {
     a.step_to(0.006).unwrap();
     b.step_to(0.006).unwrap();
     assert_ne!(state_bits(&a), state_bits(&b));
+    let (mut oa, mut ob) = (vec![0.0; OUTPUTS.len()], vec![0.0; OUTPUTS.len()]);
+    a.outputs(&mut oa);
+    b.outputs(&mut ob);
+    let (x, y) = (Output::RB2_ROTOR_X as usize, Output::RB2_ROTOR_Y as usize);
+    let d = (oa[x] - ob[x]).hypot(oa[y] - ob[y]);
+    println!("held then dropped: RB2 differs by {d:e} m at 6 ms");
+    assert!(d < 1e-8, "{d:e}");
 }

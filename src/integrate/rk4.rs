@@ -53,8 +53,9 @@ use super::{
 /// propagator of `ẍ + c ẋ + ω² x = 0` over τ, row-major `[m11, m12, m21, m22]` acting on (x, v).
 ///
 /// With σ = c/2 and λ² = ω² − σ²: `e^{−στ} [[C + σS, S], [−ω² S, C − σS]]`, where `C = cos λτ`,
-/// `S = sin(λτ)/λ` (underdamped), `cosh`/`sinh` with |λ| (overdamped), and their series in λ²τ²
-/// when |λ²τ²| < 1e-6 (rigid-body modes, critical damping; the first omitted term is below 1e-19).
+/// `S = sin(λτ)/λ` (underdamped), `cosh`/`sinh` with |λ| (overdamped, in a form that cannot
+/// overflow), and their series in λ²τ² when |λ²τ²| < 1e-6 (rigid-body modes, critical damping;
+/// the first omitted term is below 1e-19).
 pub fn oscillator_propagator(omega2: f64, damping: f64, tau: f64) -> [f64; 4] {
     let sigma = 0.5 * damping;
     let lam2 = omega2 - sigma * sigma;
@@ -69,8 +70,20 @@ pub fn oscillator_propagator(omega2: f64, damping: f64, tau: f64) -> [f64; 4] {
         let l = lam2.sqrt();
         ((l * tau).cos(), (l * tau).sin() / l)
     } else {
+        // Overdamped: e^{−στ}cosh(mτ) and e^{−στ}sinh(mτ) overflow separately for large mτ
+        // although their products are finite; written with the slow rate σ − m = ω²/(σ + m)
+        // (no cancellation) and q = e^{−2mτ} ≤ 1 instead.
         let m = (-lam2).sqrt();
-        ((m * tau).cosh(), (m * tau).sinh() / m)
+        let slow = omega2 / (sigma + m);
+        let base = 0.5 * (-slow * tau).exp();
+        let q = (-2.0 * m * tau).exp();
+        let es = -base * (-2.0 * m * tau).exp_m1() / m;
+        return [
+            base * ((1.0 + sigma / m) - q * slow / m),
+            es,
+            -omega2 * es,
+            base * (-slow / m + q * (1.0 + sigma / m)),
+        ];
     };
     let e = (-sigma * tau).exp();
     [
@@ -113,11 +126,14 @@ const IDENTITY: [f64; 4] = [1.0, 0.0, 0.0, 1.0];
 /// `φ₀ … φ₃` of τA for the oscillator matrix `A = [[0, 1], [−ω², −c]]`, row-major on (x, v):
 /// `φ₀(z) = e^z`, `φₖ(z) = (φₖ₋₁(z) − 1/(k−1)!)/z`, i.e. `φₖ(M) = Σⱼ Mʲ/(j+k)!`.
 ///
-/// Computed on the balanced matrix `M = τ S A S⁻¹ = τ[[0, ω], [−ω, −c]]` (S = diag(1, 1/ω),
-/// ‖M‖ ~ ωτ, where τA itself has the entry τω², large even for slow modes): by the Taylor series
-/// (30 terms) when ‖M‖ < 0.5 or ω = 0 (then M = τA, ‖M‖ ≤ τ max(1, c)), else by the recurrence
-/// `φₖ = M⁻¹(φₖ₋₁ − I/(k−1)!)` from the exact exponential ([`oscillator_propagator`]), which
-/// is well conditioned for ‖M‖ ≥ 0.5; then transformed back with S.
+/// Computed on the balanced matrix `M = τ S A S⁻¹ = τ[[0, ω], [−ω, −c]]` (S = diag(1, 1/ω);
+/// ‖M‖ ~ max(ωτ, cτ), where τA itself has the entry τω², large even for slow modes; M = τA for
+/// ω = 0), by scaling and squaring (Skaflestad & Wright, *The scaling and modified squaring
+/// method for matrix functions related to the exponential*, Appl. Numer. Math. 59, 2009): the
+/// Taylor series (30 terms) at X = M/2^s with ‖X‖∞ ≤ 0.5, then s doublings
+/// `φ₀(2X) = φ₀(X)²`, `φₖ(2X) = 2^{−k}[φ₀(X)φₖ(X) + Σ_{j=1..k} φⱼ(X)/(k−j)!]`; then transformed back
+/// with S. Accurate for any damping (under-, over-, critically damped, damped rigid modes).
+/// ω², c ≥ 0 and τ finite are the caller's to ensure ([`planes_fit`] checks them).
 pub fn oscillator_phi(omega2: f64, damping: f64, tau: f64) -> [[f64; 4]; 4] {
     let w = omega2.sqrt();
     let m = if w > 0.0 {
@@ -125,38 +141,44 @@ pub fn oscillator_phi(omega2: f64, damping: f64, tau: f64) -> [[f64; 4]; 4] {
     } else {
         [0.0, tau, 0.0, -damping * tau]
     };
-    let norm = m.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-    let scaled: [[f64; 4]; 4] = if norm < 0.5 || w == 0.0 {
-        let mut phi = [[0.0; 4]; 4];
-        let mut power = IDENTITY;
-        // inv_fact[n] = 1/n!
-        let mut inv_fact = [1.0; 34];
-        for n in 1..inv_fact.len() {
-            inv_fact[n] = inv_fact[n - 1] / n as f64;
-        }
-        for j in 0..30 {
-            for (k, p) in phi.iter_mut().enumerate() {
-                for (pi, qi) in p.iter_mut().zip(power.iter()) {
-                    *pi += qi * inv_fact[j + k];
-                }
+    let norm = (m[0].abs() + m[1].abs()).max(m[2].abs() + m[3].abs());
+    let mut squarings = 0;
+    let mut scale = 1.0;
+    while norm * scale > 0.5 && squarings < 1000 {
+        scale *= 0.5;
+        squarings += 1;
+    }
+    let x = m.map(|v| v * scale);
+    // Taylor series at X.
+    let mut phi = [[0.0; 4]; 4];
+    let mut power = IDENTITY;
+    let mut inv_fact = [1.0; 34];
+    for n in 1..inv_fact.len() {
+        inv_fact[n] = inv_fact[n - 1] / n as f64;
+    }
+    for j in 0..30 {
+        for (k, p) in phi.iter_mut().enumerate() {
+            for (pi, qi) in p.iter_mut().zip(power.iter()) {
+                *pi += qi * inv_fact[j + k];
             }
-            power = mat_mul(&power, &m);
         }
-        phi
-    } else {
-        let e = oscillator_propagator(omega2, damping, tau);
-        let e = [e[0], e[1] * w, e[2] / w, e[3]];
-        let det = m[0] * m[3] - m[1] * m[2];
-        let inv = [m[3] / det, -m[1] / det, -m[2] / det, m[0] / det];
-        let p1 = mat_mul(&inv, &mat_comb(&[(1.0, &e), (-1.0, &IDENTITY)]));
-        let p2 = mat_mul(&inv, &mat_comb(&[(1.0, &p1), (-1.0, &IDENTITY)]));
-        let p3 = mat_mul(&inv, &mat_comb(&[(1.0, &p2), (-0.5, &IDENTITY)]));
-        [e, p1, p2, p3]
-    };
+        power = mat_mul(&power, &x);
+    }
+    // Doublings back to M.
+    for _ in 0..squarings {
+        let [p0, p1, p2, p3] = phi;
+        let (e1, e2, e3) = (mat_mul(&p0, &p1), mat_mul(&p0, &p2), mat_mul(&p0, &p3));
+        phi = [
+            mat_mul(&p0, &p0),
+            mat_comb(&[(0.5, &e1), (0.5, &p1)]),
+            mat_comb(&[(0.25, &e2), (0.25, &p1), (0.25, &p2)]),
+            mat_comb(&[(0.125, &e3), (0.0625, &p1), (0.125, &p2), (0.125, &p3)]),
+        ];
+    }
     if w > 0.0 {
-        scaled.map(|x| [x[0], x[1] / w, x[2] * w, x[3]])
+        phi.map(|x| [x[0], x[1] / w, x[2] * w, x[3]])
     } else {
-        scaled
+        phi
     }
 }
 
@@ -167,10 +189,11 @@ fn etd_coefficients(omega2: f64, damping: f64, h: f64) -> [[f64; 4]; 6] {
     let half = oscillator_phi(omega2, damping, 0.5 * h);
     let full = oscillator_phi(omega2, damping, h);
     let [_, p1, p2, p3] = &full;
+    // The exponentials from the closed form (exact to rounding), the φ's from the doublings.
     [
-        half[0],
+        oscillator_propagator(omega2, damping, 0.5 * h),
         mat_comb(&[(0.5 * h, &half[1])]),
-        full[0],
+        oscillator_propagator(omega2, damping, h),
         mat_comb(&[(h, p1), (-3.0 * h, p2), (4.0 * h, p3)]),
         mat_comb(&[(2.0 * h, p2), (-4.0 * h, p3)]),
         mat_comb(&[(-h, p2), (4.0 * h, p3)]),
@@ -215,17 +238,18 @@ impl Propagators {
     }
 }
 
-/// Whether the oscillator windows `[x0, x0 + m)` and `[v0, v0 + m)` of every plane lie inside a
-/// state of length `dim`, do not overlap each other or those of another plane, and the
-/// coefficient arrays have one entry per oscillator: what [`two_windows`] and the stage buffer
-/// rely on. At most four planes.
+/// Whether a declaration (with at least one oscillator and one plane) is usable: one damping per
+/// ω², all finite and ≥ 0, m ≤ dim, and the windows `[x0, x0 + m)` and `[v0, v0 + m)` of every
+/// plane inside a state of length `dim` and disjoint from each other and from those of the other
+/// planes (at most four): what [`two_windows`] and the reserved buffers rely on.
 fn planes_fit(osc: &Oscillators<'_>, dim: usize) -> bool {
     let m = osc.omega2.len();
-    if osc.damping.len() != m {
+    if osc.damping.len() != m || m == 0 || m > dim {
         return false;
     }
-    if m == 0 {
-        return true;
+    let valid = |x: &f64| x.is_finite() && *x >= 0.0;
+    if !osc.omega2.iter().all(valid) || !osc.damping.iter().all(valid) {
+        return false;
     }
     let mut windows: [(usize, usize); 8] = [(0, 0); 8];
     if 2 * osc.planes.len() > windows.len() {
@@ -256,12 +280,15 @@ fn two_windows(s: &mut [f64], a: usize, b: usize, m: usize) -> (&mut [f64], &mut
     }
 }
 
-/// What the modal form keeps between steps: the propagators for the grid step and for the last
-/// off-grid (shortened) step, and the oscillator planes.
+/// What the modal form keeps between steps: the coefficients for the grid step and for the last
+/// two off-grid (shortened) steps (a call ending off the grid takes one onto its end, the next
+/// one back onto the grid, and a periodic master repeats that pair), and the oscillator planes.
 #[derive(Debug, Clone)]
 struct ModalCache {
     grid: Propagators,
-    partial: Propagators,
+    partial: [Propagators; 2],
+    /// The partial slot to overwrite next.
+    next_partial: usize,
     planes: Vec<(usize, usize)>,
     /// The oscillators' part of the second stage state, kept for the fourth.
     stage_a: Vec<[f64; 2]>,
@@ -359,7 +386,7 @@ pub struct Rk4 {
     ytmp: Vec<f64>,
     ynew: Vec<f64>,
     stats: Stats,
-    /// Integrating-factor form ([`Rk4::new_modal`]); `None` for classic RK4.
+    /// Exponential (ETDRK4) form ([`Rk4::new_modal`]); `None` for classic RK4.
     modal: Option<Box<ModalCache>>,
 }
 
@@ -370,7 +397,11 @@ impl Rk4 {
         let mut rk = Rk4::new(dim, h)?;
         rk.modal = Some(Box::new(ModalCache {
             grid: Propagators::with_capacity(dim),
-            partial: Propagators::with_capacity(dim),
+            partial: [
+                Propagators::with_capacity(dim),
+                Propagators::with_capacity(dim),
+            ],
+            next_partial: 0,
             planes: Vec::with_capacity(dim),
             stage_a: Vec::with_capacity(dim),
         }));
@@ -552,27 +583,43 @@ impl Rk4 {
             return self.classic_step(sys, t_report, t0, hs, y);
         };
         let result = match sys.oscillators() {
+            Some(osc) if osc.omega2.is_empty() || osc.planes.is_empty() => {
+                self.classic_step(sys, t_report, t0, hs, y)
+            }
             Some(osc) if !planes_fit(&osc, self.k1.len()) => Err(IntegrationError::InvalidSettings {
-                what: "declared oscillators do not fit the state (windows out of range or overlapping)",
+                what: "declared oscillators do not fit the state (windows out of range or overlapping, or a negative or non-finite coefficient)",
             }),
             Some(osc) => {
-                let grid = hs == self.h;
-                if grid {
-                    cache.grid.prepare(&osc, hs);
+                // Which coefficient set: the grid's, a partial slot holding hs, or the older one.
+                let slot = if hs == self.h {
+                    None
+                } else if let Some(i) = cache.partial.iter().position(|p| p.hs == hs) {
+                    cache.next_partial = 1 - i;
+                    Some(i)
                 } else {
-                    cache.partial.prepare(&osc, hs);
+                    let i = cache.next_partial;
+                    cache.next_partial = 1 - i;
+                    Some(i)
+                };
+                match slot {
+                    None => cache.grid.prepare(&osc, hs),
+                    Some(i) => cache.partial[i].prepare(&osc, hs),
                 }
                 if cache.planes.as_slice() != osc.planes {
                     cache.planes.clear();
                     cache.planes.extend_from_slice(osc.planes);
                 }
                 let ModalCache {
-                    grid: g,
+                    grid,
                     partial,
                     planes,
                     stage_a,
+                    ..
                 } = &mut *cache;
-                let props = if grid { &*g } else { &*partial };
+                let props = match slot {
+                    None => &*grid,
+                    Some(i) => &partial[i],
+                };
                 self.etd_step(props, planes, stage_a, sys, t_report, t0, hs, y)
             }
             None => self.classic_step(sys, t_report, t0, hs, y),
@@ -1251,11 +1298,11 @@ mod tests {
     }
 
     #[test]
-    fn oscillator_phi_matches_its_series_and_recurrence_definitions() {
+    fn oscillator_phi_matches_quadratures_of_the_propagator() {
         // φ₁ and φ₂ against ∫ quadratures of the exact propagator: φ₁(τA) = (1/τ)∫₀^τ E(s) ds and
         // φ₂(τA) = (1/τ²)∫₀^τ (τ − s) E(s) ds (Simpson, 2000 intervals: error ~1e-12 for these
-        // smooth integrands), on both sides of the series/recurrence switch (‖M‖ = 0.5) and for
-        // a rigid-body mode.
+        // smooth integrands), with and without doublings (‖M‖ above and below 0.5) and for a
+        // rigid-body mode.
         for (w2, c, tau) in [
             (1.0e4, 2.0, 1e-3),
             (1.0e4, 2.0, 0.2),
@@ -1406,11 +1453,14 @@ mod tests {
     fn modal_rk4_refuses_oscillator_declarations_that_do_not_fit_the_state() {
         // Windows out of range, overlapping, or coefficient arrays of different lengths are a
         // typed error at the first step (never an out-of-bounds access), with y and t unchanged.
-        let bad: [(Vec<f64>, Vec<f64>, Vec<(usize, usize)>); 4] = [
+        type Declaration = (Vec<f64>, Vec<f64>, Vec<(usize, usize)>);
+        let bad: [Declaration; 6] = [
             (vec![1.0], vec![0.0], vec![(0, 2)]), // v window past the end (dim 2)
             (vec![1.0, 1.0], vec![0.0, 0.0], vec![(0, 1)]), // x and v windows overlap
             (vec![1.0], vec![0.0, 0.0], vec![(0, 1)]), // damping longer than omega2
             (vec![1.0], vec![0.0], vec![(0, 1), (1, 0)]), // two planes on the same states
+            (vec![-1.0], vec![0.0], vec![(0, 1)]), // negative ω²
+            (vec![1.0], vec![f64::NAN], vec![(0, 1)]), // non-finite damping
         ];
         for (omega2, damping, planes) in bad {
             let mut sys = Declared {
@@ -1429,5 +1479,119 @@ mod tests {
             );
             assert_eq!((t, y), (0.0, vec![1.0, 0.0]));
         }
+    }
+
+    /// `φ₀ … φ₃(τA)` from the exponential of the 8×8 augmented matrix
+    /// `[[τA, I, 0, 0], [0, 0, I, 0], [0, 0, 0, I], [0, 0, 0, 0]]`, whose first block row is
+    /// `[e^{τA}, φ₁, φ₂, φ₃]` (Saad 1992; Sidje 1998): an independent reference, by nalgebra's
+    /// Padé scaling-and-squaring on the unbalanced matrix.
+    fn phi_reference(w2: f64, c: f64, tau: f64) -> [[f64; 4]; 4] {
+        let mut a = nalgebra::SMatrix::<f64, 8, 8>::zeros();
+        a[(0, 1)] = tau;
+        a[(1, 0)] = -w2 * tau;
+        a[(1, 1)] = -c * tau;
+        for k in 0..3 {
+            a[(2 * k, 2 * k + 2)] = 1.0;
+            a[(2 * k + 1, 2 * k + 3)] = 1.0;
+        }
+        let e = a.exp();
+        let mut out = [[0.0; 4]; 4];
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = [
+                e[(0, 2 * k)],
+                e[(0, 2 * k + 1)],
+                e[(1, 2 * k)],
+                e[(1, 2 * k + 1)],
+            ];
+        }
+        out
+    }
+
+    #[test]
+    fn oscillator_phi_matches_the_augmented_matrix_exponential_for_any_damping() {
+        // Normwise relative error of φ₀ … φ₃ against phi_reference. Cases: both sides of the
+        // 0.5 norm where the doublings start (ωτ = 0.49, 0.51), ζ = 0, 0.5, 1, 3 and 20, damped
+        // rigid-body modes (ω = 0, cτ up to 1000), the drop's fastest modes (23 kHz at 3.3e-5 s),
+        // and large ωτ. The reference's own error is ~1e-15·cond; 1e-11 leaves room for the
+        // doublings (s ≤ 12 here) and for the poorer conditioning of the heavily damped cases.
+        let mut worst = 0.0_f64;
+        let mut cases = vec![(0.0, 3.0, 0.5), (0.0, 1000.0, 1.0), (0.0, 0.0, 2.0)];
+        for wt in [0.49, 0.51, 2.0, 5.0, 40.0] {
+            for zeta in [0.0, 0.5, 1.0, 3.0, 20.0] {
+                let w = 1.0e3;
+                cases.push((w * w, 2.0 * zeta * w, wt / w));
+            }
+        }
+        let w = 2.0 * std::f64::consts::PI * 23_336.7;
+        cases.push((w * w, 2.0 * 0.00164 * w, 1e-4 / 3.0));
+        for (w2, c, tau) in cases {
+            let (phi, reference) = (oscillator_phi(w2, c, tau), phi_reference(w2, c, tau));
+            for k in 0..4 {
+                let scale = reference[k].iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+                let err = phi[k]
+                    .iter()
+                    .zip(&reference[k])
+                    .fold(0.0_f64, |a, (x, y)| a.max((x - y).abs()));
+                let rel = err / scale;
+                worst = worst.max(rel);
+                assert!(
+                    rel < 1e-11,
+                    "phi{k}({w2}, {c}, {tau}): {:?} vs {:?} ({rel:e})",
+                    phi[k],
+                    reference[k]
+                );
+            }
+        }
+        println!("oscillator_phi worst normwise relative error {worst:e}");
+    }
+
+    #[test]
+    fn oscillator_propagator_stays_finite_and_exact_when_heavily_overdamped() {
+        // ζ = 2 at ωτ = 1000 and ζ = 1e3: cosh and sinh alone overflow here; the product forms do
+        // not. Against the augmented-matrix exponential to 1e-12 normwise.
+        for (w2, c, tau) in [(1e6, 4e3, 1.0), (1e8, 2e7, 1e-4), (1.0, 2e3, 5.0)] {
+            let m = oscillator_propagator(w2, c, tau);
+            assert!(m.iter().all(|x| x.is_finite()), "{m:?}");
+            let r = phi_reference(w2, c, tau)[0];
+            let scale = r.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+            let err = m
+                .iter()
+                .zip(&r)
+                .fold(0.0_f64, |a, (x, y)| a.max((x - y).abs()));
+            assert!(err < 1e-12 * scale, "({w2}, {c}, {tau}): {m:?} vs {r:?}");
+        }
+    }
+
+    /// ẍ + ω² x = 0 with the state stored as [v, x] (velocity first): a plane with v0 < x0.
+    struct SwappedOsc {
+        w2: f64,
+    }
+
+    impl OdeSystem for SwappedOsc {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = -self.w2 * y[1];
+            dy[1] = y[0];
+        }
+    }
+
+    #[test]
+    fn modal_rk4_handles_a_plane_with_the_velocities_before_the_positions() {
+        let w2 = 1e4;
+        let mut sys = Declared {
+            omega2: vec![w2],
+            damping: vec![0.0],
+            planes: vec![(1, 0)],
+            declare: true,
+            inner: SwappedOsc { w2 },
+        };
+        let y = modal_run(&mut sys, &[0.0, 1.0], 1.0, 7);
+        let (x, v) = ((100.0_f64).cos(), -100.0 * (100.0_f64).sin());
+        assert!(
+            (y[1] - x).abs() < 1e-12 && (y[0] - v).abs() < 1e-10,
+            "{y:?} vs {x} {v}"
+        );
     }
 }

@@ -271,7 +271,13 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
         Integrator::Rk4(Rk4::new(n_state, h).map_err(model_err)?)
     } else if method == "rk4Modal" {
         // The modes are propagated exactly: no limit from them. What stays explicit (the inner
-        // rings on their balls, ~11 kHz) still limits the step, to about 4e-5 s.
+        // rings on their balls, ~11 kHz) still limits the step, to about 4e-5 s; it depends on
+        // the loads, so it is a warning, and a run beyond it stops with a non-finite error.
+        if h > RING_STEP_LIMIT {
+            warnings.push(format!(
+                "solver.step = {h:e} s is above about {RING_STEP_LIMIT:e} s, where the inner rings on their balls (~11 kHz) make the explicit part of rk4Modal unstable"
+            ));
+        }
         Integrator::Rk4(Rk4::new_modal(n_state, h).map_err(model_err)?)
     } else {
         let atol = absolute_tolerances(&model, &modal, params.real("solver.tolerance"));
@@ -295,6 +301,10 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
 
 /// Absolute tolerances per state component: `tol` times a scale in that component's units —
 /// 1 µm for displacements (modal coordinates scaled by their largest station amplitude), 1 mm/s
+/// Step [s] above which the inner rings on their balls make explicit steps unstable on the
+/// paper's drop (RK4 at 4e-5 s runs, at 5e-5 s it does not; rotordrop bench).
+const RING_STEP_LIMIT: f64 = 4.5e-5;
+
 /// for velocities, 1 mrad for angles, 0.1 rad/s for speeds.
 fn absolute_tolerances(model: &DropModel, modal: &ModalRotor, tol: f64) -> Vec<f64> {
     let n = model.n;

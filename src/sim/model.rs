@@ -404,7 +404,8 @@ impl OdeSystem for DropModel {
     }
 
     /// The modal oscillators `p̈ + 2ζω ṗ + ω² p` of both planes, while the rotor is free; none
-    /// while the ideal hold keeps it still (its coordinates must then not move at all).
+    /// while the ideal hold keeps it still (the right-hand side then zeroes the modal rates, and
+    /// classic steps keep the held coordinates bit for bit, as with RK4, at no extra cost).
     fn oscillators(&self) -> Option<crate::integrate::Oscillators<'_>> {
         (!self.held()).then_some(crate::integrate::Oscillators {
             omega2: &self.omega2,
