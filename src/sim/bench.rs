@@ -17,7 +17,7 @@
 //!   ten times smaller step (1.5e-6 s; 3e-6 s with `--quick`);
 //! - the wall cost of one `step_to` of 100 µs plus the outputs (a 10 kHz controller) over the
 //!   paper's drop: median, 90th percentile and maximum, for 8 and 32 modes, with RK4 at 1.5e-5 s
-//!   and on the 1e-4/7 s grid, and with the adaptive method.
+//!   and on the 1e-4/7 s grid, the modal RK4 at 1e-4/3 s, and the adaptive method.
 
 use std::time::Instant;
 
@@ -414,10 +414,12 @@ pub fn run_benchmark(quick: bool, mut log: impl FnMut(&str)) -> Result<BenchRepo
         }
         // RK4 at the paper's step (a 100 µs call then ends off the grid: 8 steps, two of them
         // partial) and at 1e-4/7 s, the grid a 10 kHz master should use (7 whole steps per call,
-        // README); the adaptive method.
+        // README); the modal (exponential) RK4 at 1e-4/3 s (3 steps per call); the adaptive
+        // method.
         for (method, step, tol) in [
             ("rk4", PAPER_STEP, 1e-6),
             ("rk4", INTERVAL / 7.0, 1e-6),
+            ("rk4Modal", INTERVAL / 3.0, 1e-6),
             ("adaptive", 1e-3, 1e-6),
         ] {
             if quick && method == "adaptive" {
