@@ -869,3 +869,30 @@ fn modal_rk4_is_classic_rk4_while_the_rotor_is_held() {
     println!("held then dropped: RB2 differs by {d:e} m at 6 ms");
     assert!(d < 1e-8, "{d:e}");
 }
+
+#[test]
+fn a_fixed_step_beyond_the_inner_ring_limit_is_warned_about_and_fails_cleanly() {
+    // 8 modes at 5e-5 s: the highest kept mode allows it, the inner rings on their balls
+    // (~11 kHz) do not. Both fixed-step methods warn up front, naming the rings; the run then
+    // stops with a typed non-finite error (time and component named), never returns numbers.
+    for method in ["rk4", "rk4Modal"] {
+        let p = params(&[
+            ("modes.flexible", i(8)),
+            ("solver.step", r(5e-5)),
+            ("solver.method", Value::String(method.into())),
+        ]);
+        let mut sim = Simulation::new(&p, None, 0.0).unwrap();
+        assert!(
+            sim.warnings().iter().any(|w| w.contains("inner rings")),
+            "{method}: {:?}",
+            sim.warnings()
+        );
+        let err = sim.step_to(0.1).unwrap_err();
+        let msg = err.to_string();
+        println!("{method}: {msg}");
+        assert!(msg.contains("non-finite"), "{msg}");
+    }
+    // At the paper's step there is no such warning.
+    let sim = Simulation::new(&params(&[("modes.flexible", i(8))]), None, 0.0).unwrap();
+    assert!(!sim.warnings().iter().any(|w| w.contains("inner rings")));
+}

@@ -268,15 +268,16 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
                 w_max / (2.0 * std::f64::consts::PI)
             ));
         }
+        if h > RING_STEP_LIMIT {
+            warnings.push(ring_step_warning(h, "RK4"));
+        }
         Integrator::Rk4(Rk4::new(n_state, h).map_err(model_err)?)
     } else if method == "rk4Modal" {
         // The modes are propagated exactly: no limit from them. What stays explicit (the inner
         // rings on their balls, ~11 kHz) still limits the step, to about 4e-5 s; it depends on
         // the loads, so it is a warning, and a run beyond it stops with a non-finite error.
         if h > RING_STEP_LIMIT {
-            warnings.push(format!(
-                "solver.step = {h:e} s is above about {RING_STEP_LIMIT:e} s, where the inner rings on their balls (~11 kHz) make the explicit part of rk4Modal unstable"
-            ));
+            warnings.push(ring_step_warning(h, "rk4Modal"));
         }
         Integrator::Rk4(Rk4::new_modal(n_state, h).map_err(model_err)?)
     } else {
@@ -304,6 +305,13 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
 /// Step [s] above which the inner rings on their balls make explicit steps unstable on the
 /// paper's drop (RK4 at 4e-5 s runs, at 5e-5 s it does not; rotordrop bench).
 const RING_STEP_LIMIT: f64 = 4.5e-5;
+
+/// The warning for a fixed step above [`RING_STEP_LIMIT`] with `method`.
+fn ring_step_warning(h: f64, method: &str) -> String {
+    format!(
+        "solver.step = {h:e} s is above about {RING_STEP_LIMIT:e} s, where the inner rings on their balls (~11 kHz) make explicit {method} steps unstable; a run that goes unstable stops with a non-finite-state error"
+    )
+}
 
 /// for velocities, 1 mrad for angles, 0.1 rad/s for speeds.
 fn absolute_tolerances(model: &DropModel, modal: &ModalRotor, tol: f64) -> Vec<f64> {
