@@ -203,16 +203,16 @@ fn etd_coefficients(omega2: f64, damping: f64, h: f64) -> [[f64; 4]; 6] {
 /// Exponential-RK4 coefficients of every oscillator for one step size, and the oscillators they
 /// were made for.
 #[derive(Debug, Clone, Default)]
-struct Propagators {
+struct EtdCoefficients {
     hs: f64,
     omega2: Vec<f64>,
     damping: Vec<f64>,
     coef: Vec<[[f64; 4]; 6]>,
 }
 
-impl Propagators {
+impl EtdCoefficients {
     fn with_capacity(n: usize) -> Self {
-        Propagators {
+        EtdCoefficients {
             hs: f64::NAN,
             omega2: Vec::with_capacity(n),
             damping: Vec::with_capacity(n),
@@ -285,8 +285,8 @@ fn two_windows(s: &mut [f64], a: usize, b: usize, m: usize) -> (&mut [f64], &mut
 /// one back onto the grid, and a periodic master repeats that pair), and the oscillator planes.
 #[derive(Debug, Clone)]
 struct ModalCache {
-    grid: Propagators,
-    partial: [Propagators; 2],
+    grid: EtdCoefficients,
+    partial: [EtdCoefficients; 2],
     /// The partial slot to overwrite next.
     next_partial: usize,
     planes: Vec<(usize, usize)>,
@@ -396,10 +396,10 @@ impl Rk4 {
     pub fn new_modal(dim: usize, h: f64) -> Result<Self, IntegrationError> {
         let mut rk = Rk4::new(dim, h)?;
         rk.modal = Some(Box::new(ModalCache {
-            grid: Propagators::with_capacity(dim),
+            grid: EtdCoefficients::with_capacity(dim),
             partial: [
-                Propagators::with_capacity(dim),
-                Propagators::with_capacity(dim),
+                EtdCoefficients::with_capacity(dim),
+                EtdCoefficients::with_capacity(dim),
             ],
             next_partial: 0,
             planes: Vec::with_capacity(dim),
@@ -636,7 +636,7 @@ impl Rk4 {
     #[allow(clippy::too_many_arguments)]
     fn etd_step<S: OdeSystem + ?Sized>(
         &mut self,
-        props: &Propagators,
+        props: &EtdCoefficients,
         planes: &[(usize, usize)],
         stage_a: &mut Vec<[f64; 2]>,
         sys: &mut S,

@@ -15,7 +15,7 @@
 
 use std::f64::consts::PI;
 
-use super::fastmath::{sin_cos, FixedPow};
+use super::fastmath::{hermite_cubic, sin_cos, FixedPow};
 use super::{check, PhysicsError};
 
 /// Load floor Q_f [N] added to the dry Hertz ball load when the film is evaluated: it keeps the
@@ -443,10 +443,10 @@ impl FilmLoadTable {
             let width = base / per_binade as f64;
             for j in 0..per_binade {
                 let (d0, d1) = (base + j as f64 * width, base + (j + 1) as f64 * width);
-                let (g0, g1) = (g(d0), g(d1));
-                let (m0, m1) = (dg(d0) * width, dg(d1) * width);
-                let dy = g1 - g0;
-                cubics.push([g0, m0, 3.0 * dy - 2.0 * m0 - m1, m0 + m1 - 2.0 * dy]);
+                cubics.push(hermite_cubic(
+                    (g(d0), dg(d0) * width),
+                    (g(d1), dg(d1) * width),
+                ));
             }
         }
         Self {

@@ -61,9 +61,7 @@ impl FixedPow {
         };
         let mut cubics = Box::new([[0.0; 4]; MANTISSA_INTERVALS]);
         for (i, c) in cubics.iter_mut().enumerate() {
-            let ((y0, d0), (y1, d1)) = (node(i), node(i + 1));
-            let dy = y1 - y0;
-            *c = [y0, d0, 3.0 * dy - 2.0 * d0 - d1, d0 + d1 - 2.0 * dy];
+            *c = hermite_cubic(node(i), node(i + 1));
         }
         let mut scale = Box::new([0.0; EXP_COUNT]);
         for (k, s) in scale.iter_mut().enumerate() {
@@ -104,6 +102,15 @@ impl FixedPow {
         }
         x.powf(self.p)
     }
+}
+
+/// The cubic Hermite interpolant on one interval in the local coordinate t ∈ [0, 1], from the
+/// values and slopes (both pre-scaled by the interval width) at its ends `(y0, d0)`, `(y1, d1)`:
+/// `[c0, c1, c2, c3]` with `y(t) = c0 + t(c1 + t(c2 + t c3))` (Horner form, the shortest
+/// dependency chain to evaluate). Shared by the tables of this module and the film table.
+pub fn hermite_cubic((y0, d0): (f64, f64), (y1, d1): (f64, f64)) -> [f64; 4] {
+    let dy = y1 - y0;
+    [y0, d0, 3.0 * dy - 2.0 * d0 - d1, d0 + d1 - 2.0 * dy]
 }
 
 /// Largest |x| for the fast [`sin_cos`] path [rad].

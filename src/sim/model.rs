@@ -227,20 +227,16 @@ impl DropModel {
     }
 
     /// Evaluates the contact and bearing of station `b` for state `y`.
+    /// The same journal state as the right-hand side (one code path, so outputs and dynamics
+    /// agree bit for bit).
     pub fn bearing_snapshot(&self, b: usize, y: &[f64]) -> BearingSnapshot {
-        let n = self.n;
-        let s = &self.bearings[b];
-        let journal = [Self::dot(&s.row, &y[0..n]), Self::dot(&s.row, &y[n..2 * n])];
-        let journal_vel = [
-            Self::dot(&s.row, &y[2 * n..3 * n]),
-            Self::dot(&s.row, &y[3 * n..4 * n]),
-        ];
-        self.bearing_snapshot_at(b, y, journal, journal_vel)
+        let [jx, jy, jvx, jvy] = self.journal_states(y)[b];
+        self.bearing_snapshot_at(b, y, [jx, jy], [jvx, jvy])
     }
 
     /// Journal positions and velocities `[x, y, vx, vy]` at both bearing stations: the eight
-    /// dot products of [`Self::bearing_snapshot`] in one pass, each summed over k ascending as
-    /// there (so bit-identical), with eight independent sums in flight instead of one.
+    /// dot products of the mode-shape rows with the modal coordinates and rates in one pass,
+    /// each summed over k ascending, with eight independent sums in flight instead of one.
     fn journal_states(&self, y: &[f64]) -> [[f64; 4]; 2] {
         let n = self.n;
         let (r0, r1) = (&self.bearings[0].row[..n], &self.bearings[1].row[..n]);
