@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{456c68f9-91ae-746b-7250-38334edaee1e}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{722b2092-9210-4674-fb7c-982d39ca7897}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -60,10 +60,22 @@
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
-    <Unit name="N/m1.5">
+    <Unit name="N/m^n">
     </Unit>
     <Unit name="1/Pa">
       <BaseUnit kg="-1" m="1" s="2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+      <DisplayUnit name="kW" factor="0.001"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -170,370 +182,612 @@
       <Real unit="m" displayUnit="um" min="0" start="0.0003"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="contact.stiffness" valueReference="14" description="Hertz stiffness K of the rotor-ring contact, Eq. (19), Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m1.5" min="0" start="5e8"/>
+    <ScalarVariable name="contact.stiffness" valueReference="14" description="stiffness K of the rotor-ring contact, Eq. (19), Table 1, in N/m^n with n = contact.exponent (N/m^1.5 by default, N/m for n = 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m^n" min="0" start="5e8"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="contact.dampingModel" valueReference="15" description="reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ContactDamping" start="1"/>
+    <ScalarVariable name="contact.exponent" valueReference="15" description="exponent n of the rotor-ring contact force K d^n: 1.5 reads Eq. (19) as printed (Hertz, K in N/m^1.5, soft: ~180 um penetration at 1.2 kN with K = 5e8), 1 reads Table 1&apos;s unit (a linear spring, K in N/m: a few um); Table 1 and Eq. (19) disagree, one is a misprint" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1" max="2" start="1.5"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="contact.damping" valueReference="16" description="contact damping C for the linear reading, Table 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="1000"/>
+    <ScalarVariable name="contact.dampingModel" valueReference="16" description="reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ContactDamping" start="1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="contact.dampingOnset" valueReference="17" description="penetration over which the linear contact damper is faded in (smoothstep), so the force does not jump by C times the impact speed at first touch; 0: in full at once" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="1e-5"/>
+    <ScalarVariable name="contact.damping" valueReference="17" description="contact damping C for the linear reading, Table 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="18" description="contact damping C for the Hunt-Crossley reading; at 1000 s/m (no rebound) the damping makes the light inner ring too stiff for RK4 at 1.5e-5 s: use solver.method = adaptive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s/m" min="0" start="1000"/>
+    <ScalarVariable name="contact.dampingOnset" valueReference="18" description="penetration over which the linear contact damper is faded in (smoothstep), so the force does not jump by C times the impact speed at first touch; 0: in full at once" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="friction.model" valueReference="19" description="friction between rotor and inner ring (paper §2.3)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="FrictionModel" start="1"/>
+    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="19" description="contact damping C for the Hunt-Crossley reading; at 1000 s/m (no rebound) the damping makes the light inner ring too stiff for RK4 at 1.5e-5 s: use solver.method = adaptive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="friction.mu" valueReference="20" description="dynamic (sliding) friction coefficient between rotor and inner ring" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.15"/>
+    <ScalarVariable name="friction.model" valueReference="20" description="friction between rotor and inner ring (paper §2.3)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrictionModel" start="1"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="friction.staticIncrease" valueReference="21" description="static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.05"/>
+    <ScalarVariable name="friction.mu" valueReference="21" description="dynamic (sliding) friction coefficient between rotor and inner ring" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="friction.stribeckVelocity" valueReference="22" description="Stribeck velocity of the combined model (friction falls from static to dynamic over it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="0.5"/>
+    <ScalarVariable name="friction.staticIncrease" valueReference="22" description="static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.05"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="friction.regularisationVelocity" valueReference="23" description="slip velocity over which friction is regularised through zero; below about mu*F/9300 m/s the stick damping on the light inner ring exceeds the RK4 stability limit at 1.5e-5 s" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.05"/>
+    <ScalarVariable name="friction.stribeckVelocity" valueReference="23" description="Stribeck velocity of the combined model (friction falls from static to dynamic over it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="0.5"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="bearing.clearanceClass" valueReference="24" description="radial clearance class of both retainer bearings (paper §3.2.4)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ClearanceClass" start="1"/>
+    <ScalarVariable name="friction.regularisationVelocity" valueReference="24" description="slip velocity over which friction is regularised through zero; below about mu*F/9300 m/s the stick damping on the light inner ring exceeds the RK4 stability limit at 1.5e-5 s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.05"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="bearing.clearance" valueReference="25" description="diametral clearance of both retainer bearings when the class is &apos;value&apos; (Table 2: 15 um)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
+    <ScalarVariable name="bearing.clearanceClass" valueReference="25" description="radial clearance class of both retainer bearings (paper §3.2.4)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ClearanceClass" start="1"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="bearing.damping" valueReference="26" description="bearing damping Cb on the relative ring velocity (Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="250"/>
+    <ScalarVariable name="bearing.clearance" valueReference="26" description="diametral clearance of both retainer bearings when the class is &apos;value&apos; (Table 2: 15 um)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="bearing.f0" valueReference="27" description="viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1.5"/>
+    <ScalarVariable name="bearing.damping" valueReference="27" description="bearing damping Cb on the relative ring velocity (Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="250"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="bearing.CT" valueReference="28" description="load friction factor C_T of Eq. (16) (paper: 0.0003)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.0003"/>
+    <ScalarVariable name="bearing.f0" valueReference="28" description="viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1.5"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="bearing.seals" valueReference="29" description="number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+    <ScalarVariable name="bearing.CT" valueReference="29" description="load friction factor C_T of Eq. (16) (paper: 0.0003)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.0003"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="lubricant.film" valueReference="30" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="bearing.seals" valueReference="30" description="number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="lubricant.viscosity" valueReference="31" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2/s" displayUnit="cSt" min="0" start="2.5e-5"/>
+    <ScalarVariable name="bearing.density" valueReference="31" description="density of the retainer bearings&apos; rings and balls (mass and inertia, Eq. 18; paper: steel 7800)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1" max="30000" start="7800"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="lubricant.density" valueReference="32" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0" start="870"/>
+    <ScalarVariable name="bearing.ringShoulderHeight" valueReference="32" description="height of the inner ring&apos;s shoulders above the groove bottom, for its mass and inertia (0: annulus from the bore to the groove bottom; must stay below the ball radius, 2.8 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="lubricant.pressureViscosity" valueReference="33" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/Pa" min="0" start="2e-8"/>
+    <ScalarVariable name="bearing.cageMass" valueReference="33" description="cage mass of each retainer bearing (0: no cage, as in Eq. 18); a thin ring on the pitch circle at the cage speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="g" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="aero.deceleration" valueReference="34" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0" start="0.1"/>
+    <ScalarVariable name="rb1.innerRing.inertia" valueReference="34" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18), referred to the inner-ring speed; 0: computed from the geometry (see the calculated rb1.innerRing.combinedInertia)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="gravity" valueReference="35" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="9.81"/>
+    <ScalarVariable name="rb2.innerRing.inertia" valueReference="35" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18); 0: computed from the geometry (see rb2.innerRing.combinedInertia)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="solver.method" valueReference="36" description="time integration method" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SolverMethod" start="1"/>
+    <ScalarVariable name="bearing.frictionSmoothingSpeed" valueReference="36" description="inner-ring speed over which the bearing friction torque T1+T2+T3 (Eqs. 14-17) is blended through zero speed, T = -T_fric tanh(w/w_reg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="rpm" min="1e-6" max="1000" start="1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="solver.step" valueReference="37" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="us" min="0" start="1.5e-5"/>
+    <ScalarVariable name="bearing.dampingOnset" valueReference="37" description="largest ball deformation over which the bearing damping Cb is faded in (smoothstep) as the clearance closes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="1e-12" max="0.0001" start="1e-6"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="solver.tolerance" valueReference="38" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="1e-6"/>
+    <ScalarVariable name="bearing.staticPressureLimit" valueReference="38" description="Hertz contact pressure that defines the static load rating C0 (ISO 76: 4200 MPa for ball bearings); the static safety factor is the ball load that produces it over the largest ball load" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="MPa" min="1e8" max="2e10" start="4.2e9"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="rotor.mass" valueReference="39" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="lubricant.film" valueReference="39" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="rotor.Ip" valueReference="40" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="lubricant.viscosity" valueReference="40" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s" displayUnit="cSt" min="0" start="2.5e-5"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="rotor.Id" valueReference="41" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="lubricant.density" valueReference="41" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" start="870"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="rotor.centerOfMass" valueReference="42" description="axial position of the rotor&apos;s centre of mass from the shaft start (z = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="lubricant.pressureViscosity" valueReference="42" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/Pa" min="0" start="2e-8"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="rotor.freeFree.f1" valueReference="43" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="lubricant.filmLoadFloor" valueReference="43" description="load added to each ball&apos;s dry Hertz load in the film formula, so that W^-0.067 stays finite for unloaded balls" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="1e-6" max="10000" start="1"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="rotor.freeFree.f2" valueReference="44" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="lubricant.filmSpeedRegularisation" valueReference="44" description="entrainment speed over which the film is regularised through zero speed, u_eff = sqrt(u^2 + u_reg^2) - u_reg" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="1e-9" max="10" start="0.01"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="rotor.freeFree.f3" valueReference="45" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="aero.deceleration" valueReference="45" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="rotor.freeFree.f4" valueReference="46" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="gravity" valueReference="46" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="rotor.freeFree.f5" valueReference="47" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="metrics.rollingSlip" valueReference="47" description="the inner ring rolls once |rotor surface speed - ring surface speed| is below this fraction of the rotor surface speed (rbK.innerRing.timeToRolling)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="rotor.freeFree.f6" valueReference="48" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="metrics.whirlEccentricity" valueReference="48" description="the journal&apos;s precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="rotor.freeFree.f7" valueReference="49" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="metrics.whirlRevolutions" valueReference="49" description="net backward revolutions of the journal about the ring centre, with every sector of the ring touched in contact, that make a whirl" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.01" max="1000" start="1"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="rotor.freeFree.f8" valueReference="50" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="solver.method" valueReference="50" description="time integration method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="modes.highestFrequency" valueReference="51" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="solver.step" valueReference="51" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="us" min="0" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="amb1.Fx" valueReference="52" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+    <ScalarVariable name="solver.tolerance" valueReference="52" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="1e-6"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="amb1.Fy" valueReference="53" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+    <ScalarVariable name="rotor.mass" valueReference="53" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="amb2.Fx" valueReference="54" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+    <ScalarVariable name="rotor.Ip" valueReference="54" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="amb2.Fy" valueReference="55" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+    <ScalarVariable name="rotor.Id" valueReference="55" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="drop" valueReference="56" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
-      <Boolean start="false"/>
+    <ScalarVariable name="rotor.centerOfMass" valueReference="56" description="axial position of the rotor&apos;s centre of mass from the shaft start (z = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="rb1.rotor.x" valueReference="57" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rotor.freeFree.f1" valueReference="57" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="rb1.rotor.y" valueReference="58" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rotor.freeFree.f2" valueReference="58" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="rb1.rotor.vx" valueReference="59" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rotor.freeFree.f3" valueReference="59" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="rb1.rotor.vy" valueReference="60" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rotor.freeFree.f4" valueReference="60" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="rb2.rotor.x" valueReference="61" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rotor.freeFree.f5" valueReference="61" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="rb2.rotor.y" valueReference="62" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rotor.freeFree.f6" valueReference="62" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="rb2.rotor.vx" valueReference="63" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rotor.freeFree.f7" valueReference="63" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="rb2.rotor.vy" valueReference="64" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rotor.freeFree.f8" valueReference="64" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="amb1.sensor.x" valueReference="65" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="modes.highestFrequency" valueReference="65" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="amb1.sensor.y" valueReference="66" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.innerRing.combinedInertia" valueReference="66" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18) as used: from the geometry, or rb1.innerRing.inertia when set" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="amb1.sensor.vx" valueReference="67" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb2.innerRing.combinedInertia" valueReference="67" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18) as used" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="amb1.sensor.vy" valueReference="68" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb1.ball.staticLimitLoad" valueReference="68" description="ball load at which the more stressed race of retainer bearing 1 reaches bearing.staticPressureLimit (static safety factor 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="amb2.sensor.x" valueReference="69" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb2.ball.staticLimitLoad" valueReference="69" description="ball load at which the more stressed race of retainer bearing 2 reaches bearing.staticPressureLimit (static safety factor 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="amb2.sensor.y" valueReference="70" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="amb1.Fx" valueReference="70" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="amb2.sensor.vx" valueReference="71" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="amb1.Fy" valueReference="71" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="amb2.sensor.vy" valueReference="72" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="amb2.Fx" valueReference="72" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="amb1.rotor.x" valueReference="73" description="rotor displacement along X at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="amb2.Fy" valueReference="73" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="amb1.rotor.y" valueReference="74" description="rotor displacement along Y at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="drop" valueReference="74" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="amb2.rotor.x" valueReference="75" description="rotor displacement along X at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.x" valueReference="75" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="amb2.rotor.y" valueReference="76" description="rotor displacement along Y at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.y" valueReference="76" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="rb1.housing.x" valueReference="77" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.rotor.vx" valueReference="77" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="rb1.housing.y" valueReference="78" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.rotor.vy" valueReference="78" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="rb2.housing.x" valueReference="79" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.x" valueReference="79" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="rb2.housing.y" valueReference="80" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.y" valueReference="80" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="rb1.innerRing.x" valueReference="81" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb2.rotor.vx" valueReference="81" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="rb1.innerRing.y" valueReference="82" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb2.rotor.vy" valueReference="82" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="rb2.innerRing.x" valueReference="83" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.x" valueReference="83" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="rb2.innerRing.y" valueReference="84" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.y" valueReference="84" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="rb1.innerRing.speed" valueReference="85" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="amb1.sensor.vx" valueReference="85" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="rb2.innerRing.speed" valueReference="86" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="amb1.sensor.vy" valueReference="86" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="rotor.speed" valueReference="87" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="amb2.sensor.x" valueReference="87" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="rotor.angle" valueReference="88" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="amb2.sensor.y" valueReference="88" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="rb1.contact.force" valueReference="89" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="amb2.sensor.vx" valueReference="89" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="rb1.contact.Fx" valueReference="90" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="amb2.sensor.vy" valueReference="90" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="rb1.contact.Fy" valueReference="91" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="amb1.rotor.x" valueReference="91" description="rotor displacement along X at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="rb1.contact.penetration" valueReference="92" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.rotor.y" valueReference="92" description="rotor displacement along Y at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="93" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="amb2.rotor.x" valueReference="93" description="rotor displacement along X at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="rb2.contact.force" valueReference="94" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="amb2.rotor.y" valueReference="94" description="rotor displacement along Y at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="rb2.contact.Fx" valueReference="95" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="rb1.housing.x" valueReference="95" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="rb2.contact.Fy" valueReference="96" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="rb1.housing.y" valueReference="96" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="rb2.contact.penetration" valueReference="97" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.housing.x" valueReference="97" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="98" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="rb2.housing.y" valueReference="98" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="dropped" valueReference="99" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.x" valueReference="99" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="rb1.innerRing.y" valueReference="100" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="rb2.innerRing.x" valueReference="101" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="rb2.innerRing.y" valueReference="102" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="rb1.innerRing.speed" valueReference="103" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="rb2.innerRing.speed" valueReference="104" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="rotor.speed" valueReference="105" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="rotor.angle" valueReference="106" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="rb1.contact.force" valueReference="107" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="rb1.contact.Fx" valueReference="108" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="rb1.contact.Fy" valueReference="109" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="rb1.contact.penetration" valueReference="110" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="111" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="rb2.contact.force" valueReference="112" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="rb2.contact.Fx" valueReference="113" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="rb2.contact.Fy" valueReference="114" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="rb2.contact.penetration" valueReference="115" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="116" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="dropped" valueReference="117" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="rb1.ball.maxLoad" valueReference="118" description="largest ball load now (Eq. 4) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="rb1.ball.peakLoad" valueReference="119" description="largest ball load since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="rb1.race.inner.pressure" valueReference="120" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b) with a, b from Eqs. (6)-(10) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="rb1.race.inner.peakPressure" valueReference="121" description="largest Hertz contact pressure at the inner race since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="rb1.race.outer.pressure" valueReference="122" description="largest Hertz contact pressure at the outer race now at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="rb1.race.outer.peakPressure" valueReference="123" description="largest Hertz contact pressure at the outer race since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="rb1.staticSafety" valueReference="124" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the races dent permanently at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="rb1.minStaticSafety" valueReference="125" description="smallest static safety factor since the drop (see staticSafety) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="rb1.contact.frictionPower" valueReference="126" description="power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="rb1.contact.frictionEnergy" valueReference="127" description="energy dissipated by the rotor-ring friction since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="rb1.bearing.frictionPower" valueReference="128" description="power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="rb1.bearing.frictionEnergy" valueReference="129" description="energy dissipated by the bearing friction torque since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="rb1.contact.peakForce" valueReference="130" description="largest rotor-ring normal contact force since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="rb1.contact.peakPenetration" valueReference="131" description="largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="rb1.innerRing.slip" valueReference="132" description="slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="rb1.innerRing.timeToRolling" valueReference="133" description="time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s" displayUnit="ms"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="rb1.innerRing.rolling" valueReference="134" description="true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 1" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="rb1.whirl.rate" valueReference="135" description="precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="rb1.whirl.backwardRevolutions" valueReference="136" description="net backward revolutions of the journal about the ring centre since the drop (angle taken only beyond metrics.whirlEccentricity of the gap; negative: net forward) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="rb1.whirl.contactFraction" valueReference="137" description="fraction of the time since the drop with the journal in contact with the ring at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="rb1.whirl.coverage" valueReference="138" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it went round the ring in contact, which needs a whirl to pass the top) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="rb1.orbit.radius" valueReference="139" description="journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="rb1.orbit.max" valueReference="140" description="largest journal orbit radius since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="rb2.ball.maxLoad" valueReference="141" description="largest ball load now (Eq. 4) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="rb2.ball.peakLoad" valueReference="142" description="largest ball load since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="rb2.race.inner.pressure" valueReference="143" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b) with a, b from Eqs. (6)-(10) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="rb2.race.inner.peakPressure" valueReference="144" description="largest Hertz contact pressure at the inner race since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="rb2.race.outer.pressure" valueReference="145" description="largest Hertz contact pressure at the outer race now at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="rb2.race.outer.peakPressure" valueReference="146" description="largest Hertz contact pressure at the outer race since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="rb2.staticSafety" valueReference="147" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the races dent permanently at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="rb2.minStaticSafety" valueReference="148" description="smallest static safety factor since the drop (see staticSafety) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="rb2.contact.frictionPower" valueReference="149" description="power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="rb2.contact.frictionEnergy" valueReference="150" description="energy dissipated by the rotor-ring friction since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="rb2.bearing.frictionPower" valueReference="151" description="power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="rb2.bearing.frictionEnergy" valueReference="152" description="energy dissipated by the bearing friction torque since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="rb2.contact.peakForce" valueReference="153" description="largest rotor-ring normal contact force since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="rb2.contact.peakPenetration" valueReference="154" description="largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="rb2.innerRing.slip" valueReference="155" description="slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="rb2.innerRing.timeToRolling" valueReference="156" description="time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s" displayUnit="ms"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="rb2.innerRing.rolling" valueReference="157" description="true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 2" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="rb2.whirl.rate" valueReference="158" description="precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="rb2.whirl.backwardRevolutions" valueReference="159" description="net backward revolutions of the journal about the ring centre since the drop (angle taken only beyond metrics.whirlEccentricity of the gap; negative: net forward) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="rb2.whirl.contactFraction" valueReference="160" description="fraction of the time since the drop with the journal in contact with the ring at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="rb2.whirl.coverage" valueReference="161" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it went round the ring in contact, which needs a whirl to pass the top) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="rb2.orbit.radius" valueReference="162" description="journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="rb2.orbit.max" valueReference="163" description="largest journal orbit radius since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="whirl" valueReference="164" description="true once either retainer bearing whirls backward: at least metrics.whirlRevolutions net backward revolutions of the journal with every sector of the ring touched in contact" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
@@ -558,22 +812,78 @@
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies="57" dependenciesKind="dependent"/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies="75" dependenciesKind="dependent"/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
@@ -587,11 +897,6 @@
       <Unknown index="68"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
       <Unknown index="76"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
@@ -617,6 +922,71 @@
       <Unknown index="98"/>
       <Unknown index="99"/>
       <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -7,7 +7,8 @@
 
 use rotordrop::physics::bearing::{BallBearing, BallBearingSpec, Lubricant};
 use rotordrop::rotor::{self, RotorDescription, RotorModel};
-use rotordrop::sim::bench::{rms_orbit_distance, whirl_indicator};
+use rotordrop::sim::bench::rms_orbit_distance;
+use rotordrop::sim::metrics::whirl_indicator;
 use rotordrop::sim::runner::{self, History, RunSettings, Scenario};
 use rotordrop::sim::vars::{Output, ParamValues, Value, OUTPUTS};
 use rotordrop::sim::{SimError, Simulation};
@@ -290,30 +291,44 @@ fn largest_step_increase(p: &ParamValues, stop: f64) -> (f64, f64, f64, usize) {
 }
 
 #[test]
-fn energy_never_increases_after_the_drop_with_the_papers_dissipation() {
-    let p = ParamValues::default();
+fn energy_never_increases_after_the_drop_with_the_contact_and_bearing_losses() {
+    // The paper's drop with aerodynamic drag off (at ~40 kW it would take spin energy far
+    // faster than any sign error in the contact or bearing could add, and the test could not
+    // fail), and the 1 g unbalance off (Ω²Q1 is outside forcing: the spin equation carries no
+    // unbalance reaction torque, and it feeds up to ~6 W into the lateral motion). What is left
+    // to dissipate: rotor–ring friction, the bearing friction torque, contact, bearing, support
+    // and modal damping, the film; what could add energy if a sign were wrong: the same terms.
+    let p = params(&[("aero.deceleration", r(0.0)), ("unbalance.mass", r(0.0))]);
     let e_total = Simulation::new(&p, None, 0.0).unwrap().energy().abs();
     // Round-off of the energy sum: the total is dominated by the spin energy (~0.2 MJ) whose last
     // bits carry 2.9e-11 J; 64 ulp of it is the tolerance of "never increases".
     let tol = 64.0 * f64::EPSILON * e_total;
-    // (a) The paper's drop as it is (defaults). Aerodynamic drag (~40 kW at 15 000 rpm) and
-    // contact friction take spin energy far faster than anything else could add, so this is
-    // monotone by a wide margin.
     let (up, at, total, impacts) = largest_step_increase(&p, 0.1);
     println!(
-        "defaults: E = {e_total:.1} J, largest step increase {up:.3e} J at t = {at:.5} s (tolerance {tol:.1e} J), total change {total:.1} J, {impacts} impacts"
+        "no aero, no unbalance: E = {e_total:.1} J, largest step increase {up:.3e} J at t = {at:.5} s (tolerance {tol:.1e} J), total change {total:.3} J, {impacts} impacts"
     );
     assert!(up <= tol);
-    // (b) The strict case: aerodynamic drag off, so that friction, the film, the moving ball
-    // pattern of the spinning rings, contact, bearing, support and modal damping are what is
-    // checked; the 1 g unbalance is off too, because Ω²Q1 is outside forcing (the spin equation
-    // carries no unbalance reaction torque) and feeds up to ~6 W into the lateral motion.
-    let p = params(&[("aero.deceleration", r(0.0)), ("unbalance.mass", r(0.0))]);
-    let (up, at, total, impacts) = largest_step_increase(&p, 0.1);
-    println!(
-        "no aero, no unbalance: largest step increase {up:.3e} J at t = {at:.5} s, total change {total:.1} J, {impacts} impacts"
+    assert!(impacts >= 4, "only {impacts} impacts: nothing was checked");
+    // The losses are real, not just non-negative: at least the two friction energies the
+    // severity outputs integrate (the damping losses come on top), and friction takes joules.
+    let mut sim = Simulation::new(&p, None, 0.0).unwrap();
+    let e0 = sim.energy();
+    sim.step_to(0.1).unwrap();
+    let o = outputs(&sim);
+    let col = |name: &str| o[OUTPUTS.iter().position(|v| v.name == name).unwrap()];
+    let friction: f64 = ["rb1", "rb2"]
+        .iter()
+        .map(|b| {
+            col(&format!("{b}.contact.frictionEnergy"))
+                + col(&format!("{b}.bearing.frictionEnergy"))
+        })
+        .sum();
+    let lost = e0 - sim.energy();
+    println!("energy lost {lost:.3} J, of it friction {friction:.3} J");
+    assert!(
+        friction > 1.0 && lost >= friction,
+        "{lost} J lost, friction {friction} J"
     );
-    assert!(up <= tol);
     // With the unbalance on and no aero, the increases are the unbalance's work (printed only).
     let p = params(&[("aero.deceleration", r(0.0))]);
     let (up, at, _, _) = largest_step_increase(&p, 0.1);
@@ -426,7 +441,7 @@ fn after_contact_the_inner_rings_spin_up_toward_the_rotor_surface_speed_and_the_
 
 /// The paper's drop (defaults: Coulomb, 0.1 s) with friction coefficient `mu`; the whirl
 /// indicator over the last 40 % of the run (the paper's whirl at μ = 0.45 peaks after ~0.08 s).
-fn whirl_at(mu: f64) -> rotordrop::sim::bench::WhirlIndicator {
+fn whirl_at(mu: f64) -> rotordrop::sim::metrics::WhirlIndicator {
     whirl_with(mu, &[], 0.1)
 }
 
@@ -434,7 +449,7 @@ fn whirl_with(
     mu: f64,
     extra: &[(&str, Value)],
     stop: f64,
-) -> rotordrop::sim::bench::WhirlIndicator {
+) -> rotordrop::sim::metrics::WhirlIndicator {
     let mut sets = vec![("friction.mu", r(mu))];
     sets.extend(extra.iter().cloned());
     let p = params(&sets);
@@ -442,11 +457,11 @@ fn whirl_with(
     // The last 40 % of the run, as in the Python study scripts (rotordrop_fmu.orbit_metrics).
     let w = whirl_indicator(&h, 0.6 * stop);
     println!(
-        "mu = {mu:.4}: contact {:.0} %, precession {:+.1} rev ({:+.0} Hz), mean penetration {:.1} um, max force {:.0} N, whirl: {}",
+        "mu = {mu:.4}: contact {:.0} %, precession {:+.1} rev ({:+.0} Hz), coverage {:.0} %, max force {:.0} N, whirl: {}",
         100.0 * w.contact_fraction,
         w.precession_revolutions,
         w.whirl_frequency,
-        w.mean_penetration * 1e6,
+        100.0 * w.coverage,
         w.max_contact_force,
         w.whirl
     );

@@ -366,12 +366,24 @@ pub static UNITS: &[UnitDef] = &[
         base: b(1, 0, -1, 0),
     },
     UnitDef {
-        name: "N/m1.5",
+        name: "N/m^n",
         base: None,
     },
     UnitDef {
         name: "1/Pa",
         base: b(-1, 1, 2, 0),
+    },
+    UnitDef {
+        name: "Pa",
+        base: b(1, -1, -2, 0),
+    },
+    UnitDef {
+        name: "W",
+        base: b(1, 2, -3, 0),
+    },
+    UnitDef {
+        name: "J",
+        base: b(1, 2, -2, 0),
     },
 ];
 
@@ -403,6 +415,9 @@ pub static DISPLAY_UNITS: &[DisplayUnitDef] = &[
     du("deg", "rad", 180.0 / std::f64::consts::PI),
     du("rpm", "rad/s", 30.0 / std::f64::consts::PI),
     du("kN", "N", 1e-3),
+    du("MPa", "Pa", 1e-6),
+    du("kW", "W", 1e-3),
+    du("kJ", "J", 1e-3),
     du("cSt", "m2/s", 1e6),
 ];
 

@@ -389,7 +389,7 @@ impl DormandPrince {
         // Conservative FSAL restart: the caller may have changed y or the system's inputs.
         self.invalidate();
         self.stats.rhs_evals += 1;
-        sys.rhs(*t, y, &mut self.k[0]);
+        sys.rhs_recorded(*t, y, &mut self.k[0]);
         if let Some(index) = first_non_finite(&self.k[0]) {
             return Err(IntegrationError::NonFinite {
                 time: *t,
@@ -397,6 +397,7 @@ impl DormandPrince {
                 what: "derivative",
             });
         }
+        sys.accept(*t, y);
         self.fsal_valid = true;
 
         let s = self.settings;
@@ -457,6 +458,8 @@ impl DormandPrince {
                         // Accept: commit the new state and the FSAL stage.
                         y.copy_from_slice(&self.ynew);
                         *t = t_new;
+                        // The last stage was evaluated (and recorded) at exactly this state.
+                        sys.accept(t_new, y);
                         self.k.swap(0, 6);
                         self.stats.steps += 1;
                         self.stats.last_step = hs;
@@ -538,7 +541,11 @@ impl DormandPrince {
                 (t + C[s] * hs, &self.ytmp)
             };
             self.stats.rhs_evals += 1;
-            sys.rhs(ts, ys, &mut self.k[s]);
+            if s == 6 {
+                sys.rhs_recorded(ts, ys, &mut self.k[s]);
+            } else {
+                sys.rhs(ts, ys, &mut self.k[s]);
+            }
             if let Some(i) = first_non_finite(&self.k[s]) {
                 return Trial::NonFinite(i, "derivative");
             }

@@ -51,6 +51,17 @@ pub trait OdeSystem {
     fn dim(&self) -> usize;
     /// dy/dt at (t, y), written into dy; must not allocate.
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
+    /// [`OdeSystem::rhs`] at a state the integrator may accept: the system may keep what it
+    /// needs to observe that state in [`OdeSystem::accept`] (default: just `rhs`). Must not
+    /// allocate.
+    fn rhs_recorded(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.rhs(t, y, dy)
+    }
+    /// The state `(t, y)` of the last [`OdeSystem::rhs_recorded`] call has been accepted: a
+    /// point of the solution, where a system tracks peaks and totals (default: nothing). Each
+    /// accepted state is offered at least once, in increasing time; a state may be offered
+    /// twice (at the start of an `advance` call). Must not allocate.
+    fn accept(&mut self, _t: f64, _y: &[f64]) {}
     /// Uncoupled linear oscillators inside `f` that an integrator may propagate exactly
     /// ([`Rk4::new_modal`]); `None` (the default) if there are none or they must not be used now.
     fn oscillators(&self) -> Option<Oscillators<'_>> {

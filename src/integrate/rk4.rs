@@ -671,11 +671,12 @@ impl Rk4 {
 
         // Stage 1 at y; stage 2 at a = E(h/2) y + (h/2)φ₁ k1 (classic: y + h/2 k1).
         self.stats.rhs_evals += 1;
-        sys.rhs(t0, y, &mut self.k1);
+        sys.rhs_recorded(t0, y, &mut self.k1);
         nonlinear(&mut self.k1, y);
         if let Some(i) = first_non_finite(&self.k1) {
             return Err(fail(i, "derivative"));
         }
+        sys.accept(t0, y);
         for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k1) {
             *yt = yi + half * ki;
         }
@@ -786,10 +787,11 @@ impl Rk4 {
         };
 
         self.stats.rhs_evals += 1;
-        sys.rhs(t0, y, &mut self.k1);
+        sys.rhs_recorded(t0, y, &mut self.k1);
         if let Some(i) = first_non_finite(&self.k1) {
             return Err(fail(i, "derivative"));
         }
+        sys.accept(t0, y);
         for ((yt, &yi), &ki) in self.ytmp.iter_mut().zip(y.iter()).zip(&self.k1) {
             *yt = yi + half * ki;
         }

@@ -18,17 +18,27 @@ use std::f64::consts::PI;
 use super::fastmath::{hermite_cubic, sin_cos, FixedPow};
 use super::{check, PhysicsError};
 
-/// Load floor Q_f [N] added to the dry Hertz ball load when the film is evaluated: it keeps the
+/// Default load floor Q_f [N] ([`Lubricant::film_load_floor`]) added to the dry Hertz ball load
+/// when the film is evaluated: it keeps the
 /// Hamrock–Dowson load term `W^−0.067` finite for unloaded balls (their film is that of a 1 N
 /// ball, the order of what a ball loaded only through the film carries). Because of the tiny
 /// exponent, the floor changes the film of a 50 N ball by 0.13 % and caps the film of unloaded
 /// balls at 1.30× that of a 50 N ball.
 pub const FILM_LOAD_FLOOR: f64 = 1.0;
 
-/// Entrainment-speed regularisation u_reg [m/s] of the film: the film uses
+/// Default entrainment-speed regularisation u_reg [m/s] of the film
+/// ([`Lubricant::film_speed_regularisation`]): the film uses
 /// `ũ = √(u² + u_reg²) − u_reg`, which is even and smooth in the speed, zero at zero speed, and
 /// equals |u| − 0.01 m/s at speed (0.03 % of the entrainment speed at 15 000 rpm).
 pub const FILM_SPEED_REGULARISATION: f64 = 0.01;
+
+/// Contact pressure that defines the static load rating C_0 of ball bearings (other than
+/// self-aligning ones) [Pa]: ISO 76, 4 200 MPa.
+pub const ISO_76_BALL_PRESSURE: f64 = 4.2e9;
+
+/// Static safety factor reported for an unloaded (or nearly unloaded) bearing [-]: a finite
+/// stand-in for "no load" (real static safety factors are 0.5–4).
+pub const STATIC_SAFETY_CAP: f64 = 1000.0;
 
 /// Radial internal (diametral) clearance classes of §3.2.4 for deep-groove ball bearings.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -125,6 +135,21 @@ pub struct BallBearingSpec {
     /// Ball deformation [m] over which the bearing damping C_b is faded in as the first ball
     /// becomes loaded (smoothstep of max δ_i / this value).
     pub damping_onset_deformation: f64,
+    /// Height of the inner ring's shoulders above the groove bottom [m]: the ring counted for
+    /// mass and inertia is the annulus from the bore to `d_m − d + 2·shoulder_height` (0: to the
+    /// groove bottom, which is where a plain annulus and a shouldered ring with its groove
+    /// roughly balance). Must keep the ring inside the pitch circle.
+    pub shoulder_height: f64,
+    /// Cage mass [kg] (0: no cage, as in the paper's Eq. 18). The cage is a thin ring on the
+    /// pitch circle turning at the cage speed and moving radially with the ball centres.
+    pub cage_mass: f64,
+    /// Combined inertia J_bb,c [kg m²] to use instead of Eq. (18)'s value from the geometry
+    /// (`None`: computed).
+    pub inertia_override: Option<f64>,
+    /// Contact pressure [Pa] that defines the static load rating C_0 (ISO 76: 4 200 MPa for ball
+    /// bearings other than self-aligning): the static safety factor is the ball load that
+    /// produces it over the largest ball load.
+    pub static_pressure_limit: f64,
 }
 
 impl BallBearingSpec {
@@ -143,6 +168,9 @@ impl BallBearingSpec {
     /// - `damping_onset_deformation = 1 µm`: the first ball then carries K_tot·(1 µm)^1.5 ≈ 8 N,
     ///   so C_b is fully active for any real load, yet the bearing force has no jump when the
     ///   clearance closes.
+    /// - `shoulder_height = 0`, `cage_mass = 0`: the ring and balls of Eq. (18) as the paper
+    ///   states it (DESIGN §3: a shouldered ring is about 20 % above the plain annulus, a cage
+    ///   adds about 5 %; both are parameters because the whirl threshold hinges on them).
     fn table2_common() -> Self {
         Self {
             inner_diameter: 0.0,
@@ -163,6 +191,10 @@ impl BallBearingSpec {
             c_t: 0.0003,
             friction_smoothing_speed: 1.0,
             damping_onset_deformation: 1e-6,
+            shoulder_height: 0.0,
+            cage_mass: 0.0,
+            inertia_override: None,
+            static_pressure_limit: ISO_76_BALL_PRESSURE,
         }
     }
 
@@ -225,6 +257,22 @@ impl BallBearingSpec {
             "BallBearingSpec.damping_onset_deformation",
             self.damping_onset_deformation,
         )?;
+        check::non_negative("BallBearingSpec.shoulder_height", self.shoulder_height)?;
+        check::non_negative("BallBearingSpec.cage_mass", self.cage_mass)?;
+        if let Some(j) = self.inertia_override {
+            check::positive("BallBearingSpec.inertia_override", j)?;
+        }
+        check::positive(
+            "BallBearingSpec.static_pressure_limit",
+            self.static_pressure_limit,
+        )?;
+        if self.shoulder_height >= r {
+            return Err(PhysicsError::Inconsistent {
+                field: "BallBearingSpec.shoulder_height",
+                value: self.shoulder_height,
+                reason: "the inner-ring shoulder must stay below the pitch circle (shoulder_height < ball_radius)",
+            });
+        }
         let rr = check::finite("BallBearingSpec.conformity", self.conformity)?;
         if rr <= 0.5 {
             return Err(PhysicsError::Inconsistent {
@@ -300,6 +348,11 @@ pub struct Lubricant {
     pub density: f64,
     /// Pressure–viscosity coefficient α [1/Pa] (mineral oil: 2e-8; not in the paper).
     pub pressure_viscosity: f64,
+    /// Load floor Q_f [N] of the film's load term (default [`FILM_LOAD_FLOOR`]).
+    pub film_load_floor: f64,
+    /// Entrainment-speed regularisation u_reg [m/s] of the film (default
+    /// [`FILM_SPEED_REGULARISATION`]).
+    pub film_speed_regularisation: f64,
 }
 
 impl Default for Lubricant {
@@ -309,6 +362,8 @@ impl Default for Lubricant {
             kinematic_viscosity: 25e-6,
             density: 870.0,
             pressure_viscosity: 2e-8,
+            film_load_floor: FILM_LOAD_FLOOR,
+            film_speed_regularisation: FILM_SPEED_REGULARISATION,
         }
     }
 }
@@ -318,6 +373,11 @@ impl Lubricant {
         check::non_negative("Lubricant.kinematic_viscosity", self.kinematic_viscosity)?;
         check::positive("Lubricant.density", self.density)?;
         check::non_negative("Lubricant.pressure_viscosity", self.pressure_viscosity)?;
+        check::positive("Lubricant.film_load_floor", self.film_load_floor)?;
+        check::positive(
+            "Lubricant.film_speed_regularisation",
+            self.film_speed_regularisation,
+        )?;
         Ok(())
     }
 }
@@ -337,9 +397,10 @@ pub struct RaceContact {
     pub r: f64,
     /// Ellipticity k̄_e [-], Eq. (7).
     pub ellipticity: f64,
-    /// Elliptic integral of the first kind ξ̄ [-], Eq. (10).
+    /// Elliptic integral ξ̄ [-], Eq. (10) (the paper calls it the first kind; its fit
+    /// 1.0003 + 0.5968 R_x/R_y is Hamrock & Brewe's integral of the second kind, ℰ̄).
     pub xi: f64,
-    /// Elliptic integral of the second kind ζ̄ [-], Eq. (10).
+    /// Elliptic integral ζ̄ [-], Eq. (10) (Hamrock & Brewe's ℱ̄, first kind).
     pub zeta: f64,
     /// Contact stiffness K_c [N/m^1.5], Eq. (6).
     pub stiffness: f64,
@@ -369,6 +430,27 @@ impl RaceContact {
             zeta,
             stiffness,
         }
+    }
+
+    /// Semi-axes of the contact ellipse `(a, b)` [m] under ball load `q` [N] with effective
+    /// modulus `e_eff` = E′ [Pa] (Hamrock & Brewe 1983, the same fits as Eqs. 6–10):
+    /// `a = (6 k̄² ξ̄ Q R / (π E′))^(1/3)` across the rolling direction and
+    /// `b = (6 ξ̄ Q R / (π k̄ E′))^(1/3)` along it, so that `a/b = k̄`. With these, the
+    /// deformation `δ = ζ̄ (9/(2ξ̄R) (Q/(π k̄ E′))²)^(1/3)` is Eq. (6)'s `Q = K_c δ^1.5`.
+    pub fn semi_axes(&self, q: f64, e_eff: f64) -> (f64, f64) {
+        let base = 6.0 * self.xi * q * self.r / (PI * e_eff);
+        let k = self.ellipticity;
+        ((k * k * base).cbrt(), (base / k).cbrt())
+    }
+
+    /// Largest Hertz contact pressure `p_max = 3Q/(2πab)` [Pa] under ball load `q` [N] (0 for
+    /// q ≤ 0); `e_eff` = E′ [Pa].
+    pub fn max_pressure(&self, q: f64, e_eff: f64) -> f64 {
+        if q <= 0.0 {
+            return 0.0;
+        }
+        let (a, b) = self.semi_axes(q, e_eff);
+        3.0 * q / (2.0 * PI * a * b)
     }
 
     /// Hamrock–Dowson central film coefficient: `h = coef · ũ^0.67 · Q^−0.067` [m] with ũ the
@@ -427,13 +509,14 @@ struct FilmLoadTable {
     g_zero: f64,
     g_min: f64,
     stiffness: f64,
+    floor: f64,
 }
 
 impl FilmLoadTable {
-    fn new(stiffness: f64) -> Self {
-        let g = |d: f64| (stiffness * d * d.sqrt() + FILM_LOAD_FLOOR).powf(-0.067);
+    fn new(stiffness: f64, floor: f64) -> Self {
+        let g = |d: f64| (stiffness * d * d.sqrt() + floor).powf(-0.067);
         let dg = |d: f64| {
-            let q = stiffness * d * d.sqrt() + FILM_LOAD_FLOOR;
+            let q = stiffness * d * d.sqrt() + floor;
             -0.067 * q.powf(-1.067) * 1.5 * stiffness * d.sqrt()
         };
         let per_binade = 1usize << FILM_SUB_BITS;
@@ -454,6 +537,7 @@ impl FilmLoadTable {
             g_zero: g(0.0),
             g_min: g(2f64.powi(FILM_EXP_MIN)),
             stiffness,
+            floor,
         }
     }
 
@@ -476,7 +560,7 @@ impl FilmLoadTable {
             self.g_zero + (self.g_min - self.g_zero) * x
         } else {
             // Beyond the table, negative δ and NaN (which propagate).
-            (self.stiffness * delta * delta.sqrt() + FILM_LOAD_FLOOR).powf(-0.067)
+            (self.stiffness * delta * delta.sqrt() + self.floor).powf(-0.067)
         }
     }
 }
@@ -546,7 +630,7 @@ pub struct BallBearing {
     entrainment_radius: f64,
     /// Sum of the inner and outer film coefficients [m (m/s)^−0.67 N^0.067] (0 without film).
     film_coefficient: f64,
-    /// FILM_LOAD_FLOOR^−0.067 [N^−0.067].
+    /// Q_f^−0.067 [N^−0.067].
     floor_factor: f64,
     /// `(K_tot δ^1.5 + Q_f)^−0.067` against √δ.
     film_table: FilmLoadTable,
@@ -558,6 +642,8 @@ pub struct BallBearing {
     cos_offsets: Vec<f64>,
     sin_offsets: Vec<f64>,
     catalogue: CatalogueUnits,
+    /// Largest Hertz pressures (inner, outer race) under a 1 N ball load [Pa].
+    unit_pressures: (f64, f64),
     /// The fixed powers of the right-hand side's hot path (see [`super::fastmath`]), shared by
     /// every bearing (one copy of the ~27 KB of tables in the cache).
     powers: &'static HotPowers,
@@ -635,16 +721,21 @@ impl BallBearing {
         // Masses and inertias.
         let rho = spec.density;
         let ring_ri = 0.5 * spec.inner_diameter;
-        let ring_ro = 0.5 * (dm - d);
+        let ring_ro = 0.5 * (dm - d) + spec.shoulder_height;
         let ring_mass = rho * PI * (ring_ro * ring_ro - ring_ri * ring_ri) * spec.width;
         let ring_inertia = 0.5 * ring_mass * (ring_ro * ring_ro + ring_ri * ring_ri);
         let ball_mass = rho * 4.0 / 3.0 * PI * r * r * r;
         let ball_inertia = 0.4 * ball_mass * r * r;
         let spin_abs = ball_spin_ratio - cage_ratio;
         let orbit_speed = cage_ratio * 0.5 * dm;
-        let combined_inertia = ring_inertia
-            + z as f64
-                * (ball_inertia * spin_abs * spin_abs + ball_mass * orbit_speed * orbit_speed);
+        // The cage: a thin ring on the pitch circle at the cage speed, referred to ω_R.
+        let cage_inertia = spec.cage_mass * (0.5 * dm * cage_ratio).powi(2);
+        let combined_inertia = spec.inertia_override.unwrap_or(
+            ring_inertia
+                + z as f64
+                    * (ball_inertia * spin_abs * spin_abs + ball_mass * orbit_speed * orbit_speed)
+                + cage_inertia,
+        );
         let (cos_offsets, sin_offsets) = (0..z)
             .map(|i| {
                 let a = 2.0 * PI * i as f64 / z as f64;
@@ -664,8 +755,8 @@ impl BallBearing {
             ball_spin_ratio,
             entrainment_radius,
             film_coefficient,
-            floor_factor: FILM_LOAD_FLOOR.powf(-0.067),
-            film_table: FilmLoadTable::new(stiffness),
+            floor_factor: lubricant.film_load_floor.powf(-0.067),
+            film_table: FilmLoadTable::new(stiffness, lubricant.film_load_floor),
             ring_mass,
             ball_mass,
             ring_inertia,
@@ -673,6 +764,10 @@ impl BallBearing {
             cos_offsets,
             sin_offsets,
             catalogue: catalogue_units(spec, lubricant),
+            unit_pressures: (
+                inner.max_pressure(1.0, effective_modulus),
+                outer.max_pressure(1.0, effective_modulus),
+            ),
             powers: HotPowers::shared(),
         };
         check::positive("BallBearing.stiffness (derived K_tot)", bearing.stiffness)?;
@@ -728,18 +823,47 @@ impl BallBearing {
     pub fn ball_mass(&self) -> f64 {
         self.ball_mass
     }
-    /// Translational mass of the inner ring with its balls, `m_ir + z m_b/4` [kg].
+    /// Translational mass of the inner ring with its balls and cage, `m_ir + (z m_b + m_c)/4`
+    /// [kg] (ball centres and cage move at half the ring's radial velocity).
     pub fn translational_mass(&self) -> f64 {
-        self.ring_mass + 0.25 * self.spec.ball_count as f64 * self.ball_mass
+        self.ring_mass + 0.25 * (self.spec.ball_count as f64 * self.ball_mass + self.spec.cage_mass)
     }
     /// Polar inertia of the inner ring alone J_ir [kg m²].
     pub fn ring_inertia(&self) -> f64 {
         self.ring_inertia
     }
-    /// Combined inertia of ring and balls J_bb,c [kg m²], Eq. (18), referred to the inner-ring
-    /// speed.
+    /// Combined inertia of ring, balls and cage J_bb,c [kg m²], Eq. (18), referred to the
+    /// inner-ring speed (or [`BallBearingSpec::inertia_override`]).
     pub fn combined_inertia(&self) -> f64 {
         self.combined_inertia
+    }
+
+    /// Largest Hertz contact pressures `(inner race, outer race)` [Pa] of a ball carrying `q`
+    /// [N] (DESIGN §10; [`RaceContact::max_pressure`]).
+    pub fn race_pressures(&self, q: f64) -> (f64, f64) {
+        let e = self.effective_modulus;
+        (self.inner.max_pressure(q, e), self.outer.max_pressure(q, e))
+    }
+
+    /// Ball load [N] at which the more stressed race contact (the inner one for a deep-groove
+    /// bearing) reaches [`BallBearingSpec::static_pressure_limit`]: since `p_max ∝ Q^(1/3)`,
+    /// `Q_0 = Q (p_lim / p_max(Q))³` for any Q.
+    pub fn ball_load_at_pressure_limit(&self) -> f64 {
+        let (pi, po) = self.unit_pressures;
+        (self.spec.static_pressure_limit / pi.max(po)).powi(3)
+    }
+
+    /// Static safety factor [-] for a largest ball load `q` [N]: `Q_0 / q` with
+    /// [`Self::ball_load_at_pressure_limit`], i.e. the factor by which the load may grow before
+    /// the most stressed contact reaches the C_0 pressure of ISO 76 (= `(p_lim/p_max)³`);
+    /// capped at [`STATIC_SAFETY_CAP`] for an unloaded bearing.
+    pub fn static_safety(&self, q: f64) -> f64 {
+        let q0 = self.ball_load_at_pressure_limit();
+        if q * STATIC_SAFETY_CAP <= q0 {
+            STATIC_SAFETY_CAP
+        } else {
+            q0 / q
+        }
     }
 
     /// Total EHL film h_in + h_out [m] of a ball carrying the dry load `ball_load` [N] at
@@ -748,11 +872,11 @@ impl BallBearing {
     /// `U = η₀ũ/(E′R_x)` (ũ the mean entrainment speed ½(u_ball + u_race) relative to the
     /// contact, which under pure rolling equals the rolling speed `ω d_m(1 − γ²)/4` at both
     /// races; this is the `η₀u/(2E′R_x)` of DESIGN with u the sum speed u_ball + u_race),
-    /// `G = αE′`, `W = (Q + Q_f)/(E′R_x²)` with the load floor [`FILM_LOAD_FLOOR`], and ũ
-    /// regularised by [`FILM_SPEED_REGULARISATION`].
+    /// `G = αE′`, `W = (Q + Q_f)/(E′R_x²)` with the load floor [`Lubricant::film_load_floor`],
+    /// and ũ regularised by [`Lubricant::film_speed_regularisation`].
     pub fn film_thickness(&self, ball_load: f64, ring_speed: f64) -> f64 {
         self.film_speed_factor(ring_speed)
-            * (non_negative_or_nan(ball_load) + FILM_LOAD_FLOOR).powf(-0.067)
+            * (non_negative_or_nan(ball_load) + self.lubricant.film_load_floor).powf(-0.067)
     }
 
     /// `(coef_in + coef_out) ũ^0.67` [m N^0.067]: the speed part of the film.
@@ -762,7 +886,7 @@ impl BallBearing {
             return 0.0;
         }
         let u = self.entrainment_radius * ring_speed;
-        let ur = FILM_SPEED_REGULARISATION;
+        let ur = self.lubricant.film_speed_regularisation;
         let u_eff = (u * u + ur * ur).sqrt() - ur;
         if u_eff <= 0.0 {
             return 0.0;
@@ -779,7 +903,7 @@ impl BallBearing {
     ///
     /// Film–load coupling, resolved without iteration: each ball's film is evaluated at its
     /// *dry* Hertz load `Q_dry = K_tot max(0, e_r,i − c_d/2)^1.5` plus the floor
-    /// [`FILM_LOAD_FLOOR`], then added to the deformation: `δ_i = e_r,i − c_d/2 + h(Q_dry + Q_f, ω)`.
+    /// [`Lubricant::film_load_floor`], then added to the deformation: `δ_i = e_r,i − c_d/2 + h(Q_dry + Q_f, ω)`.
     /// The film is thus smooth in e and ω, bounded by its unloaded value `h(Q_f, ω)`, and zero at
     /// zero speed. Using the dry instead of the wet load overestimates h by the factor
     /// `(Q_wet/Q_dry)^0.067`, i.e. < 1 % for any ball whose dry deformation exceeds the film.
@@ -1108,30 +1232,134 @@ mod tests {
         assert!((t_low + 160e-7 * 1.5 * 614_125.0 * 1e-3 * w_low.tanh()).abs() < 1e-12);
     }
 
+    /// J_bb,c of Eq. (18) computed here from scratch for a Table 2 bearing (d = 5.6 mm,
+    /// 7800 kg/m³, B = 10 mm): the inner ring as an annulus from the bore to the groove bottom
+    /// (plus a shoulder `h`), each ball's spin about its own centre at its absolute spin speed,
+    /// each ball's centre orbiting on the pitch circle at the cage speed, and a cage of mass
+    /// `m_c` as a thin ring on the pitch circle at the cage speed — every speed per unit ring
+    /// speed, from the rolling kinematics of the outer ring at rest.
+    fn hand_combined_inertia(bore: f64, dm: f64, z: f64, h: f64, m_c: f64) -> f64 {
+        let (rho, width, d) = (7800.0, 10e-3, 5.6e-3);
+        let (ri, ro) = (bore / 2.0, (dm - d) / 2.0 + h);
+        let m_ring = rho * PI * (ro * ro - ri * ri) * width;
+        let j_ring = m_ring * (ro * ro + ri * ri) / 2.0;
+        let m_ball = rho * PI * d * d * d / 6.0;
+        let j_ball = m_ball * d * d / 10.0;
+        // Rolling without slip: the inner-race contact point moves at ω(d_m − d)/2, the
+        // outer-race one is still, so the ball centre moves at ω(d_m − d)/4 (the cage speed
+        // times d_m/2) and the ball turns at ω(d_m − d)/(2d) the other way, absolutely.
+        let v_centre = (dm - d) / 4.0;
+        let w_cage = v_centre / (dm / 2.0);
+        let w_ball = (dm - d) / (2.0 * d);
+        j_ring
+            + z * (j_ball * w_ball * w_ball + m_ball * v_centre * v_centre)
+            + m_c * (dm / 2.0 * w_cage).powi(2)
+    }
+
     #[test]
-    fn combined_inertia_exceeds_ring_inertia_by_17_percent_not_21() {
-        // Paper §2.2.2: "more than 21 %". Our ring (annulus bore → groove bottom, 7800 kg/m³)
-        // and balls (absolute spin, orbital motion of the centres) give 17.2 % (RB1) and
-        // 17.1 % (RB2): the paper's inner-ring geometry is not given; an inner ring 0.4 mm
-        // thinner (annulus to Ø 78.6 instead of 79.4 mm for RB1, 18 % less inertia) would give
-        // 21.4 %. We report the disagreement rather than tune the ring.
-        // Using the cage-relative spin speed instead of the absolute one would add ≈ 0.7 %.
-        for (spec, expect) in [
-            (BallBearingSpec::rb1(), 0.170),
-            (BallBearingSpec::rb2(), 0.173),
+    fn combined_inertia_equals_the_hand_sum_of_annulus_ball_spin_and_orbit() {
+        // The balls add 17.2 % (RB1) and 17.1 % (RB2) to the ring; paper §2.2.2 says "more
+        // than 21 %", i.e. its ring was lighter than this annulus: the geometry is not given,
+        // so we report the disagreement (DESIGN §3) and expose the ring (shoulder, cage,
+        // override) rather than tune it. The kinematic factors here come from the rolling
+        // contact speeds, not from the code's cage and spin ratios; agreement to 1e-12 relative
+        // is round-off of two different orderings of the same sums.
+        for (spec, z) in [
+            (BallBearingSpec::rb1(), 27.0),
+            (BallBearingSpec::rb2(), 25.0),
         ] {
             let b = dry(&spec);
-            let ratio = b.combined_inertia() / b.ring_inertia() - 1.0;
+            let hand = hand_combined_inertia(spec.inner_diameter, spec.pitch_diameter, z, 0.0, 0.0);
+            let rel = (b.combined_inertia() - hand).abs() / hand;
             println!(
-                "m_ir = {:.4} kg, m_b = {:.3e} kg, J_ir = {:.4e}, J_bb,c = {:.4e}, excess = {:.2} %",
-                b.ring_mass(),
-                b.ball_mass(),
+                "bore {:.0} mm: J_ir = {:.4e}, J_bb,c = {:.4e} (hand {hand:.4e}), balls +{:.2} %",
+                spec.inner_diameter * 1e3,
                 b.ring_inertia(),
                 b.combined_inertia(),
-                100.0 * ratio
+                100.0 * (b.combined_inertia() / b.ring_inertia() - 1.0)
             );
-            // ±0.5 % absolute: the expected figures are rounded to 0.1 %.
-            assert!((ratio - expect).abs() < 0.005, "ratio {ratio}");
+            assert!(rel < 1e-12, "{rel}");
+            let ratio = b.combined_inertia() / b.ring_inertia() - 1.0;
+            assert!(ratio > 0.16 && ratio < 0.18, "balls' share {ratio}");
+            // A 1 mm shoulder and a 20 g cage, by hand likewise.
+            let mut s = spec;
+            s.shoulder_height = 1e-3;
+            s.cage_mass = 0.02;
+            let hand =
+                hand_combined_inertia(spec.inner_diameter, spec.pitch_diameter, z, 1e-3, 0.02);
+            assert!((dry(&s).combined_inertia() - hand).abs() < 1e-12 * hand);
+            // The override replaces it, and the translational mass counts a quarter of the cage.
+            s.inertia_override = Some(1e-4);
+            assert_eq!(dry(&s).combined_inertia(), 1e-4);
+            let m0 = dry(&spec).translational_mass();
+            let mut c = spec;
+            c.cage_mass = 0.02;
+            assert!((dry(&c).translational_mass() - m0 - 0.005).abs() < 1e-15);
+        }
+        // A shoulder reaching the pitch circle is refused, naming the field.
+        let mut s = BallBearingSpec::rb2();
+        s.shoulder_height = 2.8e-3;
+        let e = BallBearing::new(&s, &Lubricant::default(), false).unwrap_err();
+        assert!(e.to_string().contains("shoulder_height"), "{e}");
+    }
+
+    #[test]
+    fn race_pressure_equals_hertz_by_hand_and_the_circular_limit() {
+        // RB1 inner race at Q = 500 N, by hand from the curvature data of the K_tot test (mm):
+        // R_x = 2.6155, R_y = 72.80, R = 2.5248, k̄ = 1.0339·27.83^0.636 = 8.574,
+        // ξ̄ = 1.0003 + 0.5968/27.83 = 1.0217, E′ = 227.47 GPa:
+        // a = (6 k̄² ξ̄ Q R/(π E′))^(1/3) = (6·73.51·1.0217·500·2.5248e-3/(π·227.47e9))^(1/3)
+        //   = (7.9607e-10 m³)^(1/3) = 9.268e-4 m, b = a/k̄ = 1.0810e-4 m,
+        // p_max = 3Q/(2πab) = 750/(2π·1.0019e-7 m²) = 2.383e9 Pa.
+        // The rounded inputs carry about 1e-4 relative; the tolerance is 0.1 %.
+        let b = dry(&BallBearingSpec::rb1());
+        let (a, bb) = b.inner_contact().semi_axes(500.0, b.effective_modulus());
+        assert!((a - 9.268e-4).abs() < 1e-3 * 9.268e-4, "a = {a:e}");
+        assert!((bb - 1.0810e-4).abs() < 1e-3 * 1.0810e-4, "b = {bb:e}");
+        let (p_in, p_out) = b.race_pressures(500.0);
+        assert!((p_in - 2.383e9).abs() < 1e-3 * 2.383e9, "p_in = {p_in:e}");
+        // The concave outer race conforms better: lower pressure; p ∝ Q^(1/3).
+        assert!(p_out < p_in);
+        let (p8, _) = b.race_pressures(4000.0);
+        assert!((p8 / p_in - 2.0).abs() < 1e-12);
+        // Circular limit: a ball (r = 2.8 mm) on a flat plate (both radii infinite, R_y/R_x = 1).
+        // Exact Hertz: a = (3QR′/(4E*))^(1/3), p0 = 3Q/(2πa²) with R′ = r, E* = E′/2. The fits
+        // of Eqs. (7) and (10) are off at ratio 1 (k̄ = 1.0339 instead of 1, ξ̄ = 1.5971 instead
+        // of π/2), which makes p ∝ k̄^(−1/3) ξ̄^(−2/3) 2.2 % low: 3 % tolerance.
+        let e_eff = b.effective_modulus();
+        let plate = RaceContact::new(2.8e-3, 1e9, 1e9, e_eff);
+        let q = 500.0;
+        let a_exact = (3.0 * q * 2.8e-3 / (4.0 * 0.5 * e_eff)).cbrt();
+        let p_exact = 3.0 * q / (2.0 * PI * a_exact * a_exact);
+        let p = plate.max_pressure(q, e_eff);
+        assert!(
+            ((p - p_exact) / p_exact).abs() < 0.03,
+            "{p:e} vs {p_exact:e}"
+        );
+        assert_eq!(plate.max_pressure(0.0, e_eff), 0.0);
+    }
+
+    #[test]
+    fn static_safety_is_one_at_the_iso_76_pressure_and_c0_is_consistent_with_table_2() {
+        for (spec, c0) in [
+            (BallBearingSpec::rb1(), 14_300.0),
+            (BallBearingSpec::rb2(), 13_200.0),
+        ] {
+            let b = dry(&spec);
+            let q0 = b.ball_load_at_pressure_limit();
+            let (p_in, p_out) = b.race_pressures(q0);
+            assert!((p_in.max(p_out) / 4.2e9 - 1.0).abs() < 1e-12);
+            assert!((b.static_safety(q0) - 1.0).abs() < 1e-12);
+            assert!((b.static_safety(q0 / 8.0) - 8.0).abs() < 1e-9);
+            assert_eq!(b.static_safety(0.0), STATIC_SAFETY_CAP);
+            // Independent check against the catalogue: with Stribeck's load distribution of a
+            // radial ball bearing, Q_max = 5 F_r / z, the radial load that puts 4 200 MPa on the
+            // most loaded ball is z Q_0 / 5 — which is how C_0 is defined. Table 2's C_0 must
+            // be within 25 % of it (catalogue ratings include a conformity and clearance
+            // allowance that the Stribeck factor only approximates).
+            let c0_hertz = spec.ball_count as f64 * q0 / 5.0;
+            println!("C0 from Hertz at 4200 MPa: {c0_hertz:.0} N, Table 2: {c0} N");
+            assert!((c0_hertz / c0 - 1.0).abs() < 0.25, "{c0_hertz}");
         }
     }
 

@@ -42,14 +42,21 @@ pub enum ContactDamping {
     HuntCrossley,
 }
 
+/// Default [`ContactSpec::exponent`]: Eq. (19) as printed, `Kδ^1.5`.
+pub const DEFAULT_EXPONENT: f64 = 1.5;
+
 /// Default [`ContactSpec::damping_onset_penetration`] [m].
 pub const DEFAULT_DAMPING_ONSET: f64 = 10e-6;
 
 /// Parameters of one journal–inner-ring contact (Table 1, Eq. 22).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactSpec {
-    /// Hertzian contact stiffness K [N/m^1.5], Eq. (19); Table 1: 5e8.
+    /// Contact stiffness K [N/m^n] with n = [`Self::exponent`], Eq. (19); Table 1: 5e8.
     pub stiffness: f64,
+    /// Exponent n of the elastic force `Kδ^n` [-]: 1.5 reads Eq. (19) as printed (Hertz, K in
+    /// N/m^1.5, the default); 1.0 reads Table 1's unit (a linear spring, K in N/m). Table 1 and
+    /// Eq. (19) disagree, so one of them is a misprint (DESIGN §3). Range [1, 2].
+    pub exponent: f64,
     /// Damping C, Eq. (19): [N s/m] for [`ContactDamping::Linear`], [s/m] for
     /// [`ContactDamping::HuntCrossley`]; Table 1: 1000.
     pub damping: f64,
@@ -74,6 +81,7 @@ impl ContactSpec {
     pub fn paper(journal_radius: f64) -> Self {
         Self {
             stiffness: 5e8,
+            exponent: DEFAULT_EXPONENT,
             damping: 1000.0,
             damping_model: ContactDamping::Linear,
             damping_onset_penetration: DEFAULT_DAMPING_ONSET,
@@ -110,8 +118,21 @@ pub struct ContactState {
     pub penetration: f64,
     /// Slip velocity v_s of the rotor surface over the ring surface [m/s] (also when not in contact).
     pub slip_velocity: f64,
+    /// Signed friction force F_μ = μ(v_s) F_r [N], Eq. (23): it has the sign of v_s, so the
+    /// power the rotor–ring friction dissipates is `F_μ v_s ≥ 0`.
+    pub friction_force: f64,
     /// Whether δ > 0 (geometric contact; the normal force may still be 0 while separating fast).
     pub in_contact: bool,
+}
+
+impl ContactState {
+    /// Power dissipated by the rotor–ring friction [W]: `F_μ v_s` (≥ 0). The work of the
+    /// friction forces and torques on journal and ring adds up to
+    /// `−F_μ [(v_J − v_R)·t + Ω r_r − ω_R r_i] = −F_μ v_s`.
+    #[inline]
+    pub fn friction_power(&self) -> f64 {
+        self.friction_force * self.slip_velocity
+    }
 }
 
 /// A validated journal–inner-ring contact.
@@ -128,6 +149,7 @@ impl RingContact {
     /// Validate `spec`: K > 0, C ≥ 0, c_r > 0 (the normal is undefined at e = 0), r_r > 0.
     pub fn new(spec: &ContactSpec) -> Result<Self, PhysicsError> {
         check::positive("ContactSpec.stiffness", spec.stiffness)?;
+        check::in_range("ContactSpec.exponent", spec.exponent, 1.0, 2.0)?;
         check::non_negative("ContactSpec.damping", spec.damping)?;
         check::non_negative(
             "ContactSpec.damping_onset_penetration",
@@ -202,7 +224,7 @@ impl RingContact {
         }
         out.in_contact = true;
         let delta_dot = vx * nx + vy * ny;
-        let hertz = s.stiffness * penetration * penetration.sqrt();
+        let hertz = self.elastic_force(penetration);
         let raw = match s.damping_model {
             ContactDamping::Linear => {
                 // Smoothstep fade-in; with δ_d = 0, x = +∞ → 1 (and δ > 0 here, so no 0·∞).
@@ -219,6 +241,7 @@ impl RingContact {
         let fjx = -fr * nx - ff * tx;
         let fjy = -fr * ny - ff * ty;
         out.normal_force = fr;
+        out.friction_force = ff;
         out.force_on_journal = [fjx, fjy];
         out.force_on_ring = [-fjx, -fjy];
         out.torque_on_rotor = -ff * s.journal_radius;
@@ -226,15 +249,29 @@ impl RingContact {
         out
     }
 
-    /// Elastic energy stored in the contact [J]: `∫₀^δ Kx^1.5 dx = 0.4 K δ^2.5` for δ > 0, else 0.
-    /// The damping and friction terms are dissipative and store nothing.
+    /// The elastic part of Eq. (19), `Kδ^n` [N] for a penetration δ > 0 [m] (exact products for
+    /// n = 1.5 and 1, `powf` otherwise).
+    #[inline]
+    pub fn elastic_force(&self, penetration: f64) -> f64 {
+        let s = &self.spec;
+        if s.exponent == 1.5 {
+            s.stiffness * penetration * penetration.sqrt()
+        } else if s.exponent == 1.0 {
+            s.stiffness * penetration
+        } else {
+            s.stiffness * penetration.powf(s.exponent)
+        }
+    }
+
+    /// Elastic energy stored in the contact [J]: `∫₀^δ Kx^n dx = K δ^(n+1)/(n+1)` for δ > 0,
+    /// else 0. The damping and friction terms are dissipative and store nothing.
     #[inline]
     pub fn elastic_energy(&self, journal_pos: [f64; 2], ring_pos: [f64; 2]) -> f64 {
         let ex = journal_pos[0] - ring_pos[0];
         let ey = journal_pos[1] - ring_pos[1];
         let d = (ex * ex + ey * ey).sqrt() - self.spec.air_gap;
         if d > 0.0 {
-            0.4 * self.spec.stiffness * d * d * d.sqrt()
+            self.elastic_force(d) * d / (self.spec.exponent + 1.0)
         } else {
             0.0
         }
@@ -520,5 +557,70 @@ mod tests {
         let mut s = ContactSpec::paper_rb1();
         s.stiffness = f64::INFINITY;
         assert!(RingContact::new(&s).is_err());
+    }
+
+    #[test]
+    fn exponent_reads_eq_19_as_hertz_or_as_a_linear_spring_with_matching_energy() {
+        // Journal 40 µm beyond the gap, at rest relative to the ring, no damping force (δ̇ = 0).
+        let pen = 40e-6;
+        for n in [1.0, 1.25, 1.5, 2.0] {
+            let mut s = ContactSpec::paper_rb2();
+            s.exponent = n;
+            let c = RingContact::new(&s).unwrap();
+            let st = c.evaluate(
+                &coulomb(),
+                [0.0, -(300e-6 + pen)],
+                [0.0; 2],
+                [0.0; 2],
+                [0.0; 2],
+                0.0,
+                0.0,
+            );
+            // F = K δ^n by hand: 5e8·(4e-5)^n — 2e4 N for n = 1, 126.5 N for n = 1.5.
+            let f = 5e8 * pen.powf(n);
+            assert!(
+                (st.normal_force - f).abs() < 1e-12 * f,
+                "n = {n}: {}",
+                st.normal_force
+            );
+            // Stored energy ∫ K x^n dx = K δ^(n+1)/(n+1), and it is the force's potential:
+            // a central difference of the energy gives the force to O(h²) (h = 1 nm: 1e-6).
+            let e = |d: f64| c.elastic_energy([0.0, -(300e-6 + d)], [0.0; 2]);
+            assert!((e(pen) - f * pen / (n + 1.0)).abs() < 1e-12 * f * pen);
+            let h = 1e-9;
+            let df = (e(pen + h) - e(pen - h)) / (2.0 * h);
+            assert!((df - f).abs() < 1e-6 * f, "n = {n}: {df} vs {f}");
+        }
+        for bad in [0.9, 2.1, f64::NAN] {
+            let mut s = ContactSpec::paper_rb2();
+            s.exponent = bad;
+            assert!(RingContact::new(&s).is_err(), "exponent {bad}");
+        }
+    }
+
+    #[test]
+    fn friction_power_is_mu_f_times_the_slip_and_never_negative() {
+        // Rotor spinning at 1000 rad/s on a ring at rest, 40 µm penetration: v_s = Ω r_r =
+        // 34.7 m/s, F_r = K δ^1.5 = 126.5 N, μ = 0.3 well past the regularisation (0.05 m/s),
+        // so P = 0.3·126.5·34.7 = 1317 W (to the tanh regularisation, 1e-12 here).
+        let c = contact(ContactDamping::Linear);
+        let pen = 40e-6;
+        for w in [1000.0, -1000.0] {
+            let st = c.evaluate(
+                &coulomb(),
+                [0.0, -(300e-6 + pen)],
+                [0.0; 2],
+                [0.0; 2],
+                [0.0; 2],
+                w,
+                0.0,
+            );
+            let p = 0.3 * 5e8 * pen * pen.sqrt() * 1000.0 * 0.0347;
+            assert!(
+                (st.friction_power() - p).abs() < 1e-9 * p,
+                "{}",
+                st.friction_power()
+            );
+        }
     }
 }

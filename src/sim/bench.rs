@@ -1,6 +1,5 @@
-//! Measurements on the drop model that are neither physics nor FMI: the whirl indicator used by
-//! the dynamics tests and the friction studies, and the benchmark behind `rotordrop bench`
-//! (DESIGN §8).
+//! The benchmark behind `rotordrop bench` (DESIGN §8). (The whirl indicator and the other drop
+//! measurements are in [`super::metrics`].)
 //!
 //! The benchmark times [`Simulation::new`] (build: rotor file, FE model, eigen-solution, modal
 //! reduction, initial state) apart from the run, on one thread, with [`std::time::Instant`]. It is
@@ -21,114 +20,8 @@
 
 use std::time::Instant;
 
-use super::runner::History;
 use super::vars::{Output, ParamValues, Value, OUTPUTS};
 use super::{SimError, Simulation};
-
-/// What [`whirl_indicator`] found at RB2 over a time window.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct WhirlIndicator {
-    /// Start and end of the window [s].
-    pub window: (f64, f64),
-    /// Fraction of the samples in the window with the journal beyond the clearance circle
-    /// (rotor–ring penetration > 0) [-].
-    pub contact_fraction: f64,
-    /// Net precession of the journal around the inner-ring centre over the window, in
-    /// revolutions, positive in the sense of the rotor spin (+Z when Ω > 0) [-]; backward whirl is
-    /// negative.
-    pub precession_revolutions: f64,
-    /// Mean whirl frequency over the window, precession_revolutions / window length [Hz].
-    pub whirl_frequency: f64,
-    /// Mean penetration over the window [m] (journal beyond the clearance circle by this much).
-    pub mean_penetration: f64,
-    /// Largest rotor–ring contact force in the window [N].
-    pub max_contact_force: f64,
-    /// The verdict: sustained contact (contact fraction ≥ [`WHIRL_MIN_CONTACT_FRACTION`]) and at
-    /// least [`WHIRL_MIN_REVOLUTIONS`] full backward revolutions of the contact point.
-    pub whirl: bool,
-}
-
-/// Smallest fraction of the window in contact for a whirl: whirl is sustained rubbing, not a
-/// sequence of bounces.
-pub const WHIRL_MIN_CONTACT_FRACTION: f64 = 0.9;
-
-/// Smallest number of full backward revolutions of the contact point in the window for a whirl.
-/// A rotor resting on the retainer bearing with friction climbs the ring to a fixed friction angle
-/// (a fraction of a revolution) and stays there; a journal bouncing around the clearance circle
-/// drifts by about a revolution either way (0.6–0.8 contact fraction, which the contact criterion
-/// already excludes). A whirl in sustained contact must pass the top of the ring, which takes
-/// `r ψ̇² > g` with the journal centre on a circle of r = c_r + δ ≈ 410 µm (300 µm gap, ~110 µm
-/// mean penetration in whirl), i.e. at least √(g/r)/2π ≈ 25 Hz: one revolution in the 0.04 s
-/// window of the paper's drop. The whirls the model shows (at higher speed or ring drag) run at
-/// 32–41 Hz, 1.3–1.6 revolutions there; two revolutions would miss them all.
-/// The Python study scripts (`scripts/rotordrop_fmu.py::orbit_metrics`) use the same definition.
-pub const WHIRL_MIN_REVOLUTIONS: f64 = 1.0;
-
-/// Whirl indicator at RB2 from a history of outputs, over the samples with `time ≥ from`.
-///
-/// Journal position relative to the inner-ring centre `e = r_J − r_R` (outputs `rb2.rotor.*` minus
-/// `rb2.innerRing.*`); its polar angle is unwrapped sample by sample (the samples must be dense
-/// enough that the contact point moves less than half a turn between two of them: at 100 µs this
-/// holds up to 5 kHz of whirl). `spin_sign` is the sign of the rotor speed (backward = against it).
-pub fn whirl_indicator(hist: &History, from: f64) -> WhirlIndicator {
-    let col = |o: Output| o as usize;
-    let idx: Vec<usize> = (0..hist.time.len())
-        .filter(|&i| hist.time[i] >= from)
-        .collect();
-    let mut out = WhirlIndicator {
-        window: (from, from),
-        contact_fraction: 0.0,
-        precession_revolutions: 0.0,
-        whirl_frequency: 0.0,
-        mean_penetration: 0.0,
-        max_contact_force: 0.0,
-        whirl: false,
-    };
-    if idx.len() < 2 {
-        return out;
-    }
-    let t0 = hist.time[idx[0]];
-    let t1 = hist.time[*idx.last().expect("two samples")];
-    out.window = (t0, t1);
-    let mut in_contact = 0usize;
-    let mut angle_total = 0.0;
-    let mut prev: Option<f64> = None;
-    let mut pen_sum = 0.0;
-    let mut spin = 0.0;
-    for &i in &idx {
-        let r = &hist.rows[i];
-        let ex = r[col(Output::RB2_ROTOR_X)] - r[col(Output::RB2_RING_X)];
-        let ey = r[col(Output::RB2_ROTOR_Y)] - r[col(Output::RB2_RING_Y)];
-        let pen = r[col(Output::RB2_CONTACT_PEN)];
-        spin += r[col(Output::ROTOR_SPEED)];
-        if pen > 0.0 {
-            in_contact += 1;
-        }
-        pen_sum += pen;
-        out.max_contact_force = out.max_contact_force.max(r[col(Output::RB2_CONTACT_FORCE)]);
-        let a = ey.atan2(ex);
-        if let Some(p) = prev {
-            let mut d = a - p;
-            while d > std::f64::consts::PI {
-                d -= 2.0 * std::f64::consts::PI;
-            }
-            while d < -std::f64::consts::PI {
-                d += 2.0 * std::f64::consts::PI;
-            }
-            angle_total += d;
-        }
-        prev = Some(a);
-    }
-    let n = idx.len() as f64;
-    let spin_sign = if spin < 0.0 { -1.0 } else { 1.0 };
-    out.contact_fraction = in_contact as f64 / n;
-    out.mean_penetration = pen_sum / n;
-    out.precession_revolutions = spin_sign * angle_total / (2.0 * std::f64::consts::PI);
-    out.whirl_frequency = out.precession_revolutions / (t1 - t0);
-    out.whirl = out.contact_fraction >= WHIRL_MIN_CONTACT_FRACTION
-        && out.precession_revolutions <= -WHIRL_MIN_REVOLUTIONS;
-    out
-}
 
 /// The paper's drop (all defaults) with `modes` flexible modes and the given method settings.
 pub fn paper_params(modes: i32, method: &str, step: f64, tolerance: f64) -> ParamValues {

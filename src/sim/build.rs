@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
+use super::metrics::MetricSettings;
 use super::model::{rb, DropModel, RetainerBearing};
 use super::vars::{ParamValues, CALCULATED};
 use super::SimError;
@@ -71,8 +72,13 @@ fn flexible_count(params: &ParamValues) -> Result<usize, SimError> {
     Ok(k as usize)
 }
 
-/// Calculated parameters (CALCULATED order) of a rotor and mode selection.
-fn calculated(model: &RotorModel, modes: &PlaneModes, kept: &ModalRotor) -> Vec<f64> {
+/// Calculated parameters (CALCULATED order) of a rotor and mode selection and the two bearings.
+fn calculated(
+    model: &RotorModel,
+    modes: &PlaneModes,
+    kept: &ModalRotor,
+    bearings: &[BallBearing; 2],
+) -> Vec<f64> {
     let mp = model.mass_properties;
     let f = modes.bending_frequencies_hz();
     let mut v = vec![
@@ -85,6 +91,12 @@ fn calculated(model: &RotorModel, modes: &PlaneModes, kept: &ModalRotor) -> Vec<
         v.push(f.get(i).copied().unwrap_or(0.0));
     }
     v.push(kept.omega.last().copied().unwrap_or(0.0) / (2.0 * std::f64::consts::PI));
+    v.extend(bearings.iter().map(BallBearing::combined_inertia));
+    v.extend(
+        bearings
+            .iter()
+            .map(BallBearing::ball_load_at_pressure_limit),
+    );
     debug_assert_eq!(v.len(), CALCULATED.len());
     v
 }
@@ -99,7 +111,35 @@ pub fn calculated_parameters(
     let modes = PlaneModes::solve(&model).map_err(|e| SimError::Rotor(e.to_string()))?;
     let kept = ModalRotor::new(&model, &modes, flexible_count(params)?)
         .map_err(|e| SimError::Model(e.to_string()))?;
-    Ok(calculated(&model, &modes, &kept))
+    Ok(calculated(&model, &modes, &kept, &ball_bearings(params)?))
+}
+
+/// The lubricant of both retainer bearings from the parameters.
+fn lubricant(params: &ParamValues) -> Lubricant {
+    Lubricant {
+        kinematic_viscosity: params.real("lubricant.viscosity"),
+        density: params.real("lubricant.density"),
+        pressure_viscosity: params.real("lubricant.pressureViscosity"),
+        film_load_floor: params.real("lubricant.filmLoadFloor"),
+        film_speed_regularisation: params.real("lubricant.filmSpeedRegularisation"),
+    }
+}
+
+/// Both retainer bearings (RB1, RB2 of Table 2) with the parameters' data.
+fn ball_bearings(params: &ParamValues) -> Result<[BallBearing; 2], SimError> {
+    let lub = lubricant(params);
+    let film = params.boolean("lubricant.film");
+    let make = |base: BallBearingSpec, inertia: &str| -> Result<BallBearing, SimError> {
+        let mut spec = bearing_spec(params, base)?;
+        let j = params.real(inertia);
+        spec.inertia_override = (j > 0.0).then_some(j);
+        BallBearing::new(&spec, &lub, film)
+            .map_err(|e| SimError::Model(format!("{e} (retainer bearing {})", &inertia[..3])))
+    };
+    Ok([
+        make(BallBearingSpec::rb1(), "rb1.innerRing.inertia")?,
+        make(BallBearingSpec::rb2(), "rb2.innerRing.inertia")?,
+    ])
 }
 
 /// Bearing specification `base` with the parameters' clearance, damping and friction data.
@@ -121,6 +161,12 @@ fn bearing_spec(params: &ParamValues, base: BallBearingSpec) -> Result<BallBeari
     s.f0 = params.real("bearing.f0");
     s.c_t = params.real("bearing.CT");
     s.seals = params.integer("bearing.seals") as u8;
+    s.density = params.real("bearing.density");
+    s.shoulder_height = params.real("bearing.ringShoulderHeight");
+    s.cage_mass = params.real("bearing.cageMass");
+    s.friction_smoothing_speed = params.real("bearing.frictionSmoothingSpeed");
+    s.damping_onset_deformation = params.real("bearing.dampingOnset");
+    s.static_pressure_limit = params.real("bearing.staticPressureLimit");
     Ok(s)
 }
 
@@ -133,16 +179,11 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
     let flexible = flexible_count(params)?;
     let modal = ModalRotor::new(&rotor_model, &modes, flexible)
         .map_err(|e| SimError::Model(e.to_string()))?;
-    let calculated = calculated(&rotor_model, &modes, &modal);
+    let ball_bearings = ball_bearings(params)?;
+    let calculated = calculated(&rotor_model, &modes, &modal, &ball_bearings);
     let st = rotor_model.stations;
     let mp = rotor_model.mass_properties;
 
-    let lubricant = Lubricant {
-        kinematic_viscosity: params.real("lubricant.viscosity"),
-        density: params.real("lubricant.density"),
-        pressure_viscosity: params.real("lubricant.pressureViscosity"),
-    };
-    let film = params.boolean("lubricant.film");
     let air_gap = params.real("contact.airGap");
     let damping_model = match params.item("contact.dampingModel") {
         "linear" => ContactDamping::Linear,
@@ -152,13 +193,12 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
         ContactDamping::Linear => params.real("contact.damping"),
         ContactDamping::HuntCrossley => params.real("contact.huntCrossleyDamping"),
     };
-    let make_bearing = |base: BallBearingSpec, node: usize| -> Result<RetainerBearing, SimError> {
-        let spec = bearing_spec(params, base)?;
-        let bearing = BallBearing::new(&spec, &lubricant, film).map_err(model_err)?;
+    let make_bearing = |bearing: BallBearing, node: usize| -> Result<RetainerBearing, SimError> {
         // Eq. (22): the journal radius is the bore radius less the air gap.
-        let journal_radius = 0.5 * spec.inner_diameter - air_gap;
+        let journal_radius = 0.5 * bearing.spec().inner_diameter - air_gap;
         let contact = RingContact::new(&ContactSpec {
             stiffness: params.real("contact.stiffness"),
+            exponent: params.real("contact.exponent"),
             damping: contact_damping,
             damping_model,
             damping_onset_penetration: params.real("contact.dampingOnset"),
@@ -174,10 +214,8 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
             row: modal.row(node),
         })
     };
-    let bearings = [
-        make_bearing(BallBearingSpec::rb1(), st.rb1)?,
-        make_bearing(BallBearingSpec::rb2(), st.rb2)?,
-    ];
+    let [bb1, bb2] = ball_bearings;
+    let bearings = [make_bearing(bb1, st.rb1)?, make_bearing(bb2, st.rb2)?];
 
     let mu = params.real("friction.mu");
     let v_reg = params.real("friction.regularisationVelocity");
@@ -232,6 +270,11 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
     model.initial_speed = speed;
     model.ideal_hold = params.item("amb.mode") == "idealHold";
     model.decay_time = params.real("drop.decayTime");
+    model.metric_settings = MetricSettings {
+        rolling_slip: params.real("metrics.rollingSlip"),
+        whirl_eccentricity: params.real("metrics.whirlEccentricity"),
+        whirl_revolutions: params.real("metrics.whirlRevolutions"),
+    };
     // Static AMB forces of the held rigid rotor: F1 + F2 = m g, moments about AMB1 balance.
     let (z1, z2) = (rotor_model.nodes[st.amb1], rotor_model.nodes[st.amb2]);
     if (z2 - z1).abs() < 1e-9 {

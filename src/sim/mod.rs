@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod build;
+pub mod metrics;
 pub mod model;
 pub mod runner;
 pub mod vars;
@@ -11,6 +12,7 @@ use std::fmt;
 use std::path::Path;
 
 use crate::integrate::{Integrator, INTERNAL_STATE_LEN};
+use metrics::{Severity, SEVERITY_OUTPUTS};
 use model::{rb, DropModel};
 use vars::{Output, ParamError, ParamValues, INPUTS, OUTPUTS};
 
@@ -224,6 +226,7 @@ impl Simulation {
         let m = &self.model;
         let y = &self.y;
         let n = m.n;
+        let mut samples = [metrics::BearingSample::default(); 2];
         let dot = |row: &[f64], v: &[f64]| -> f64 { row.iter().zip(v).map(|(a, b)| a * b).sum() };
         let station = |row: &[f64], out: &mut [f64], base: Output| {
             let b = base as usize;
@@ -243,7 +246,7 @@ impl Simulation {
             out[ox as usize] = dot(row, &y[0..n]);
             out[ox as usize + 1] = dot(row, &y[n..2 * n]);
         }
-        for b in 0..2 {
+        for (b, sample) in samples.iter_mut().enumerate() {
             let i = m.bearing_index(b);
             let (hx, rx, sp, cf) = if b == 0 {
                 (
@@ -272,10 +275,65 @@ impl Simulation {
             out[c + 2] = snap.contact.force_on_journal[1];
             out[c + 3] = snap.contact.penetration;
             out[c + 4] = snap.contact.slip_velocity;
+            *sample = m.severity_sample(b, y, &snap);
         }
         out[Output::ROTOR_SPEED as usize] = y[m.speed_index()];
         out[Output::ROTOR_ANGLE as usize] = y[m.angle_index()];
         out[Output::DROPPED as usize] = if self.dropped() { 1.0 } else { 0.0 };
+        self.severity_outputs(&samples, out);
+    }
+
+    /// The severity outputs (`rbK.ball.maxLoad` … `rbK.orbit.max`, `whirl`) from the live
+    /// samples at the current state. The tracked metrics cover the accepted states before it; the
+    /// current state is added to a copy of them, so peaks and totals include it.
+    fn severity_outputs(&self, samples: &[metrics::BearingSample; 2], out: &mut [f64]) {
+        let m = &self.model;
+        let set = &m.metric_settings;
+        let mut sev: Severity = m.metrics;
+        let since_drop = match m.drop_time {
+            Some(td) => {
+                sev.observe(self.time, td, self.y[m.speed_index()], samples, set);
+                (self.time - td).max(0.0)
+            }
+            None => 0.0,
+        };
+        for (b, base) in [Output::RB1_BALL_LOAD, Output::RB2_BALL_LOAD]
+            .into_iter()
+            .enumerate()
+        {
+            let bearing = &m.bearings[b].bearing;
+            let (s, t) = (&samples[b], &sev.bearings[b]);
+            let (p_in, p_out) = bearing.race_pressures(s.max_ball_load);
+            let (peak_in, peak_out) = bearing.race_pressures(t.peak_ball_load);
+            let bool_value = |x: bool| if x { 1.0 } else { 0.0 };
+            let values: [f64; SEVERITY_OUTPUTS] = [
+                s.max_ball_load,
+                t.peak_ball_load,
+                p_in,
+                peak_in,
+                p_out,
+                peak_out,
+                bearing.static_safety(s.max_ball_load),
+                bearing.static_safety(t.peak_ball_load),
+                s.contact_friction_power,
+                t.contact_friction_energy,
+                s.bearing_friction_power,
+                t.bearing_friction_energy,
+                t.peak_force,
+                t.peak_penetration,
+                s.slip(),
+                t.time_to_rolling.unwrap_or(since_drop),
+                bool_value(t.time_to_rolling.is_some()),
+                s.whirl_rate(),
+                t.whirl.backward_revolutions(),
+                t.whirl.contact_fraction(),
+                t.whirl.coverage(),
+                s.orbit_radius(),
+                t.orbit_max(),
+            ];
+            out[base as usize..base as usize + SEVERITY_OUTPUTS].copy_from_slice(&values);
+        }
+        out[Output::WHIRL as usize] = if sev.whirl(set) { 1.0 } else { 0.0 };
     }
 
     /// The calculated parameters, indexed like [`CALCULATED`].
@@ -285,12 +343,13 @@ impl Simulation {
 
     /// Length of [`Simulation::save_state`]'s vector.
     pub fn saved_state_len(&self) -> usize {
-        self.y.len() + 11 + INTERNAL_STATE_LEN
+        self.y.len() + 11 + INTERNAL_STATE_LEN + Severity::SAVED_LEN
     }
 
     /// The whole dynamic state as values (for FMU get/set and serialization): time, the state
     /// vector, the drop time (NaN: not dropped), the timed drop (NaN: none), the four AMB inputs,
-    /// the four AMB forces latched at the drop, and the integrator's internal state.
+    /// the four AMB forces latched at the drop, the integrator's internal state, and the severity
+    /// metrics ([`Severity::save`]).
     pub fn save_state(&self) -> Vec<f64> {
         let mut v = Vec::with_capacity(self.saved_state_len());
         v.push(self.time);
@@ -300,6 +359,7 @@ impl Simulation {
         v.extend_from_slice(&self.model.amb_inputs);
         v.extend_from_slice(&self.model.drop_forces);
         v.extend_from_slice(&self.integrator.internal_state());
+        self.model.metrics.save(&mut v);
         v
     }
 
@@ -320,8 +380,11 @@ impl Simulation {
         {
             return Err(SimError::Usage("state holds non-finite values".into()));
         }
+        let k = n + 11 + INTERNAL_STATE_LEN;
+        let metrics = Severity::restore(&s[k..])
+            .map_err(|e| SimError::Usage(format!("severity metrics: {e}")))?;
         let mut internal = [0.0; INTERNAL_STATE_LEN];
-        internal.copy_from_slice(&s[n + 11..]);
+        internal.copy_from_slice(&s[n + 11..k]);
         self.integrator
             .set_internal_state(internal)
             .map_err(|e| SimError::Usage(format!("integrator state: {e}")))?;
@@ -332,6 +395,7 @@ impl Simulation {
         self.timed_drop = opt(s[n + 2]);
         self.model.amb_inputs.copy_from_slice(&s[n + 3..n + 7]);
         self.model.drop_forces.copy_from_slice(&s[n + 7..n + 11]);
+        self.model.metrics = metrics;
         Ok(())
     }
 }

@@ -32,6 +32,8 @@ use crate::physics::fastmath::sin_cos;
 use crate::physics::friction::FrictionModel;
 use crate::rotor::ModalRotor;
 
+use super::metrics::{BearingSample, MetricSettings, Severity};
+
 /// Offsets inside one bearing's block of the state.
 pub mod rb {
     pub const RING_X: usize = 0;
@@ -68,6 +70,8 @@ pub struct BearingSnapshot {
     pub contact: ContactState,
     pub ball_force_on_ring: [f64; 2],
     pub radial_load: f64,
+    /// Largest ball load [N], Eq. (4).
+    pub max_ball_load: f64,
     pub friction_torque: f64,
 }
 
@@ -118,6 +122,14 @@ pub struct DropModel {
     gyro_scratch: Vec<f64>,
     /// The two planes of modal oscillators `(p start, ṗ start)` for [`OdeSystem::oscillators`].
     planes: [(usize, usize); 2],
+    /// Drop severity since the drop, updated at accepted states only ([`OdeSystem::accept`]).
+    pub metrics: Severity,
+    pub metric_settings: MetricSettings,
+    /// Scratch: while set, the right-hand side keeps its bearing snapshots in `recorded` (for
+    /// the next [`OdeSystem::accept`]), and the time they belong to.
+    recording: bool,
+    recorded: [BearingSnapshot; 2],
+    recorded_time: f64,
 }
 
 impl DropModel {
@@ -164,6 +176,11 @@ impl DropModel {
             fy: vec![0.0; n],
             gyro_scratch: vec![0.0; 4 * n],
             planes: [(0, 2 * n), (n, 3 * n)],
+            metrics: Severity::default(),
+            metric_settings: MetricSettings::default(),
+            recording: false,
+            recorded: [BearingSnapshot::default(); 2],
+            recorded_time: f64::NAN,
         }
     }
 
@@ -291,8 +308,41 @@ impl DropModel {
             contact,
             ball_force_on_ring: bf.force_on_ring,
             radial_load: bf.radial_load,
+            max_ball_load: bf.max_ball_load,
             friction_torque,
         }
+    }
+
+    /// What the severity metrics read at station `b` of state `y`, from its snapshot `snap`.
+    pub fn severity_sample(&self, b: usize, y: &[f64], snap: &BearingSnapshot) -> BearingSample {
+        let s = &self.bearings[b];
+        let i = self.bearing_index(b);
+        let omega_ring = y[i + rb::RING_SPEED];
+        let spec = s.contact.spec();
+        BearingSample {
+            journal: snap.journal,
+            relative: [
+                snap.journal[0] - y[i + rb::RING_X],
+                snap.journal[1] - y[i + rb::RING_Y],
+            ],
+            relative_velocity: [
+                snap.journal_vel[0] - y[i + rb::RING_VX],
+                snap.journal_vel[1] - y[i + rb::RING_VY],
+            ],
+            air_gap: spec.air_gap,
+            penetration: snap.contact.penetration,
+            normal_force: snap.contact.normal_force,
+            contact_friction_power: snap.contact.friction_power(),
+            bearing_friction_power: -snap.friction_torque * omega_ring,
+            max_ball_load: snap.max_ball_load,
+            rotor_surface_speed: y[self.speed_index()] * spec.journal_radius,
+            ring_surface_speed: omega_ring * s.contact.ring_radius(),
+        }
+    }
+
+    /// The severity samples of both stations at state `y` (evaluating the bearings).
+    pub fn severity_samples(&self, y: &[f64]) -> [BearingSample; 2] {
+        [0, 1].map(|b| self.severity_sample(b, y, &self.bearing_snapshot(b, y)))
     }
 
     /// Total mechanical energy [J]: rotor lateral kinetic and elastic (modal), rotor spin, rings
@@ -410,6 +460,34 @@ impl OdeSystem for DropModel {
         })
     }
 
+    /// The right-hand side, keeping the bearing snapshots for [`Self::accept`].
+    fn rhs_recorded(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.recording = true;
+        self.rhs(t, y, dy);
+        self.recording = false;
+        self.recorded_time = t;
+    }
+
+    /// An accepted state after the drop feeds the severity metrics, from the snapshots its
+    /// [`Self::rhs_recorded`] evaluation kept (no second evaluation of the bearings). Should the
+    /// integrator ever offer a state it did not record, the bearings are evaluated here.
+    fn accept(&mut self, t: f64, y: &[f64]) {
+        let Some(td) = self.drop_time else {
+            return;
+        };
+        let samples = if self.recorded_time == t {
+            [
+                self.severity_sample(0, y, &self.recorded[0]),
+                self.severity_sample(1, y, &self.recorded[1]),
+            ]
+        } else {
+            self.severity_samples(y)
+        };
+        let settings = self.metric_settings;
+        self.metrics
+            .observe(t, td, y[self.speed_index()], &samples, &settings);
+    }
+
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         let n = self.n;
         let ia = self.angle_index();
@@ -425,6 +503,9 @@ impl OdeSystem for DropModel {
         for (b, journal_force) in journal_forces.iter_mut().enumerate() {
             let [jx, jy, jvx, jvy] = journals[b];
             let snap = self.bearing_snapshot_at(b, y, [jx, jy], [jvx, jvy]);
+            if self.recording {
+                self.recorded[b] = snap;
+            }
             let s = &self.bearings[b];
             let i = self.bearing_index(b);
             *journal_force = snap.contact.force_on_journal;

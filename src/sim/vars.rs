@@ -264,8 +264,10 @@ pub static PARAMETERS: &[ParamSpec] = &[
         "mass of each retainer-bearing housing with its outer ring (not in the paper)"),
     real("contact.airGap", 300e-6, "m", "um", Some(0.0), None,
         "radial air gap c_r between rotor journal and retainer inner ring, Eq. (22), Table 1"),
-    real("contact.stiffness", 5e8, "N/m1.5", "", Some(0.0), None,
-        "Hertz stiffness K of the rotor-ring contact, Eq. (19), Table 1"),
+    real("contact.stiffness", 5e8, "N/m^n", "", Some(0.0), None,
+        "stiffness K of the rotor-ring contact, Eq. (19), Table 1, in N/m^n with n = contact.exponent (N/m^1.5 by default, N/m for n = 1)"),
+    real("contact.exponent", crate::physics::contact::DEFAULT_EXPONENT, "", "", Some(1.0), Some(2.0),
+        "exponent n of the rotor-ring contact force K d^n: 1.5 reads Eq. (19) as printed (Hertz, K in N/m^1.5, soft: ~180 um penetration at 1.2 kN with K = 5e8), 1 reads Table 1's unit (a linear spring, K in N/m: a few um); Table 1 and Eq. (19) disagree, one is a misprint"),
     enumeration("contact.dampingModel", &CONTACT_DAMPING, "linear",
         "reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)"),
     real("contact.damping", 1000.0, "N.s/m", "", Some(0.0), None,
@@ -303,6 +305,22 @@ pub static PARAMETERS: &[ParamSpec] = &[
         max: Some(2.0),
         description: "number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)",
     },
+    real("bearing.density", 7800.0, "kg/m3", "", Some(1.0), Some(30000.0),
+        "density of the retainer bearings' rings and balls (mass and inertia, Eq. 18; paper: steel 7800)"),
+    real("bearing.ringShoulderHeight", 0.0, "m", "mm", Some(0.0), None,
+        "height of the inner ring's shoulders above the groove bottom, for its mass and inertia (0: annulus from the bore to the groove bottom; must stay below the ball radius, 2.8 mm)"),
+    real("bearing.cageMass", 0.0, "kg", "g", Some(0.0), Some(1.0),
+        "cage mass of each retainer bearing (0: no cage, as in Eq. 18); a thin ring on the pitch circle at the cage speed"),
+    real("rb1.innerRing.inertia", 0.0, "kg.m2", "", Some(0.0), Some(1.0),
+        "combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18), referred to the inner-ring speed; 0: computed from the geometry (see the calculated rb1.innerRing.combinedInertia)"),
+    real("rb2.innerRing.inertia", 0.0, "kg.m2", "", Some(0.0), Some(1.0),
+        "combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18); 0: computed from the geometry (see rb2.innerRing.combinedInertia)"),
+    real("bearing.frictionSmoothingSpeed", 1.0, "rad/s", "rpm", Some(1e-6), Some(1000.0),
+        "inner-ring speed over which the bearing friction torque T1+T2+T3 (Eqs. 14-17) is blended through zero speed, T = -T_fric tanh(w/w_reg)"),
+    real("bearing.dampingOnset", 1e-6, "m", "um", Some(1e-12), Some(1e-4),
+        "largest ball deformation over which the bearing damping Cb is faded in (smoothstep) as the clearance closes"),
+    real("bearing.staticPressureLimit", crate::physics::bearing::ISO_76_BALL_PRESSURE, "Pa", "MPa", Some(1e8), Some(2e10),
+        "Hertz contact pressure that defines the static load rating C0 (ISO 76: 4200 MPa for ball bearings); the static safety factor is the ball load that produces it over the largest ball load"),
     ParamSpec {
         name: "lubricant.film",
         kind: Kind::Boolean,
@@ -319,9 +337,19 @@ pub static PARAMETERS: &[ParamSpec] = &[
         "lubricant density (not in the paper: mineral oil)"),
     real("lubricant.pressureViscosity", 2e-8, "1/Pa", "", Some(0.0), None,
         "pressure-viscosity coefficient alpha (not in the paper: mineral oil)"),
+    real("lubricant.filmLoadFloor", crate::physics::bearing::FILM_LOAD_FLOOR, "N", "", Some(1e-6), Some(1e4),
+        "load added to each ball's dry Hertz load in the film formula, so that W^-0.067 stays finite for unloaded balls"),
+    real("lubricant.filmSpeedRegularisation", crate::physics::bearing::FILM_SPEED_REGULARISATION, "m/s", "", Some(1e-9), Some(10.0),
+        "entrainment speed over which the film is regularised through zero speed, u_eff = sqrt(u^2 + u_reg^2) - u_reg"),
     real("aero.deceleration", 0.1, "1/s", "", Some(0.0), None,
         "deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)"),
     real("gravity", 9.81, "m/s2", "", Some(0.0), None, "gravitational acceleration, acting along -Y"),
+    real("metrics.rollingSlip", crate::sim::metrics::DEFAULT_ROLLING_SLIP, "", "", Some(0.0), Some(1.0),
+        "the inner ring rolls once |rotor surface speed - ring surface speed| is below this fraction of the rotor surface speed (rbK.innerRing.timeToRolling)"),
+    real("metrics.whirlEccentricity", crate::sim::metrics::DEFAULT_WHIRL_ECCENTRICITY, "", "", Some(0.0), Some(1.0),
+        "the journal's precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise)"),
+    real("metrics.whirlRevolutions", crate::sim::metrics::DEFAULT_WHIRL_REVOLUTIONS, "", "", Some(0.01), Some(1000.0),
+        "net backward revolutions of the journal about the ring centre, with every sector of the ring touched in contact, that make a whirl"),
     enumeration("solver.method", &SOLVER_METHOD, "rk4", "time integration method"),
     real("solver.step", 1.5e-5, "s", "us", Some(0.0), None,
         "fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method"),
@@ -454,6 +482,53 @@ outputs! {
     RB2_CONTACT_PEN = "rb2.contact.penetration", false, "m", "um", "rotor-ring penetration at retainer bearing 2 (negative: gap open)";
     RB2_CONTACT_SLIP = "rb2.contact.slipVelocity", false, "m/s", "", "slip velocity rotor surface minus ring surface at retainer bearing 2";
     DROPPED = "dropped", true, "", "", "true once the AMBs have failed (latching)";
+    RB1_BALL_LOAD = "rb1.ball.maxLoad", false, "N", "kN", "largest ball load now (Eq. 4) at retainer bearing 1";
+    RB1_BALL_PEAK = "rb1.ball.peakLoad", false, "N", "kN", "largest ball load since the drop at retainer bearing 1";
+    RB1_INNER_P = "rb1.race.inner.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b) with a, b from Eqs. (6)-(10) at retainer bearing 1";
+    RB1_INNER_PEAK = "rb1.race.inner.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race since the drop at retainer bearing 1";
+    RB1_OUTER_P = "rb1.race.outer.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race now at retainer bearing 1";
+    RB1_OUTER_PEAK = "rb1.race.outer.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race since the drop at retainer bearing 1";
+    RB1_SAFETY = "rb1.staticSafety", false, "", "", "static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the races dent permanently at retainer bearing 1";
+    RB1_SAFETY_MIN = "rb1.minStaticSafety", false, "", "", "smallest static safety factor since the drop (see staticSafety) at retainer bearing 1";
+    RB1_CONTACT_POWER = "rb1.contact.frictionPower", false, "W", "kW", "power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 1";
+    RB1_CONTACT_ENERGY = "rb1.contact.frictionEnergy", false, "J", "kJ", "energy dissipated by the rotor-ring friction since the drop at retainer bearing 1";
+    RB1_BEARING_POWER = "rb1.bearing.frictionPower", false, "W", "", "power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 1";
+    RB1_BEARING_ENERGY = "rb1.bearing.frictionEnergy", false, "J", "", "energy dissipated by the bearing friction torque since the drop at retainer bearing 1";
+    RB1_PEAK_FORCE = "rb1.contact.peakForce", false, "N", "kN", "largest rotor-ring normal contact force since the drop at retainer bearing 1";
+    RB1_PEAK_PEN = "rb1.contact.peakPenetration", false, "m", "um", "largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 1";
+    RB1_RING_SLIP = "rb1.innerRing.slip", false, "", "", "slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 1";
+    RB1_TIME_TO_ROLLING = "rb1.innerRing.timeToRolling", false, "s", "ms", "time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 1";
+    RB1_ROLLING = "rb1.innerRing.rolling", true, "", "", "true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 1";
+    RB1_WHIRL_RATE = "rb1.whirl.rate", false, "Hz", "", "precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 1";
+    RB1_WHIRL_REVS = "rb1.whirl.backwardRevolutions", false, "", "", "net backward revolutions of the journal about the ring centre since the drop (angle taken only beyond metrics.whirlEccentricity of the gap; negative: net forward) at retainer bearing 1";
+    RB1_WHIRL_CONTACT = "rb1.whirl.contactFraction", false, "", "", "fraction of the time since the drop with the journal in contact with the ring at retainer bearing 1";
+    RB1_WHIRL_COVERAGE = "rb1.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it went round the ring in contact, which needs a whirl to pass the top) at retainer bearing 1";
+    RB1_ORBIT = "rb1.orbit.radius", false, "m", "um", "journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 1";
+    RB1_ORBIT_MAX = "rb1.orbit.max", false, "m", "um", "largest journal orbit radius since the drop at retainer bearing 1";
+    RB2_BALL_LOAD = "rb2.ball.maxLoad", false, "N", "kN", "largest ball load now (Eq. 4) at retainer bearing 2";
+    RB2_BALL_PEAK = "rb2.ball.peakLoad", false, "N", "kN", "largest ball load since the drop at retainer bearing 2";
+    RB2_INNER_P = "rb2.race.inner.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b) with a, b from Eqs. (6)-(10) at retainer bearing 2";
+    RB2_INNER_PEAK = "rb2.race.inner.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race since the drop at retainer bearing 2";
+    RB2_OUTER_P = "rb2.race.outer.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race now at retainer bearing 2";
+    RB2_OUTER_PEAK = "rb2.race.outer.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race since the drop at retainer bearing 2";
+    RB2_SAFETY = "rb2.staticSafety", false, "", "", "static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the races dent permanently at retainer bearing 2";
+    RB2_SAFETY_MIN = "rb2.minStaticSafety", false, "", "", "smallest static safety factor since the drop (see staticSafety) at retainer bearing 2";
+    RB2_CONTACT_POWER = "rb2.contact.frictionPower", false, "W", "kW", "power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 2";
+    RB2_CONTACT_ENERGY = "rb2.contact.frictionEnergy", false, "J", "kJ", "energy dissipated by the rotor-ring friction since the drop at retainer bearing 2";
+    RB2_BEARING_POWER = "rb2.bearing.frictionPower", false, "W", "", "power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 2";
+    RB2_BEARING_ENERGY = "rb2.bearing.frictionEnergy", false, "J", "", "energy dissipated by the bearing friction torque since the drop at retainer bearing 2";
+    RB2_PEAK_FORCE = "rb2.contact.peakForce", false, "N", "kN", "largest rotor-ring normal contact force since the drop at retainer bearing 2";
+    RB2_PEAK_PEN = "rb2.contact.peakPenetration", false, "m", "um", "largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 2";
+    RB2_RING_SLIP = "rb2.innerRing.slip", false, "", "", "slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 2";
+    RB2_TIME_TO_ROLLING = "rb2.innerRing.timeToRolling", false, "s", "ms", "time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 2";
+    RB2_ROLLING = "rb2.innerRing.rolling", true, "", "", "true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 2";
+    RB2_WHIRL_RATE = "rb2.whirl.rate", false, "Hz", "", "precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 2";
+    RB2_WHIRL_REVS = "rb2.whirl.backwardRevolutions", false, "", "", "net backward revolutions of the journal about the ring centre since the drop (angle taken only beyond metrics.whirlEccentricity of the gap; negative: net forward) at retainer bearing 2";
+    RB2_WHIRL_CONTACT = "rb2.whirl.contactFraction", false, "", "", "fraction of the time since the drop with the journal in contact with the ring at retainer bearing 2";
+    RB2_WHIRL_COVERAGE = "rb2.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it went round the ring in contact, which needs a whirl to pass the top) at retainer bearing 2";
+    RB2_ORBIT = "rb2.orbit.radius", false, "m", "um", "journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 2";
+    RB2_ORBIT_MAX = "rb2.orbit.max", false, "m", "um", "largest journal orbit radius since the drop at retainer bearing 2";
+    WHIRL = "whirl", true, "", "", "true once either retainer bearing whirls backward: at least metrics.whirlRevolutions net backward revolutions of the journal with every sector of the ring touched in contact";
 }
 
 /// A calculated parameter: a property of the rotor model, known once the parameters are set.
@@ -544,6 +619,30 @@ pub static CALCULATED: &[CalculatedSpec] = &[
         display_unit: "",
         description:
             "natural frequency of the highest retained flexible mode (sets the explicit step limit)",
+    },
+    CalculatedSpec {
+        name: "rb1.innerRing.combinedInertia",
+        unit: "kg.m2",
+        display_unit: "",
+        description: "combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18) as used: from the geometry, or rb1.innerRing.inertia when set",
+    },
+    CalculatedSpec {
+        name: "rb2.innerRing.combinedInertia",
+        unit: "kg.m2",
+        display_unit: "",
+        description: "combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18) as used",
+    },
+    CalculatedSpec {
+        name: "rb1.ball.staticLimitLoad",
+        unit: "N",
+        display_unit: "kN",
+        description: "ball load at which the more stressed race of retainer bearing 1 reaches bearing.staticPressureLimit (static safety factor 1)",
+    },
+    CalculatedSpec {
+        name: "rb2.ball.staticLimitLoad",
+        unit: "N",
+        display_unit: "kN",
+        description: "ball load at which the more stressed race of retainer bearing 2 reaches bearing.staticPressureLimit (static safety factor 1)",
     },
 ];
 

@@ -101,6 +101,23 @@ pub fn guid() -> String {
 }
 
 /// Names of all outputs, in modelDescription order.
+/// The Real outputs, from the model description.
+pub fn real_output_names() -> Vec<String> {
+    model_description()
+        .split("<ScalarVariable name=\"")
+        .skip(1)
+        .filter(|s| {
+            let head = s.split("</ScalarVariable>").next().unwrap();
+            head.split('>')
+                .next()
+                .unwrap()
+                .contains("causality=\"output\"")
+                && head.contains("<Real")
+        })
+        .map(|s| s.split('"').next().unwrap().to_string())
+        .collect()
+}
+
 pub fn output_names() -> Vec<String> {
     model_description()
         .split("<ScalarVariable name=\"")
@@ -333,11 +350,7 @@ impl Fmu {
     }
     /// All Real outputs.
     pub fn real_outputs(&self) -> Vec<f64> {
-        let names: Vec<String> = output_names()
-            .into_iter()
-            .filter(|n| n != "dropped")
-            .collect();
-        self.reals(&names)
+        self.reals(&real_output_names())
     }
     pub fn boolean(&self, name: &str) -> bool {
         let v = vr(name);

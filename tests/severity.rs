@@ -1,0 +1,312 @@
+//! The drop-severity outputs on the real model, through the public `rotordrop` API (DESIGN §10,
+//! issue 10): energy bookkeeping against the model's own energy function, a steady rub against
+//! μ·F·v·t by hand, and the peaks and totals against the live values at every accepted step.
+//!
+//! Every test prints what it measured (`cargo test --release --test severity -- --nocapture`).
+
+use rotordrop::sim::vars::{ParamValues, Value, OUTPUTS};
+use rotordrop::sim::Simulation;
+
+fn params(sets: &[(&str, Value)]) -> ParamValues {
+    let mut p = ParamValues::default();
+    for (k, v) in sets {
+        p.set(k, v.clone())
+            .unwrap_or_else(|e| panic!("setting {k}: {e}"));
+    }
+    p
+}
+
+fn r(x: f64) -> Value {
+    Value::Real(x)
+}
+
+fn outputs(sim: &Simulation) -> Vec<f64> {
+    let mut o = vec![0.0; OUTPUTS.len()];
+    sim.outputs(&mut o);
+    o
+}
+
+fn out(o: &[f64], name: &str) -> f64 {
+    let i = OUTPUTS
+        .iter()
+        .position(|s| s.name == name)
+        .unwrap_or_else(|| panic!("no output {name}"));
+    o[i]
+}
+
+/// Sum over both bearings of output `rbK.<what>`.
+fn both(o: &[f64], what: &str) -> f64 {
+    out(o, &format!("rb1.{what}")) + out(o, &format!("rb2.{what}"))
+}
+
+#[test]
+fn friction_energy_is_the_whole_energy_lost_when_friction_is_the_only_loss() {
+    // Every other dissipation and forcing off (modal, contact, bearing and support damping,
+    // aerodynamic drag, unbalance, the film, whose deformation is not a potential): the only
+    // losses are the rotor–ring friction (μ = 0.3) and the bearing friction torque (f0 and C_T
+    // at their defaults). Then E(0) − E(t) from the model's energy function (kinetic, elastic,
+    // gravity; nothing of the metrics) must equal the two friction energies the metrics
+    // integrate at the accepted steps. What separates them: the RK4 energy error in the stiff
+    // contacts (< 1e-4 of m g c_r ≈ 8e-6 J at 1.5e-6 s, see the conservation test in
+    // dynamics.rs; a few times 1e-3 J at the paper's step over many impacts), the second-order
+    // rule for the energy integral, and the cage's ball-pattern ripple of the ball energy
+    // (tenths of a mJ). The friction energy is several J, so 1 % of it is a tight bound.
+    let p = params(&[
+        ("modes.flexible", Value::Integer(8)),
+        ("modes.dampingScale", r(0.0)),
+        ("friction.mu", r(0.3)),
+        ("lubricant.film", Value::Boolean(false)),
+        ("aero.deceleration", r(0.0)),
+        ("unbalance.mass", r(0.0)),
+        ("contact.damping", r(0.0)),
+        ("bearing.damping", r(0.0)),
+        ("support.damping", r(0.0)),
+    ]);
+    let mut sim = Simulation::new(&p, None, 0.0).unwrap();
+    let e0 = sim.energy();
+    let mut worst: f64 = 0.0;
+    for k in 1..=50 {
+        sim.step_to(k as f64 * 2e-3).unwrap();
+        let o = outputs(&sim);
+        let lost = e0 - sim.energy();
+        let friction = both(&o, "contact.frictionEnergy") + both(&o, "bearing.frictionEnergy");
+        worst = worst.max((lost - friction).abs());
+        if k % 10 == 0 {
+            println!(
+                "t = {:.3} s: energy lost {lost:.4} J, contact friction {:.4} J, bearing friction {:.4} J, difference {:.2e} J",
+                sim.time(),
+                both(&o, "contact.frictionEnergy"),
+                both(&o, "bearing.frictionEnergy"),
+                lost - friction
+            );
+        }
+    }
+    let o = outputs(&sim);
+    let friction = both(&o, "contact.frictionEnergy") + both(&o, "bearing.frictionEnergy");
+    assert!(
+        friction > 1.0,
+        "friction energy {friction} J: no rub happened"
+    );
+    assert!(both(&o, "bearing.frictionEnergy") > 0.0);
+    assert!(
+        worst < 0.01 * friction,
+        "worst difference {worst} J of {friction} J"
+    );
+}
+
+#[test]
+fn with_every_loss_on_the_friction_energy_is_at_most_the_energy_lost() {
+    // The paper's drop as it is, aerodynamic drag off (it would take far more than the rub):
+    // friction is one of several losses (contact, bearing, support and modal damping), so its
+    // energy is at most what the system lost; and the unbalance (off) could otherwise add work.
+    let p = params(&[
+        ("modes.flexible", Value::Integer(8)),
+        ("aero.deceleration", r(0.0)),
+        ("unbalance.mass", r(0.0)),
+    ]);
+    let mut sim = Simulation::new(&p, None, 0.0).unwrap();
+    let e0 = sim.energy();
+    for k in 1..=20 {
+        sim.step_to(k as f64 * 5e-3).unwrap();
+        let o = outputs(&sim);
+        let lost = e0 - sim.energy();
+        let friction = both(&o, "contact.frictionEnergy") + both(&o, "bearing.frictionEnergy");
+        assert!(
+            friction >= 0.0 && friction <= lost,
+            "t = {}: {friction} J of {lost} J",
+            sim.time()
+        );
+        if k == 20 {
+            println!("0.1 s: lost {lost:.3} J, of it friction {friction:.3} J");
+            assert!(
+                friction > 0.1 * lost,
+                "friction {friction} J is a minor part of {lost} J?"
+            );
+        }
+    }
+}
+
+#[test]
+fn steady_rub_dissipates_mu_f_v_t_by_hand() {
+    // A steady rub: after the drop (at 1 ms, amb.mode = forceInputs) the failed AMBs keep
+    // pushing down with 1 kN each (decay time 1000 s: constant over the test), so both journals
+    // are pressed into their rings far harder than any rocking of the journal in the ring could
+    // relieve (by itself, a journal in a ring with a constant friction force rocks like an
+    // undamped pendulum and keeps lifting off). The rings are made so heavy (J = 1 kg m²) that
+    // they stay nearly at rest (μ N r_i ≈ 5 N m turns them by < 0.5 rad/s), aerodynamic drag is
+    // off, a stronger contact damper (5e3 N s/m; more would make the light ring too stiff for
+    // RK4 at the paper's step) settles the touchdown. Then each journal rubs
+    // with v_s = Ω r_r − ω r_i ≈ Ω r_r under a normal force that, with the friction force,
+    // carries its bearing's reaction R_b: N = R_b / √(1 + μ²). The rotor on two bearings is
+    // statically determinate, so R_b follows by hand from weight and AMB forces and their axial
+    // positions (lever rule), whatever the rotor's flexibility. Over the window 0.1–0.2 s:
+    // ΔE = μ N v̄_s Δt per bearing, v̄_s = r_r Ω̄ − r_i ω̄ (window means). Tolerance 2 %: the
+    // journal still rocks about the friction angle (±0.2 rad, ±100 µm sideways, seen in the
+    // outputs), and on average that raises N by the centripetal m r ψ̇² = N A²/2 less the
+    // cosine of the swing N A²/4, i.e. about N A²/4 = 1 % (measured: the mean normal force over
+    // the window is 1.0 % above the hand value, as is the rub energy); Ω falls by about 1 %
+    // over the window, which the mean speed takes out to second order.
+    let mu = 0.1;
+    let push = -1000.0;
+    let p = params(&[
+        ("modes.flexible", Value::Integer(4)),
+        ("friction.mu", r(mu)),
+        ("aero.deceleration", r(0.0)),
+        ("unbalance.mass", r(0.0)),
+        ("contact.damping", r(5e3)),
+        ("rb1.innerRing.inertia", r(1.0)),
+        ("rb2.innerRing.inertia", r(1.0)),
+        ("amb.mode", Value::String("forceInputs".into())),
+        ("drop.time", r(1e-3)),
+        ("drop.decayTime", r(1e3)),
+    ]);
+    let mut sim = Simulation::new(&p, None, 0.0).unwrap();
+    sim.set_input(1, push).unwrap();
+    sim.set_input(3, push).unwrap();
+    let calc = sim.calculated();
+    let (mass, com) = (calc[0], calc[3]);
+    sim.step_to(0.1).unwrap();
+    let o1 = outputs(&sim);
+    sim.step_to(0.2).unwrap();
+    let o2 = outputs(&sim);
+    // Axial positions of the default rotor file [m] (resources/rotors/rotor_default.json).
+    let (z_rb1, z_rb2, z_amb1, z_amb2) = (0.093474, 1.215162, 0.373896, 0.93474);
+    // Downward loads: weight at the centre of mass, |push| at each AMB. Moments about RB1.
+    let w = mass * p.real("gravity");
+    let f = -push;
+    let total = w + 2.0 * f;
+    let r2 = (w * (com - z_rb1) + f * (z_amb1 - z_rb1) + f * (z_amb2 - z_rb1)) / (z_rb2 - z_rb1);
+    let reactions = [total - r2, r2];
+    let mean = |name: &str| 0.5 * (out(&o1, name) + out(&o2, name));
+    for (b, (reaction, r_r)) in reactions.iter().zip([0.0372, 0.0347]).enumerate() {
+        let k = b + 1;
+        let n = reaction / (1.0 + mu * mu).sqrt();
+        let r_i = r_r + 300e-6;
+        let v = r_r * mean("rotor.speed") - r_i * mean(&format!("rb{k}.innerRing.speed"));
+        let hand = mu * n * v * 0.1;
+        let e = out(&o2, &format!("rb{k}.contact.frictionEnergy"))
+            - out(&o1, &format!("rb{k}.contact.frictionEnergy"));
+        println!(
+            "rb{k}: reaction {reaction:.1} N, N = {n:.1} N (output now {:.1} N), slip {v:.2} m/s, rub energy {e:.3} J, by hand {hand:.3} J ({:+.3} %)",
+            out(&o2, &format!("rb{k}.contact.force")),
+            100.0 * (e / hand - 1.0)
+        );
+        assert!((e - hand).abs() < 0.02 * hand, "rb{k}: {e} J vs {hand} J");
+    }
+}
+
+#[test]
+fn peaks_and_totals_follow_the_live_values_at_every_accepted_step() {
+    // With the communication points on the RK4 grid (output interval = the step), every
+    // accepted state is also an output point: each peak must then equal the running maximum of
+    // its live output bit for bit (same code path, same samples), each energy the trapezoidal
+    // sum of its live power to round-off, the smallest static safety the running minimum, and
+    // the time to rolling the first time the live slip fell to metrics.rollingSlip.
+    let h: f64 = 1.5e-5;
+    let p = params(&[("modes.flexible", Value::Integer(8))]);
+    let mut sim = Simulation::new(&p, None, 0.0).unwrap();
+    let names = [
+        ("ball.maxLoad", "ball.peakLoad"),
+        ("race.inner.pressure", "race.inner.peakPressure"),
+        ("race.outer.pressure", "race.outer.peakPressure"),
+        ("contact.force", "contact.peakForce"),
+        ("orbit.radius", "orbit.max"),
+    ];
+    let mut running = vec![0.0_f64; 2 * names.len()];
+    let mut min_safety = [f64::INFINITY; 2];
+    let mut energy = [0.0_f64; 2];
+    let mut rolling_at = [None::<f64>; 2];
+    let o = outputs(&sim);
+    let mut last_power = [1, 2].map(|k| out(&o, &format!("rb{k}.contact.frictionPower")));
+    let steps = (0.05 / h).round() as usize;
+    for k in 0..=steps {
+        if k > 0 {
+            sim.step_to(k as f64 * h).unwrap();
+        }
+        let o = outputs(&sim);
+        for b in 0..2 {
+            let pre = format!("rb{}.", b + 1);
+            for (j, (live, peak)) in names.iter().enumerate() {
+                let x = out(&o, &format!("{pre}{live}"));
+                let m = &mut running[b * names.len() + j];
+                *m = m.max(x);
+                assert_eq!(
+                    out(&o, &format!("{pre}{peak}")),
+                    *m,
+                    "{pre}{peak} at step {k}"
+                );
+            }
+            min_safety[b] = min_safety[b].min(out(&o, &format!("{pre}staticSafety")));
+            assert_eq!(out(&o, &format!("{pre}minStaticSafety")), min_safety[b]);
+            let pw = out(&o, &format!("{pre}contact.frictionPower"));
+            if k > 0 {
+                energy[b] += 0.5 * h * (pw + last_power[b]);
+            }
+            last_power[b] = pw;
+            let e = out(&o, &format!("{pre}contact.frictionEnergy"));
+            assert!(
+                (e - energy[b]).abs() <= 1e-9 * energy[b].max(1e-9),
+                "{pre} energy {e} vs {}",
+                energy[b]
+            );
+            if rolling_at[b].is_none() && out(&o, &format!("{pre}innerRing.slip")) <= 0.05 {
+                rolling_at[b] = Some(sim.time());
+            }
+            if let Some(t) = rolling_at[b] {
+                assert_eq!(out(&o, &format!("{pre}innerRing.rolling")), 1.0);
+                assert!((out(&o, &format!("{pre}innerRing.timeToRolling")) - t).abs() < 1e-12);
+            }
+        }
+    }
+    let o = outputs(&sim);
+    for b in 1..=2 {
+        let pre = format!("rb{b}.");
+        println!(
+            "rb{b} after 0.05 s: peak ball load {:.0} N, inner {:.0} MPa, outer {:.0} MPa, min static safety {:.2}, peak force {:.0} N, penetration {:.0} um, orbit {:.0} um, rub {:.1} J, bearing {:.3} J, rolling after {:.2} ms",
+            out(&o, &format!("{pre}ball.peakLoad")),
+            out(&o, &format!("{pre}race.inner.peakPressure")) * 1e-6,
+            out(&o, &format!("{pre}race.outer.peakPressure")) * 1e-6,
+            out(&o, &format!("{pre}minStaticSafety")),
+            out(&o, &format!("{pre}contact.peakForce")),
+            out(&o, &format!("{pre}contact.peakPenetration")) * 1e6,
+            out(&o, &format!("{pre}orbit.max")) * 1e6,
+            out(&o, &format!("{pre}contact.frictionEnergy")),
+            out(&o, &format!("{pre}bearing.frictionEnergy")),
+            out(&o, &format!("{pre}innerRing.timeToRolling")) * 1e3,
+        );
+        assert!(out(&o, &format!("{pre}ball.peakLoad")) > 0.0);
+    }
+    assert!(o.iter().all(|x| x.is_finite()));
+}
+
+#[test]
+fn before_the_drop_the_severity_outputs_rest_at_zero_and_start_at_the_drop() {
+    // Timed drop at 20 ms with the ideal hold: until then the rotor is held centred, nothing
+    // touches, the peaks and energies are 0 and the static safety is at its cap.
+    let p = params(&[
+        ("drop.time", r(0.02)),
+        ("modes.flexible", Value::Integer(4)),
+    ]);
+    let mut sim = Simulation::new(&p, None, 0.0).unwrap();
+    sim.step_to(0.019).unwrap();
+    let o = outputs(&sim);
+    for name in [
+        "ball.peakLoad",
+        "contact.peakForce",
+        "contact.frictionEnergy",
+        "bearing.frictionEnergy",
+        "orbit.max",
+        "whirl.backwardRevolutions",
+        "innerRing.timeToRolling",
+    ] {
+        assert_eq!(both(&o, name), 0.0, "{name} before the drop");
+    }
+    assert_eq!(out(&o, "rb2.minStaticSafety"), 1000.0);
+    assert_eq!(out(&o, "whirl"), 0.0);
+    sim.step_to(0.06).unwrap();
+    let o = outputs(&sim);
+    assert!(out(&o, "rb2.contact.peakForce") > 100.0);
+    assert!(out(&o, "rb2.minStaticSafety") < 1000.0);
+    let ttr = out(&o, "rb2.innerRing.timeToRolling");
+    assert!(ttr > 0.0 && ttr <= 0.04, "{ttr}");
+}
