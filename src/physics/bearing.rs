@@ -649,12 +649,14 @@ pub struct BallBearing {
     powers: &'static HotPowers,
 }
 
-/// `x^0.67` (film speed term), `x^(2/3)` (Eq. 15) and `x^0.55` (Eq. 16), tabulated once.
+/// `x^0.67` (film speed term), `x^(2/3)` (Eq. 15), `x^0.55` (Eq. 16) and `x^(1/3)` (Hertz
+/// pressure ∝ Q^(1/3), reported at every communication point), tabulated once.
 #[derive(Debug, Clone, PartialEq)]
 struct HotPowers {
     film_speed: FixedPow,
     viscous: FixedPow,
     load: FixedPow,
+    cube_root: FixedPow,
 }
 
 impl HotPowers {
@@ -665,6 +667,7 @@ impl HotPowers {
             film_speed: FixedPow::new(0.67),
             viscous: FixedPow::new(2.0 / 3.0),
             load: FixedPow::new(0.55),
+            cube_root: FixedPow::new(1.0 / 3.0),
         })
     }
 }
@@ -841,8 +844,10 @@ impl BallBearing {
     /// Largest Hertz contact pressures `(inner race, outer race)` [Pa] of a ball carrying `q`
     /// [N] (DESIGN §10; [`RaceContact::max_pressure`]).
     pub fn race_pressures(&self, q: f64) -> (f64, f64) {
-        let e = self.effective_modulus;
-        (self.inner.max_pressure(q, e), self.outer.max_pressure(q, e))
+        // p_max ∝ Q^(1/3): the pressures of a 1 N ball, computed once, times ∛Q (tabulated:
+        // relative error below 1e-12).
+        let c = self.powers.cube_root.eval(q.max(0.0));
+        (self.unit_pressures.0 * c, self.unit_pressures.1 * c)
     }
 
     /// Ball load [N] at which the more stressed race contact (the inner one for a deep-groove

@@ -9,7 +9,7 @@
 //! |x| > 1e5 rad — a rotor angle after about a minute at 15 000 rpm — to `std`). Tested against
 //! `std` below:
 //! - [`FixedPow`]: relative error below 1e-12 for every positive normal x and the model's
-//!   exponents (0.55, 0.67, 2/3; measured 5e-13), continuous with a
+//!   exponents (0.55, 0.67, 2/3, and 1/3 for the contact pressures; measured 5e-13), continuous with a
 //!   continuous derivative (a cubic Hermite interpolant of m^p on the mantissa, exact at its 257
 //!   nodes, times an exact power of two per binary exponent);
 //! - [`sin_cos`]: absolute error below 1e-15 for |x| ≤ 1e5 rad (Cody–Waite reduction by π/2 in
@@ -198,7 +198,7 @@ mod tests {
         // The Hermite bound above, 6.1e-13·|p(p−1)(p−2)(p−3)|: 5.3e-13 for p = 0.55, 4e-13 for
         // 0.67 and 2/3, 2.6e-13 for 1.5, 9e-14 for −0.067 (and 0 for p = 0); 1e-12 leaves room
         // for the round-off of the tables' own powf values (~1e-16).
-        for p in [0.55, 0.67, 2.0 / 3.0, 1.5, -0.067, 0.0] {
+        for p in [0.55, 0.67, 2.0 / 3.0, 1.0 / 3.0, 1.5, -0.067, 0.0] {
             let f = FixedPow::new(p);
             let mut worst = 0.0_f64;
             for x in samples(1e-17, 1e17, 20_001) {
