@@ -310,3 +310,18 @@ fn before_the_drop_the_severity_outputs_rest_at_zero_and_start_at_the_drop() {
     let ttr = out(&o, "rb2.innerRing.timeToRolling");
     assert!(ttr > 0.0 && ttr <= 0.04, "{ttr}");
 }
+
+#[test]
+fn a_bearing_parameter_the_physics_refuses_is_named_in_the_error() {
+    // The ring shoulder must stay below the pitch circle (shoulder < ball radius, 2.8 mm):
+    // the parameter range cannot know the ball radius, the bearing check does, and the error
+    // names the parameter the user set.
+    let p = params(&[("bearing.ringShoulderHeight", r(3e-3))]);
+    let e = Simulation::new(&p, None, 0.0).unwrap_err().to_string();
+    assert!(e.contains("bearing.ringShoulderHeight"), "{e}");
+    let p = params(&[
+        ("bearing.ringShoulderHeight", r(1e-3)),
+        ("bearing.cageMass", r(0.02)),
+    ]);
+    assert!(Simulation::new(&p, None, 0.0).is_ok());
+}

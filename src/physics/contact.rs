@@ -7,8 +7,10 @@
 //! - penetration `δ = e_r − c_r` (Eq. 20) with the air gap `c_r = r_i − r_r` (Eq. 22);
 //! - penetration rate `δ̇ = (v_J − v_R)·n`;
 //! - normal force (Eq. 19), in one of two readings ([`ContactDamping`]): Hertz with linear
-//!   damping `F_r = Kδ^1.5 + s(δ/δ_d) Cδ̇` (C in N s/m, the default), or Hunt–Crossley
-//!   `F_r = Kδ^1.5 (1 + 1.5 C δ̇)` (C in s/m, Eq. 19 as printed); in both `F_r = max(0, ·)`, so the
+//!   damping `F_r = Kδ^n + s(δ/δ_d) Cδ̇` (C in N s/m, the default), or Hunt–Crossley
+//!   `F_r = Kδ^n (1 + 1.5 C δ̇)` (C in s/m, Eq. 19 as printed), with n = 1.5 as Eq. (19) prints
+//!   it or n = 1 as Table 1's unit of K (N/m) says ([`ContactSpec::exponent`]; one of the two is
+//!   a misprint, DESIGN §3); in both `F_r = max(0, ·)`, so the
 //!   contact never pulls (Eq. 19's "F_r ≤ 0" case). The linear damper is faded in over the first
 //!   δ_d of penetration by the smoothstep `s(x) = x²(3 − 2x)` (x clamped to [0, 1];
 //!   [`ContactSpec::damping_onset_penetration`], 10 µm by default): a dashpot that acts in full

@@ -125,6 +125,45 @@ fn lubricant(params: &ParamValues) -> Lubricant {
     }
 }
 
+/// The parameter behind each bearing field a physics check may refuse, so that the error names
+/// what the user set.
+const BEARING_FIELD_PARAMETERS: &[(&str, &str)] = &[
+    ("BallBearingSpec.diametral_clearance", "bearing.clearance"),
+    ("BallBearingSpec.damping", "bearing.damping"),
+    ("BallBearingSpec.f0", "bearing.f0"),
+    ("BallBearingSpec.c_t", "bearing.CT"),
+    ("BallBearingSpec.density", "bearing.density"),
+    (
+        "BallBearingSpec.shoulder_height",
+        "bearing.ringShoulderHeight",
+    ),
+    ("BallBearingSpec.cage_mass", "bearing.cageMass"),
+    ("BallBearingSpec.inertia_override", "rbK.innerRing.inertia"),
+    (
+        "BallBearingSpec.friction_smoothing_speed",
+        "bearing.frictionSmoothingSpeed",
+    ),
+    (
+        "BallBearingSpec.damping_onset_deformation",
+        "bearing.dampingOnset",
+    ),
+    (
+        "BallBearingSpec.static_pressure_limit",
+        "bearing.staticPressureLimit",
+    ),
+    ("Lubricant.kinematic_viscosity", "lubricant.viscosity"),
+    ("Lubricant.density", "lubricant.density"),
+    (
+        "Lubricant.pressure_viscosity",
+        "lubricant.pressureViscosity",
+    ),
+    ("Lubricant.film_load_floor", "lubricant.filmLoadFloor"),
+    (
+        "Lubricant.film_speed_regularisation",
+        "lubricant.filmSpeedRegularisation",
+    ),
+];
+
 /// Both retainer bearings (RB1, RB2 of Table 2) with the parameters' data.
 fn ball_bearings(params: &ParamValues) -> Result<[BallBearing; 2], SimError> {
     let lub = lubricant(params);
@@ -133,8 +172,13 @@ fn ball_bearings(params: &ParamValues) -> Result<[BallBearing; 2], SimError> {
         let mut spec = bearing_spec(params, base)?;
         let j = params.real(inertia);
         spec.inertia_override = (j > 0.0).then_some(j);
-        BallBearing::new(&spec, &lub, film)
-            .map_err(|e| SimError::Model(format!("{e} (retainer bearing {})", &inertia[..3])))
+        BallBearing::new(&spec, &lub, film).map_err(|e| {
+            let param = BEARING_FIELD_PARAMETERS
+                .iter()
+                .find(|(field, _)| *field == e.field())
+                .map_or(String::new(), |(_, p)| format!("parameter '{p}': "));
+            SimError::Model(format!("{param}{e} (retainer bearing {})", &inertia[..3]))
+        })
     };
     Ok([
         make(BallBearingSpec::rb1(), "rb1.innerRing.inertia")?,
