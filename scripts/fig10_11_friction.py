@@ -7,8 +7,9 @@ Usage: fig10_11_friction.py [--fmu FMU] [--out DIR] [--quick] [--stop-time S] [-
                             [--fast-rpm RPM]
 
 Writes DIR/fig10_coulomb.png, DIR/fig11_combined.png, DIR/orbits.csv (time, RB2 rotor and
-housing x, y per case), DIR/summary.csv (per case: peak RB2 displacement and its time, the whirl
-indicator of rotordrop_fmu.orbit_metrics, peak contact force) and DIR/summary.json (also the
+housing x, y per case), DIR/summary.csv (per case: peak RB2 displacement and its time, the FMU's
+whirl verdict -- its Boolean output `whirl` and the rbK.whirl.* parts, read by
+rotordrop_fmu.orbit_metrics --, peak contact force) and DIR/summary.json (also the
 Coulomb/combined peak ratio per mu and the smallest whirling mu per model).
 
 Mechanism check (not in the paper; off with --quick or --fast-rpm 0): the Coulomb cases mu = 0.15
@@ -58,7 +59,7 @@ def main(argv=None):
             m = rf.orbit_metrics(r)
             summary.append({"model": model, "mu": mu, **m})
             print(f"fig10_11: {model:8s} mu={mu:.2f}: peak {m['peak_disp_um']:.0f} um at {m['peak_time_s']:.3f} s, "
-                  f"precession {m['precession_rev']:+.2f} rev, contact {m['contact_fraction']:.2f}, whirl={m['whirl']}")
+                  f"backward {m['backward_rev']:+.2f} rev, contact {m['contact_fraction']:.2f}, whirl={m['whirl']}")
     rf.write_rows(os.path.join(args.out, "summary.csv"), summary)
     cols = {"time": runs[(MODELS[0], mus[0])]["time"]}
     for (model, mu), r in runs.items():
@@ -105,7 +106,7 @@ def main(argv=None):
             m = rf.orbit_metrics(r)
             fast.append({"model": "coulomb", "mu": mu, "rpm": fast_rpm, **m})
             print(f"fig10_11: {fast_rpm:.0f} rpm, coulomb mu={mu:.2f}: peak {m['peak_disp_um']:.0f} um, "
-                  f"precession {m['precession_rev']:+.2f} rev, contact {m['contact_fraction']:.2f}, whirl={m['whirl']}")
+                  f"backward {m['backward_rev']:+.2f} rev, contact {m['contact_fraction']:.2f}, whirl={m['whirl']}")
             rf.gap_circle(ax)
             ax.plot(1e6 * r["rb2.rotor.x"], 1e6 * r["rb2.rotor.y"], lw=0.5, label="rotor")
             ax.plot(1e6 * r["rb2.housing.x"], 1e6 * r["rb2.housing.y"], "r", lw=1.2, label="support")

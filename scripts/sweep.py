@@ -13,14 +13,15 @@ speed ~ U(min, max of --rpm), from a seeded generator (reproducible).
 Runs on a dask LocalCluster of --workers single-threaded worker processes by default, or on an
 existing cluster (--scheduler tcp://host:8786; the FMU path must then be readable on the workers:
 a shared file system). --serial runs the same cases in this process without dask (the reference
-the tests compare against). Each task loads the FMU itself (rotordrop_fmu.runner extracts it once
-per worker process; the module is shipped to the workers with Client.upload_file); a failed case
-becomes a row with its error and does not stop the others. A tqdm progress bar counts finished
-cases.
+the tests compare against). Each task loads the FMU itself (rotordrop_fmu.run_cases: the runner
+extracts it once per worker process; the module is shipped to a remote cluster's workers with
+Client.upload_file); a failed case becomes a row with its error and does not stop the others. A
+tqdm progress bar counts finished cases.
 
 Writes DIR/sweep.csv (one row per case: its parameters, peak RB2 displacement and its time, peak
-contact force, the whirl indicator and its parts, error, wall time) and DIR/whirl_map.png (peak
-displacement over mu x clearance, whirl marked), and prints the wall time.
+contact force, the FMU's whirl verdict (output `whirl`) and its parts, the FMU's severity outputs,
+error, wall time) and DIR/whirl_map.png (peak displacement over mu x clearance, whirl marked), and
+prints the wall time. For whirl onset over mu x speed / ring inertia / f0 see whirl_map.py.
 """
 import argparse
 import itertools
@@ -72,66 +73,15 @@ def rf_value(text):
         return text
 
 
-def task(fmu_path, case, stop_time, output_interval):
-    """One case on a worker: returns its result row (never raises)."""
-    import time as _t
-
-    import rotordrop_fmu
-
-    params = {k: v for k, v in case.items() if k != "case"}
-    t0 = _t.perf_counter()
-    row = rotordrop_fmu.run_case(fmu_path, params, stop_time=stop_time, output_interval=output_interval)
-    row["case"] = case["case"]
-    row["wall_s"] = _t.perf_counter() - t0
-    return row
-
-
-def _add_path(d):
-    if d not in sys.path:
-        sys.path.insert(0, d)
-
-
 def run_serial(fmu, cases, stop_time, output_interval, progress=True):
-    from tqdm import tqdm
-
-    return [task(fmu, c, stop_time, output_interval) for c in tqdm(cases, disable=not progress, desc="cases")]
+    """The cases in this process, no dask (rotordrop_fmu.run_cases, serial)."""
+    return rf.run_cases(fmu, cases, stop_time, output_interval, serial=True, progress=progress)
 
 
 def run_dask(fmu, cases, stop_time, output_interval, workers=2, scheduler=None, progress=True):
-    from dask.distributed import Client, LocalCluster, as_completed
-    from tqdm import tqdm
-
-    cluster = None
-    if scheduler:
-        client = Client(scheduler)
-    else:
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=40)
-        client = Client(cluster)
-    try:
-        if scheduler:
-            # a remote cluster: ship the shared helpers (and paper_drop.parse_value they import)
-            for f in ("paper_drop.py", "rotordrop_fmu.py", "sweep.py"):
-                client.upload_file(os.path.join(HERE, f))
-        else:
-            # local workers read them from here (upload_file would also reload them in this
-            # process, where the LocalCluster's scheduler runs)
-            client.run(_add_path, HERE)
-        fmu = os.path.abspath(fmu)
-        futures = [client.submit(task, fmu, c, stop_time, output_interval, pure=False) for c in cases]
-        rows = {}
-        for fut in tqdm(as_completed(futures), total=len(futures), disable=not progress, desc="cases"):
-            try:
-                r = fut.result()
-            except Exception as e:  # a worker died: keep the case with its error
-                idx = futures.index(fut)
-                r = {**cases[idx], "error": f"{type(e).__name__}: {e}"}
-            rows[r["case"]] = r
-        return [rows[c["case"]] for c in cases]
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+    """The cases on a dask LocalCluster of `workers` processes or on `scheduler` (rotordrop_fmu.run_cases)."""
+    return rf.run_cases(fmu, cases, stop_time, output_interval, workers=workers, scheduler=scheduler,
+                        progress=progress)
 
 
 def whirl_map(rows, path):
@@ -172,9 +122,7 @@ def whirl_map(rows, path):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     rf.add_common_args(ap, "sweep")
-    ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--scheduler", default=None)
-    ap.add_argument("--serial", action="store_true")
+    rf.add_engine_args(ap)
     ap.add_argument("--mu", default="0.15,0.25,0.35,0.45,0.55")
     ap.add_argument("--clearance", default="zero,C2,normal,C3")
     ap.add_argument("--rpm", default="15000")
@@ -183,13 +131,13 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--stop-time", type=float, default=None, help="default 0.1 s (--quick: 0.02 s)")
     ap.add_argument("--output-step", type=float, default=1e-4)
-    ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
     if args.quick:
         args.mu = "0.15,0.45" if args.mu == ap.get_default("mu") else args.mu
         args.clearance = "zero,C3" if args.clearance == ap.get_default("clearance") else args.clearance
     stop = args.stop_time or (0.02 if args.quick else 0.1)
     cases = build_cases(args)
+    rf.preflight(args.fmu)
     os.makedirs(args.out, exist_ok=True)
     t0 = time.perf_counter()
     if args.serial:
@@ -208,4 +156,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(rf.main_guard("sweep", main))
