@@ -401,7 +401,7 @@ class Engine:
             # import rotordrop_fmu from here (upload_file would also re-import it in this process,
             # where the LocalCluster's scheduler runs)
             self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                        dashboard_address=None, silence_logs=logging.ERROR)
+                                        dashboard_address=None, silence_logs=logging.CRITICAL)
             self.client = Client(self.cluster)
         return self
 

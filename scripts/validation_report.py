@@ -3,15 +3,23 @@
 with each paper claim of DESIGN §6 next to RotorDrop's numbers, and the figures.
 
 Usage: validation_report.py [--fmu FMU] [--rotordrop PATH] [--out DIR] [--quick]
+                            [--workers N] [--whirl-map DIR] [--sensitivity DIR]
 
 Writes DIR/README.md and, under DIR/, the outputs of fig6_modes, fig7_8_deceleration,
 fig9_critical_speed_map, fig10_11_friction (mu extended past the paper's 0.45 to locate
-RotorDrop's own whirl threshold) and fig12_clearance. Verdicts are computed from the numbers;
-nothing is tuned to agree with the paper.
+RotorDrop's own whirl threshold), fig12_clearance, whirl_map (the Figs. 10/11 row states from it
+under which documented inputs the paper's whirl bracket holds) and sensitivity (a section with its
+ranked chart and tables), and a row comparing the two readings of Eq. (19) (K = 5e8 as N/m^1.5,
+contact.exponent = 1.5, the default, and as N/m, contact.exponent = 1.0). --whirl-map DIR /
+--sensitivity DIR read an earlier run's whirl_map.json / sensitivity.json from DIR instead of
+running it (its figures are linked from there). whirl_map and sensitivity run on a dask
+LocalCluster of --workers processes (--quick: serially, in their --quick form). Verdicts are
+computed from the numbers; nothing is tuned to agree with the paper.
 """
 import argparse
 import json
 import os
+import shutil
 import sys
 import time
 
@@ -22,6 +30,8 @@ import fig7_8_deceleration  # noqa: E402
 import fig9_critical_speed_map  # noqa: E402
 import fig10_11_friction  # noqa: E402
 import fig12_clearance  # noqa: E402
+import sensitivity  # noqa: E402
+import whirl_map  # noqa: E402
 
 TABLE1 = {"rotor.mass": 54.1, "rotor.Ip": 0.07, "rotor.Id": 7.41}
 TABLE3 = {"rotor.freeFree.f1": 193.5, "rotor.freeFree.f2": 414.0, "rotor.freeFree.f3": 790.7, "rotor.freeFree.f4": 1341.1}
@@ -40,10 +50,119 @@ def yes(ok):
     return "yes" if ok else "**no**"
 
 
+def imported(src, out, name, marker):
+    """--whirl-map / --sensitivity: an earlier run's folder, copied to out/name (unless it is that
+    folder) so that the report's relative links work; None when not given."""
+    if not src:
+        return None
+    if not os.path.isfile(os.path.join(src, marker)):
+        raise FileNotFoundError(f"{os.path.join(src, marker)} not found")
+    dst = os.path.join(out, name)
+    if os.path.abspath(src) != os.path.abspath(dst):
+        shutil.copytree(src, dst, dirs_exist_ok=True)
+    return dst
+
+
+def rel(d, f):
+    return os.path.join(os.path.basename(os.path.normpath(d)), f)
+
+
+CONTACT_READING = {"N/m^1.5": {"contact.exponent": 1.5, "contact.stiffness": 5e8},
+                   "N/m": {"contact.exponent": 1.0, "contact.stiffness": 5e8}}
+READING_OUTPUTS = ["rb2.contact.peakForce", "rb2.contact.peakPenetration", "rb2.orbit.max"]
+
+
+def contact_reading(fmu, stop=None):
+    """The paper's drop with Eq. (19)'s K = 5e8 read as N/m^1.5 (exponent 1.5, the default) and as
+    N/m (exponent 1.0): RB2 peak contact force, peak penetration, largest orbit (the FMU's outputs)."""
+    run = rf.runner(fmu)
+    gap = run.default("contact.airGap")
+    res = {"stop_time": stop if stop is not None else float(run.md.defaultExperiment.stopTime), "air_gap_m": gap}
+    for name, params in CONTACT_READING.items():
+        r = run.run(params, stop_time=stop, output_interval=1e-4, outputs=READING_OUTPUTS)
+        res[name] = {n: float(r[n][-1]) for n in READING_OUTPUTS}
+    return res
+
+
+def contact_reading_row(res):
+    gap = res["air_gap_m"]
+
+    def text(name):
+        v = res[name]
+        return (f"{name}: peak force {v['rb2.contact.peakForce']:.0f} N, peak penetration "
+                f"{1e6 * v['rb2.contact.peakPenetration']:.1f} µm, largest orbit {1e6 * v['rb2.orbit.max']:.0f} µm")
+
+    def share(name):
+        v = res[name]
+        beyond = v["rb2.orbit.max"] - gap
+        return 100.0 * v["rb2.contact.peakPenetration"] / beyond if beyond > 0 else float("nan")
+
+    # the paper's remark holds for a reading when the penetration is less than half the excursion
+    ok = {name: share(name) < 50.0 for name in CONTACT_READING}
+    return ("Eq. (19) reading: K = 5e8 as N/m^1.5 (contact.exponent 1.5, default) vs N/m (1.0), RB2, "
+            f"{res['stop_time']:g} s",
+            "Table 1: K in N/m; Eq. (19): δ^1.5; orbits leave the circle by the elastic support",
+            text("N/m^1.5") + " / " + text("N/m"),
+            ", ".join(f"{name}: {yes(v)}" for name, v in ok.items()),
+            f"peak penetration / (largest orbit - {1e6 * gap:.0f} µm air gap): {share('N/m^1.5'):.0f} % with N/m^1.5, "
+            f"{share('N/m'):.0f} % with N/m; the rest is the inner ring on its balls and the housing on its support. "
+            + ("Read as N/m^1.5 the contact is soft and the penetration is most of the orbit's excursion beyond the gap, "
+               "which contradicts the paper's explanation of its orbits; read as N/m (close to a line-contact estimate, "
+               "~9e8 N/m) the excursion is the elastic support's, as the paper says. "
+               if (not ok["N/m^1.5"] and ok["N/m"]) else "")
+            + "The default stays Eq. (19) as printed (DESIGN §3).")
+
+
+def whirl_map_row(wm, jbb):
+    """The Figs. 10/11 bracket (no whirl at 0.35, whirl at 0.45, 15 000 rpm) against the whirl map."""
+    d = wm["defaults"]
+    at_default = next((r for r in wm.get("rows", []) if abs(r["speed_rpm"] - d["speed_rpm"]) < 1e-6), None)
+    first = at_default["smallest_whirling_mu"] if at_default else None
+    holds_default = bool(at_default and at_default["bracket"])
+    where = wm["bracket"]["statement"] or "no grid with mu = 0.45 was run"
+    keys = {"rows": "speed_rpm", "inertia_rows": "inertia_scale", "f0_rows": "f0"}
+    ragged = [f"{k} = {r[k]:g}: onset {r['smallest_whirling_mu']:g}, no whirl at "
+              + ", ".join(f"{m:g}" for m in wm["mu"] if m > r["smallest_whirling_mu"] and m not in r["whirling_mu"])
+              for lst, k in keys.items() for r in wm.get(lst, []) if not r["monotone"]]
+    return ("Figs. 10/11 bracket (no whirl at mu 0.35, whirl at 0.45, 15 000 rpm): under which documented inputs",
+            "holds at the paper's inputs",
+            where,
+            yes(holds_default),
+            f"whirl map, {wm['stop_time']:g} s drops, mu {min(wm['mu']):g}-{max(wm['mu']):g} "
+            f"(whirl_map/whirl_map.png; rows: speed.initial; J = s x J_bb,c on both rings at "
+            f"{wm['paper_bracket']['speed_rpm']:.0f} rpm, J_bb,c = {jbb:.3g} kg m2 at RB2; bearing.f0). At the defaults "
+            f"({d['speed_rpm']:.0f} rpm, s = 1, f0 = {d['f0']:g}) the smallest whirling mu is "
+            + (f"{first:g}" if first is not None else f"none up to {max(wm['mu']):g}")
+            + ". " + (f"Near the boundary the onset is not monotone in mu ({'; '.join(ragged)}). " if ragged else "")
+            + "The defaults are not moved to the bracket: the ring geometry, cage and f0 that would put it there are "
+              "not in the paper.")
+
+
+def sensitivity_section(sa, sa_dir, out):
+    """The sensitivity section: ranked Morris chart, Sobol chart, and sensitivity.py's tables."""
+    lines = ["", "## Sensitivity of the drop-severity metrics (SALib)", "",
+             f"`scripts/sensitivity.py`: Morris screening of {len(sa['inputs'])} inputs the paper does not fix, "
+             f"then Sobol indices for the {len(sa.get('sobol_setup', {}).get('inputs', []))} leading ones by mu* of "
+             f"{sa['main_metric']}; {sa['stop_time']:g} s drops, seed {sa['seed']}. Ranges and their reasons: the "
+             "script's docstring. Whirl metric: " + sa["whirl_metric"] + ".", ""]
+    for title, f in (("Morris mu* per metric, ranked", "morris.png"), ("Sobol indices", "sobol.png")):
+        if os.path.exists(os.path.join(sa_dir, f)):
+            lines += [f"![{title}]({rel(sa_dir, f)})", ""]
+    md = os.path.join(sa_dir, "sensitivity.md")
+    if os.path.exists(md):
+        with open(md) as fh:
+            lines += [fh.read(), ""]
+    return lines
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     rf.add_common_args(ap, "report")
     ap.add_argument("--rotordrop", default=os.path.join(rf.REPO, "target", "release", "rotordrop"))
+    ap.add_argument("--workers", type=int, default=2, help="LocalCluster workers of whirl_map and sensitivity")
+    ap.add_argument("--whirl-map", default=None, metavar="DIR", help="read whirl_map.json from DIR instead of running it")
+    ap.add_argument("--sensitivity", default=None, metavar="DIR",
+                    help="read sensitivity.json from DIR instead of running it")
     args = ap.parse_args(argv)
     out = args.out
     os.makedirs(out, exist_ok=True)
@@ -62,6 +181,18 @@ def main(argv=None):
     mus = "0.15,0.45" if args.quick else "0.15,0.25,0.35,0.45,0.6,0.8"
     step("fig10_11", fig10_11_friction.main, ["--fmu", args.fmu, "--out", os.path.join(out, "fig10_11"), "--mu", mus] + q)
     step("fig12", fig12_clearance.main, ["--fmu", args.fmu, "--out", os.path.join(out, "fig12")] + q)
+    engine = ["--serial"] if args.quick else ["--workers", str(args.workers)]
+    wm_dir = imported(args.whirl_map, out, "whirl_map", "whirl_map.json")
+    if wm_dir is None:
+        wm_dir = os.path.join(out, "whirl_map")
+        step("whirl_map", whirl_map.main, ["--fmu", args.fmu, "--out", wm_dir, "--no-progress"] + engine + q)
+    sa_dir = imported(args.sensitivity, out, "sensitivity", "sensitivity.json")
+    if sa_dir is None:
+        sa_dir = os.path.join(out, "sensitivity")
+        step("sensitivity", sensitivity.main, ["--fmu", args.fmu, "--out", sa_dir, "--no-progress"] + engine + q)
+    t0 = time.perf_counter()
+    reading = contact_reading(args.fmu, stop=0.03 if args.quick else None)
+    walls["contact_reading"] = time.perf_counter() - t0
 
     run = rf.runner(args.fmu)
     calc = run.calculated()
@@ -71,6 +202,8 @@ def main(argv=None):
     s9 = load(os.path.join(out, "fig9", "summary.json"))
     s10 = load(os.path.join(out, "fig10_11", "summary.json"))
     s12 = load(os.path.join(out, "fig12", "summary.json"))
+    wm = load(os.path.join(wm_dir, "whirl_map.json"))
+    sa = load(os.path.join(sa_dir, "sensitivity.json"))
 
     rows = []  # claim, paper, rotordrop, agrees, comment
     for k, v in TABLE1.items():
@@ -109,17 +242,17 @@ def main(argv=None):
     w45 = " / ".join(f"{m}: {'whirl' if c['whirl'] else 'no whirl'}, peak {c['peak_disp_um']:.0f} µm at {c['peak_time_s']:.3f} s, "
                      f"backward {c['backward_rev']:+.2f} rev" for m, c in at45.items())
     ok45 = all(c["whirl"] for c in at45.values()) and bool(at45)
+    jbb = run.calculated(names=rf.COMBINED_INERTIA)["rb2.innerRing.combinedInertia"]
     rows.append(("Figs. 10/11: whirl at mu = 0.45, peak after ~0.08 s", "whirl, peak > 0.08 s", w45 or "not run", yes(ok45),
                  "" if ok45 else f"RotorDrop's first whirling mu (tested up to {max(s10['mus'])}): "
-                 f"Coulomb {first.get('coulomb')}, combined {first.get('combined')}. No bug found (Eqs. 14-24 hand-checked: "
-                 "T1 = 0.40 N m, J_bb,c = 5.95e-5 kg m2 at RB2). The whirl is decided at the first impact: the inner ring "
-                 "spins up within it and its angular momentum J_bb,c*omega/r_i (about 2.7 N s at RB2) is the backward "
-                 "friction impulse the journal gets; at 15 000 rpm that carries it to about 145 deg up the ring, short of "
-                 "the top, and it falls back and bounces. About 20 % more J_bb,c*omega (17.5 krpm, or a ring 1.2x heavier) "
-                 "and it rolls over the top into backward whirl, with the threshold then in the paper's 0.35-0.45 bracket. "
-                 "The paper gives no ring geometry, but its 'more than 21 %' for the balls' share of Eq. (18) implies a ring "
-                 "no heavier than ours (17 %), so a heavier ring is not the explanation; f0 (0.7-2), seals, housing mass, "
-                 "friction regularisation, contact damping reading and film were all tried and do not make it whirl."))
+                 f"Coulomb {first.get('coulomb')}, combined {first.get('combined')}; under which inputs the paper's "
+                 "bracket holds: next row (whirl map). No bug found (Eqs. 14-24 hand-checked). The whirl is decided at "
+                 "the first impact: the inner ring spins up within it and its angular momentum J_bb,c*omega/r_i "
+                 f"(J_bb,c = {jbb:.3g} kg m2 at RB2, computed from the ring geometry) is the backward friction impulse "
+                 "the journal gets; too little of it and the journal falls back short of the top of the ring and bounces. "
+                 "The paper gives no ring geometry; its 'more than 21 %' for the balls' share of Eq. (18) implies a ring "
+                 "no heavier than ours (17 %)."))
+    rows.append(whirl_map_row(wm, jbb))
     fast = s10.get("fast") or []
     if fast:
         by_mu = {c["mu"]: c for c in fast}
@@ -192,17 +325,19 @@ def main(argv=None):
                  ", ".join(f"{c}: {pk[c]:.0f} N" for c in order) + f" ({pct(pk['C3'], pk['zero']):+.1f} % zero→C3)",
                  yes(mono and pk["C3"] > pk["zero"]), ""))
 
+    rows.append(contact_reading_row(reading))
+
     lines = ["# RotorDrop validation against Kärkkäinen, Sopanen, Mikkola (2007)", "",
              f"Generated by `scripts/validation_report.py{' --quick' if args.quick else ''}` from `{args.fmu}` "
              f"on {time.strftime('%Y-%m-%d %H:%M')}. Wall times [s]: "
              + ", ".join(f"{k} {v:.1f}" for k, v in walls.items()) + ".", "",
              "Whirl verdict: the FMU's Boolean output `whirl` (ours; the paper gives none), from the simulation's "
              "metrics module: either bearing's journal precesses backward (against the spin, relative to its inner "
-             "ring) by at least metrics.whirlRevolutions (default 1) net revolution since the drop, and the contact "
-             "point has visited all 12 30° sectors of the ring while in contact; the angle is taken only where the "
-             "eccentricity is at least metrics.whirlEccentricity of the gap (near the ring centre the angle is noise). "
-             "'backward' is that net count [rev] of the bearing that precesses most, 'contact' its in-contact fraction "
-             "since the drop.", "",
+             f"ring) by at least metrics.whirlRevolutions = {wm['defaults'].get('metrics.whirlRevolutions')} net "
+             "revolution since the drop, and the contact point has visited all 12 30° sectors of the ring while in "
+             "contact; the angle is taken only where the eccentricity is at least metrics.whirlEccentricity of the "
+             "gap (near the ring centre the angle is noise). 'backward' is that net count [rev] of the bearing that "
+             "precesses most, 'contact' its in-contact fraction since the drop.", "",
              "| Claim (DESIGN §6 / paper) | Paper | RotorDrop | Agrees | Why, where not |", "|---|---|---|---|---|"]
     for r in rows:
         lines.append("| " + " | ".join(str(x).replace("|", "/") for x in r) + " |")
@@ -212,6 +347,7 @@ def main(argv=None):
             ("Fig. 9 critical speed map", "fig9/fig9_critical_speed_map.png"),
             ("Fig. 10 Coulomb", "fig10_11/fig10_coulomb.png"), ("Fig. 11 combined", "fig10_11/fig11_combined.png"),
             ("Whirl mechanism check", "fig10_11/fig10_fast.png"),
+            ("Whirl onset maps (mu x speed, ring inertia, f0)", rel(wm_dir, "whirl_map.png")),
             ("Fig. 12 contact force", "fig12/fig12_contact_force.png"), ("Fig. 12 force vs time", "fig12/force_time.png")]
     for title, p in figs:
         if os.path.exists(os.path.join(out, p)):
@@ -225,6 +361,7 @@ def main(argv=None):
     for c in cases:
         lines.append(f"| {c['model']} | {c['mu']:g} | {c['peak_disp_um']:.0f} | {c['peak_time_s']:.3f} | "
                      f"{c['backward_rev']:+.2f} | {c['contact_fraction']:.2f} | {c['whirl']} |")
+    lines += sensitivity_section(sa, sa_dir, out)
     lines += ["", f"Deceleration case: {s78['rotor']}, {s78['initial_hz']:.1f} → {s78['final_hz']:.1f} Hz in "
               f"{s78['stop_time_s']:.2f} s simulated, {s78['wall_s']:.1f} s wall ({s78['method']}, output step "
               f"{s78['output_step_s']:g} s).", ""]
