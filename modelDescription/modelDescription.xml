@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{722b2092-9210-4674-fb7c-982d39ca7897}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{af805baa-e2e8-405f-fdba-d806ffe395c0}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -322,7 +322,7 @@
       <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="metrics.whirlRevolutions" valueReference="49" description="net backward revolutions of the journal about the ring centre, with every sector of the ring touched in contact, that make a whirl" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="metrics.whirlRevolutions" valueReference="49" description="backward run of the journal&apos;s precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="1000" start="1"/>
     </ScalarVariable>
     <!-- index 51 -->
@@ -606,7 +606,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="rb1.race.inner.pressure" valueReference="120" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b) with a, b from Eqs. (6)-(10) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.race.inner.pressure" valueReference="120" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper&apos;s fits of Eqs. (7) and (10) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <!-- index 122 -->
@@ -622,7 +622,7 @@
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="rb1.staticSafety" valueReference="124" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the races dent permanently at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.staticSafety" valueReference="124" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 126 -->
@@ -670,7 +670,7 @@
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="rb1.whirl.backwardRevolutions" valueReference="136" description="net backward revolutions of the journal about the ring centre since the drop (angle taken only beyond metrics.whirlEccentricity of the gap; negative: net forward) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.whirl.backwardRevolutions" valueReference="136" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop: how far its angle has fallen behind its forward-most value, in revolutions (angle taken only beyond metrics.whirlEccentricity of the gap) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 138 -->
@@ -678,7 +678,7 @@
       <Real/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="rb1.whirl.coverage" valueReference="138" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it went round the ring in contact, which needs a whirl to pass the top) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.whirl.coverage" valueReference="138" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 140 -->
@@ -698,7 +698,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="rb2.race.inner.pressure" valueReference="143" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b) with a, b from Eqs. (6)-(10) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.race.inner.pressure" valueReference="143" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper&apos;s fits of Eqs. (7) and (10) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <!-- index 145 -->
@@ -714,7 +714,7 @@
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="rb2.staticSafety" valueReference="147" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the races dent permanently at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.staticSafety" valueReference="147" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 149 -->
@@ -762,7 +762,7 @@
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="rb2.whirl.backwardRevolutions" valueReference="159" description="net backward revolutions of the journal about the ring centre since the drop (angle taken only beyond metrics.whirlEccentricity of the gap; negative: net forward) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.whirl.backwardRevolutions" valueReference="159" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop: how far its angle has fallen behind its forward-most value, in revolutions (angle taken only beyond metrics.whirlEccentricity of the gap) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 161 -->
@@ -770,7 +770,7 @@
       <Real/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="rb2.whirl.coverage" valueReference="161" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it went round the ring in contact, which needs a whirl to pass the top) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.whirl.coverage" valueReference="161" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 163 -->
@@ -782,7 +782,7 @@
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="whirl" valueReference="164" description="true once either retainer bearing whirls backward: at least metrics.whirlRevolutions net backward revolutions of the journal with every sector of the ring touched in contact" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="whirl" valueReference="164" description="true once either retainer bearing whirls backward: its whirl.backwardRevolutions (the largest backward run of the journal&apos;s precession about the ring centre) has reached metrics.whirlRevolutions" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>

@@ -325,3 +325,33 @@ fn a_bearing_parameter_the_physics_refuses_is_named_in_the_error() {
     ]);
     assert!(Simulation::new(&p, None, 0.0).is_ok());
 }
+
+#[test]
+fn the_fmu_whirl_output_flags_a_real_backward_whirl_and_not_a_rub() {
+    // At 17 500 rpm the ring's spin-up gives the journal enough backward impulse to roll over
+    // the top (dynamics.rs, more_ring_angular_momentum_...): μ = 0.5 whirls backward at about
+    // 33 Hz (1.3 rev in the last 40 ms, more since the drop), μ = 0.15 only rubs. The since-drop
+    // outputs must say so: `whirl` set, a backward run of over a revolution at a bearing, and
+    // for the rub neither.
+    let speed = 17_500.0 * std::f64::consts::PI / 30.0;
+    for (mu, whirls) in [(0.5, true), (0.15, false)] {
+        let p = params(&[("speed.initial", r(speed)), ("friction.mu", r(mu))]);
+        let mut sim = Simulation::new(&p, None, 0.0).unwrap();
+        sim.step_to(0.1).unwrap();
+        let o = outputs(&sim);
+        let revs =
+            out(&o, "rb1.whirl.backwardRevolutions").max(out(&o, "rb2.whirl.backwardRevolutions"));
+        println!(
+            "17 500 rpm, mu = {mu}: whirl {}, backward run {revs:.2} rev, contact {:.0} %, coverage {:.0} %",
+            out(&o, "whirl"),
+            100.0 * out(&o, "rb2.whirl.contactFraction"),
+            100.0 * out(&o, "rb2.whirl.coverage")
+        );
+        assert_eq!(out(&o, "whirl") == 1.0, whirls, "mu = {mu}");
+        if whirls {
+            assert!(revs >= 1.5, "{revs}");
+        } else {
+            assert!(revs < 0.8, "{revs}");
+        }
+    }
+}

@@ -842,6 +842,24 @@ mod tests {
     }
 
     #[test]
+    fn dopri_offers_every_accepted_state_once_and_never_a_rejected_trial() {
+        // The Hertz bounce rejects steps at every impact: the system must still see each
+        // accepted state (and only those) in time order, with the evaluation it recorded at it,
+        // across 1000 advance calls (each restarts at an already accepted state).
+        let mut sys = super::super::test_problems::Recorder::new(HertzBounce::new());
+        let (atol, settings) = hertz_settings();
+        let mut m = DormandPrince::new(&atol, settings).unwrap();
+        let (mut t, mut y) = (0.0, vec![0.01, 0.0]);
+        for c in 1..=1000 {
+            m.advance(&mut sys, &mut t, &mut y, c as f64 * 1e-3)
+                .unwrap();
+        }
+        let st = m.stats();
+        assert!(st.rejected > 10, "no rejections: nothing tested ({st:?})");
+        sys.check(t, &y, st.steps);
+    }
+
+    #[test]
     fn dopri_bounces_on_hertz_contact_with_small_energy_drift_and_rejects_only_at_impacts() {
         let (bounces, st, drift) = hertz_run(1.0);
         let (bounces_fine, st_fine, drift_fine) = hertz_run(0.01);

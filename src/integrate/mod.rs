@@ -329,6 +329,79 @@ pub(crate) mod test_problems {
     use super::OdeSystem;
     use nalgebra::Complex;
 
+    /// Wraps a system and records what the integrator tells it: every `rhs_recorded` call and
+    /// every `accept`, and checks at each `accept` that the last recorded evaluation was at
+    /// exactly that state (bits), as [`OdeSystem::accept`] promises.
+    pub struct Recorder<S> {
+        pub inner: S,
+        pub last_recorded: Option<(f64, Vec<f64>)>,
+        pub accepted: Vec<(f64, Vec<f64>)>,
+    }
+
+    impl<S: OdeSystem> Recorder<S> {
+        pub fn new(inner: S) -> Self {
+            Self {
+                inner,
+                last_recorded: None,
+                accepted: Vec::new(),
+            }
+        }
+
+        /// Checks the record after a run whose final state is `(t, y)` and that took `steps`
+        /// accepted steps: times non-decreasing, a repeat only of the identical state (the
+        /// restart of an `advance` call), one distinct accepted state per step plus the start,
+        /// and the final state among them.
+        pub fn check(&self, t: f64, y: &[f64], steps: u64) {
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            let mut distinct = 0u64;
+            for w in self.accepted.windows(2) {
+                assert!(
+                    w[1].0 >= w[0].0,
+                    "accept times go back: {} then {}",
+                    w[0].0,
+                    w[1].0
+                );
+                if w[1].0 == w[0].0 {
+                    assert_eq!(bits(&w[1].1), bits(&w[0].1), "two states at t = {}", w[0].0);
+                } else {
+                    distinct += 1;
+                }
+            }
+            assert_eq!(distinct + 1, steps + 1, "distinct accepted states vs steps");
+            let last = self.accepted.last().expect("something accepted");
+            assert_eq!(last.0, t);
+            assert_eq!(bits(&last.1), bits(y));
+        }
+    }
+
+    impl<S: OdeSystem> OdeSystem for Recorder<S> {
+        fn dim(&self) -> usize {
+            self.inner.dim()
+        }
+        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+            self.inner.rhs(t, y, dy)
+        }
+        fn rhs_recorded(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+            self.last_recorded = Some((t, y.to_vec()));
+            self.inner.rhs(t, y, dy)
+        }
+        fn accept(&mut self, t: f64, y: &[f64]) {
+            let (rt, ry) = self
+                .last_recorded
+                .as_ref()
+                .expect("accept without rhs_recorded");
+            assert_eq!(*rt, t, "accept at a time that was not recorded");
+            assert!(
+                ry.iter().zip(y).all(|(a, b)| a.to_bits() == b.to_bits()),
+                "accept of a state that was not recorded"
+            );
+            self.accepted.push((t, y.to_vec()));
+        }
+        fn oscillators(&self) -> Option<super::Oscillators<'_>> {
+            self.inner.oscillators()
+        }
+    }
+
     /// Damped harmonic oscillator ẍ + 2ζωẋ + ω²x = 0, y = [x, ẋ].
     pub struct DampedOscillator {
         pub omega: f64,

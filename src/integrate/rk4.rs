@@ -918,6 +918,41 @@ mod tests {
     }
 
     #[test]
+    fn rk4_and_etdrk4_offer_every_accepted_state_once_with_its_recorded_evaluation() {
+        // Classic and exponential RK4 on irregular end times (grid steps and short off-grid
+        // steps): each step's start state is offered once, so after the run every state but the
+        // last has been seen; one more advance call offers the last one too.
+        for modal in [false, true] {
+            let osc = DampedOscillator {
+                omega: 50.0,
+                zeta: 0.05,
+            };
+            let mut sys = super::super::test_problems::Recorder::new(osc);
+            let mut m = if modal {
+                Rk4::new_modal(2, 1e-3).unwrap()
+            } else {
+                Rk4::new(2, 1e-3).unwrap()
+            };
+            let (mut t, mut y) = (0.0, vec![1.0, 0.0]);
+            for end in [0.0105, 0.02, 0.0333, 0.1] {
+                m.advance(&mut sys, &mut t, &mut y, end).unwrap();
+            }
+            let steps = m.stats().steps;
+            let (t_end, y_end) = (t, y.clone());
+            m.advance(&mut sys, &mut t, &mut y, 0.1005).unwrap();
+            // The state at 0.1 s is the start of the step to 0.1005 s: accepted now.
+            let i = sys
+                .accepted
+                .iter()
+                .position(|(ta, _)| *ta == t_end)
+                .expect("0.1 s offered");
+            assert_eq!(sys.accepted[i].1, y_end);
+            sys.accepted.truncate(i + 1);
+            sys.check(t_end, &y_end, steps);
+        }
+    }
+
+    #[test]
     fn rk4_one_call_and_seven_irregular_on_grid_calls_are_bit_identical() {
         let h = 1e-3;
         let t0 = 0.3;

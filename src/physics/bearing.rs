@@ -1315,7 +1315,7 @@ mod tests {
         // ξ̄ = 1.0003 + 0.5968/27.83 = 1.0217, E′ = 227.47 GPa:
         // a = (6 k̄² ξ̄ Q R/(π E′))^(1/3) = (6·73.51·1.0217·500·2.5248e-3/(π·227.47e9))^(1/3)
         //   = (7.9607e-10 m³)^(1/3) = 9.268e-4 m, b = a/k̄ = 1.0810e-4 m,
-        // p_max = 3Q/(2πab) = 750/(2π·1.0019e-7 m²) = 2.383e9 Pa.
+        // p_max = 3Q/(2πab) = 1500/(2π·1.0019e-7 m²) = 2.383e9 Pa.
         // The rounded inputs carry about 1e-4 relative; the tolerance is 0.1 %.
         let b = dry(&BallBearingSpec::rb1());
         let (a, bb) = b.inner_contact().semi_axes(500.0, b.effective_modulus());
@@ -1342,6 +1342,64 @@ mod tests {
             "{p:e} vs {p_exact:e}"
         );
         assert_eq!(plate.max_pressure(0.0, e_eff), 0.0);
+    }
+
+    /// Complete elliptic integrals K(m), E(m) of parameter m = k² by the arithmetic–geometric
+    /// mean (Abramowitz & Stegun 17.6), to round-off.
+    fn elliptic_k_e(m: f64) -> (f64, f64) {
+        let (mut a, mut b, mut c) = (1.0_f64, (1.0 - m).sqrt(), m.sqrt());
+        let (mut sum, mut pow) = (0.5 * c * c, 0.5);
+        for _ in 0..40 {
+            (a, b, c) = (0.5 * (a + b), (a * b).sqrt(), 0.5 * (a - b));
+            pow *= 2.0;
+            sum += pow * c * c;
+        }
+        let k = PI / (2.0 * a);
+        (k, k * (1.0 - sum))
+    }
+
+    #[test]
+    fn race_pressure_is_exact_hertz_within_the_fits_error_and_consistent_with_eq_6() {
+        // Exact Hertz theory for the RB1 inner race (R_y/R_x from the curvature radii), with no
+        // fitted formula: the ellipticity κ = a/b solves R_y/R_x = (κ²E(m) − K(m))/(K(m) − E(m)),
+        // m = 1 − 1/κ² (bisection; K, E by the AGM, checked at m = 0.5 against the tabulated
+        // 1.854075, 1.350644), and then a = (6κ²E Q R/(πE′))^(1/3), b = a/κ, p = 3Q/(2πab).
+        // For R_y/R_x = 27.8: κ = 8.480 (the fit of Eq. 7 says 8.574), E = 1.02111 (Eq. 10's fit
+        // 1.02174), p = 2.393e9 Pa at 500 N against the model's 2.383e9: the fits of Eqs. (7) and
+        // (10) are good to a few tenths of a per cent here, so the tolerance is 1 %.
+        let (k5, e5) = elliptic_k_e(0.5);
+        assert!((k5 - 1.854_075).abs() < 1e-6 && (e5 - 1.350_644).abs() < 1e-6);
+        let b = dry(&BallBearingSpec::rb1());
+        let race = b.inner_contact();
+        let ratio = race.r_y / race.r_x;
+        let hertz_ratio = |kappa: f64| {
+            let (k, e) = elliptic_k_e(1.0 - 1.0 / (kappa * kappa));
+            (kappa * kappa * e - k) / (k - e)
+        };
+        let (mut lo, mut hi) = (1.0001, 50.0);
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if hertz_ratio(mid) < ratio {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let kappa = 0.5 * (lo + hi);
+        let (_, e) = elliptic_k_e(1.0 - 1.0 / (kappa * kappa));
+        let q = 500.0;
+        let e_eff = b.effective_modulus();
+        let a = (6.0 * kappa * kappa * e * q * race.r / (PI * e_eff)).cbrt();
+        let p_exact = 3.0 * q / (2.0 * PI * a * (a / kappa));
+        let (p, _) = b.race_pressures(q);
+        println!("R_y/R_x = {ratio:.2}: exact kappa = {kappa:.4}, E = {e:.5}, p = {p_exact:.4e} Pa; model {p:.4e} Pa");
+        assert!((p / p_exact - 1.0).abs() < 0.01, "{p} vs {p_exact}");
+        // The semi-axes and Eq. (6)'s stiffness are one theory: the approach δ = (Q/K_c)^(2/3)
+        // equals ζ̄ b²/(2 ξ̄ R) (Hamrock & Brewe's δ with their b eliminated), to round-off.
+        let (_, b_axis) = race.semi_axes(q, e_eff);
+        let delta = (q / race.stiffness).powf(2.0 / 3.0);
+        let from_b = race.zeta * b_axis * b_axis / (2.0 * race.xi * race.r);
+        assert!((delta / from_b - 1.0).abs() < 1e-12, "{delta} vs {from_b}");
     }
 
     #[test]

@@ -17,32 +17,35 @@
 //! - the whirl indicator ([`WhirlTracker`]).
 //!
 //! # The whirl indicator, and why it is built so
-//! Backward whirl is the journal rolling (or rubbing) round the inside of the ring against the
-//! sense of the spin, driven by the friction force at the contact. The indicator follows the
-//! polar angle ψ of the journal relative to the ring centre, `e = r_J − r_R`:
+//! Backward whirl is the journal rolling (or rubbing, or hopping) round the inside of the ring
+//! against the sense of the spin, driven by the friction force at the contact. The indicator
+//! follows the polar angle ψ of the journal relative to the ring centre, `e = r_J − r_R`:
 //! - **Masking near the centre.** ψ is only taken where `|e| ≥ κ c_r` (κ =
-//!   [`MetricSettings::whirl_eccentricity`], 0.5 by default): near the centre the angle is noise,
-//!   and a journal crossing the ring centre turns ψ by about half a turn in one sample, in a
-//!   direction that depends on which side it passes (a bouncing journal read this way once counted
-//!   "+1.1 rev forward"). Increments are taken between consecutive *unmasked* samples by the
-//!   shorter arc. Across a masked stretch the shorter arc is counted only if it is less than a
-//!   quarter turn (a bounce that dips into the disc and comes out on the same side); a larger
-//!   sweep means a pass through or near the centre, whose sense cannot be told (the exit is
-//!   nearly opposite the entry), and it counts nothing — the unbiased choice. Loops of the
-//!   journal about the ring centre inside the disc (the ring's vibration relative to the
-//!   journal) are thereby not counted as revolutions either.
-//! - **The contact criterion is mechanical: the contact point must go round the whole ring in
-//!   contact.** A journal resting on the ring with friction climbs to a friction angle and stays;
-//!   one thrown up by an impact (the paper's drop at 15 000 rpm carries it ~145° up the ring) falls
-//!   back in free flight and lands near the bottom again; bounces drift either way. None of these
-//!   is ever in contact with the *top* of the ring: staying in contact there needs the centripetal
-//!   acceleration of the whirl to exceed gravity, `r ψ̇² > g` (r = c_r + δ), which is what a
-//!   sustained whirl provides and a bounce cannot. So the ring is divided into
-//!   [`WHIRL_SECTORS`] sectors of 30° and the indicator records which sectors the contact point
-//!   (ψ while δ > 0) has visited; the coverage is the fraction visited. A whirl is then: net
-//!   backward precession of at least [`MetricSettings::whirl_revolutions`] revolutions (one by
-//!   default: the journal went round) *and* full coverage. No threshold on the contact time is
-//!   used; the fraction of time in contact is reported beside it.
+//!   [`MetricSettings::whirl_eccentricity`], 0.5 by default): near the centre the angle is noise
+//!   (the ring's own vibration loops the relative position round the centre), and a journal
+//!   crossing the centre turns ψ by about half a turn within a sample or two, in a sense that
+//!   depends on which side it passes (a bouncing journal read this way once counted "+1.1 rev
+//!   forward"). Increments are taken between consecutive *unmasked* samples by the shorter arc,
+//!   also across a masked stretch: a flight that dips into the disc along a chord sweeps less
+//!   than half a turn about the centre, and the shorter arc between where it entered and left
+//!   the disc is that sweep. Only a sweep within 0.1π of a half turn is dropped: that is a pass
+//!   within 0.16 κ c_r of the centre, whose sense cannot be told.
+//! - **A whirl is a backward run of the precession of at least one revolution**
+//!   ([`MetricSettings::whirl_revolutions`]): the most ψ has fallen behind its forward-most value
+//!   since the start (its largest drawdown, so a forward rub before a backward whirl does not
+//!   hide it). No separate contact criterion is needed, because the mechanics leave nothing else
+//!   that could make it: in free flight gravity alone cannot carry the journal round the ring (a
+//!   parabolic arc inside the ring sweeps a large angle about its centre only at the whirl's own
+//!   horizontal speed √(g r) at the top), and in contact the tangential force that turns the
+//!   journal backward is the friction force (it opposes the slip, and points backward while the
+//!   rotor surface outruns the ring's). A journal resting at its friction angle, bouncing, or
+//!   thrown ~145° up the ring by an impact and falling back (the paper's drop at 15 000 rpm) runs
+//!   back and forth by less than a turn, however long it goes on. A contact-time threshold, as
+//!   before, misses the hopping whirl that lifts off near the top every turn (below
+//!   √(g/c_r)/2π ≈ 29 Hz contact cannot hold there) and is a number chosen where the cases
+//!   fall. The fraction of the time in contact and the coverage (the fraction of the ring's
+//!   [`WHIRL_SECTORS`] sectors of 30° the contact point has touched in contact; 1 for a whirl
+//!   that stays in contact over the top) are reported beside the verdict.
 //!
 //! Everything is `Copy` data: the trackers are part of the saved FMU state
 //! ([`Severity::save`], [`Severity::restore`], which validates every field).
@@ -107,14 +110,14 @@ fn sector(e: [f64; 2]) -> usize {
     const TAN_30: f64 = 0.577_350_269_189_625_8;
     const TAN_60: f64 = 1.732_050_807_568_877_2;
     let (u, v) = (-e[0], -e[1]);
-    // Rotate −e into the first quadrant [0, π/2) by whole quarter turns.
-    let (q, a, b) = if v >= 0.0 {
-        if u > 0.0 {
-            (0, u, v)
-        } else {
-            (1, v, -u)
-        }
-    } else if u <= 0.0 {
+    // Rotate −e (angle θ ∈ [0, 2π)) into the first quadrant [0, π/2) by whole quarter turns;
+    // each quadrant is half-open like the floor, so a direction on an axis falls in the sector
+    // that starts there (a > 0 in every branch; e ≠ 0 is the caller's).
+    let (q, a, b) = if u > 0.0 && v >= 0.0 {
+        (0, u, v)
+    } else if u <= 0.0 && v > 0.0 {
+        (1, v, -u)
+    } else if u < 0.0 && v <= 0.0 {
         (2, -u, -v)
     } else {
         (3, -v, u)
@@ -131,12 +134,20 @@ pub struct WhirlTracker {
     masked: bool,
     /// Net precession since the first sample, positive in the sense of the spin [rad].
     precession: f64,
+    /// Forward-most precession so far [rad] (≥ 0).
+    forward_most: f64,
+    /// Largest backward run, `max(forward_most − precession)` [rad] (≥ 0).
+    backward_run: f64,
     /// Bit i set: the contact point has been in sector i (of [`WHIRL_SECTORS`]) while in contact.
     sectors: u32,
     /// Time in contact and total time since the first sample [s].
     contact_time: f64,
     total_time: f64,
 }
+
+/// Sweeps across a masked stretch closer to a half turn than this are dropped [rad]: 0.9π, a
+/// chord within sin(0.05π) = 0.16 of the mask radius from the centre.
+const AMBIGUOUS_SWEEP: f64 = 0.9 * PI;
 
 impl WhirlTracker {
     /// Adds a sample: journal relative to the ring centre `e` [m], penetration [m], air gap c_r
@@ -165,10 +176,10 @@ impl WhirlTracker {
         }
         if let Some(p) = self.prev {
             let d = angle_between(p, e);
-            // Across a masked stretch, a sweep of a quarter turn or more is a pass through or
-            // near the centre, whose sense is unknown: it counts nothing.
-            if !self.masked || d.abs() < 0.5 * PI {
+            if !self.masked || d.abs() < AMBIGUOUS_SWEEP {
                 self.precession += spin_sign * d;
+                self.forward_most = self.forward_most.max(self.precession);
+                self.backward_run = self.backward_run.max(self.forward_most - self.precession);
             }
         }
         self.prev = Some(e);
@@ -178,9 +189,14 @@ impl WhirlTracker {
         }
     }
 
-    /// Net backward revolutions since the first sample [-] (negative: net forward).
+    /// Largest backward run of the precession since the first sample [rev] (≥ 0).
     pub fn backward_revolutions(&self) -> f64 {
-        -self.precession / (2.0 * PI)
+        self.backward_run / (2.0 * PI)
+    }
+
+    /// Net precession since the first sample [rev], positive with the spin.
+    pub fn net_revolutions(&self) -> f64 {
+        self.precession / (2.0 * PI)
     }
 
     /// Fraction of the ring's sectors the contact point has visited in contact [-].
@@ -197,51 +213,74 @@ impl WhirlTracker {
         }
     }
 
-    /// The verdict: at least `whirl_revolutions` net backward revolutions and every sector of
-    /// the ring touched in contact.
+    /// The verdict: a backward run of at least `whirl_revolutions` revolutions.
     pub fn whirl(&self, settings: &MetricSettings) -> bool {
         self.backward_revolutions() >= settings.whirl_revolutions
-            && self.sectors.count_ones() as usize == WHIRL_SECTORS
     }
 
-    const SAVED_LEN: usize = 7;
+    const SAVED_LEN: usize = 9;
 
     fn save(&self, out: &mut Vec<f64>) {
         let [px, py] = self.prev.unwrap_or([f64::NAN; 2]);
-        out.push(px);
-        out.push(py);
-        out.push(self.precession);
-        out.push(self.sectors as f64);
-        out.push(self.contact_time);
-        out.push(self.total_time);
-        out.push(if self.masked { 1.0 } else { 0.0 });
+        out.extend_from_slice(&[
+            px,
+            py,
+            self.precession,
+            self.forward_most,
+            self.backward_run,
+            self.sectors as f64,
+            self.contact_time,
+            self.total_time,
+            if self.masked { 1.0 } else { 0.0 },
+        ]);
     }
 
-    fn restore(s: &[f64]) -> Result<Self, String> {
+    /// Restores [`Self::save`]'s values; every field is checked, `max_time` bounds the times.
+    fn restore(s: &[f64], max_time: f64) -> Result<Self, String> {
         let (px, py) = (s[0], s[1]);
         let prev = if px.is_nan() && py.is_nan() {
             None
-        } else if px.is_finite() && py.is_finite() {
+        } else if px.is_finite() && py.is_finite() && px.abs() < 1.0 && py.abs() < 1.0 {
             Some([px, py])
         } else {
-            return Err(format!("whirl position ({px}, {py}) is not finite"));
+            return Err(format!(
+                "whirl position ({px}, {py}) is not a finite position below 1 m"
+            ));
         };
-        let sectors = s[3];
+        let (prec, fwd, back) = (s[2], s[3], s[4]);
+        // Revolutions are bounded by the time since the drop at any physical whirl rate; 1e12
+        // rad is far beyond (1e5 Hz for a day) and keeps every output finite.
+        let bounded = |x: f64| x.is_finite() && x.abs() <= 1e12;
+        if !(bounded(prec)
+            && bounded(fwd)
+            && bounded(back)
+            && fwd >= 0.0
+            && fwd >= prec
+            && back >= 0.0
+            && back >= fwd - prec)
+        {
+            return Err(format!(
+                "whirl precession {prec}, forward-most {fwd}, backward run {back} are inconsistent"
+            ));
+        }
+        let sectors = s[5];
         if !(sectors >= 0.0 && sectors < (1u32 << WHIRL_SECTORS) as f64 && sectors.fract() == 0.0) {
             return Err(format!(
                 "whirl sector mask {sectors} is not a {WHIRL_SECTORS}-bit mask"
             ));
         }
-        let (ct, tt) = (s[4], s[5]);
-        if !(s[2].is_finite() && ct >= 0.0 && tt >= ct && tt.is_finite())
-            || !(s[6] == 0.0 || s[6] == 1.0)
-        {
-            return Err("whirl tracker values are inconsistent".into());
+        let (ct, tt) = (s[6], s[7]);
+        if !(ct >= 0.0 && tt >= ct && tt <= max_time) || !(s[8] == 0.0 || s[8] == 1.0) {
+            return Err(format!(
+                "whirl contact time {ct} s of {tt} s is inconsistent (at most {max_time} s)"
+            ));
         }
         Ok(Self {
             prev,
-            masked: s[6] == 1.0,
-            precession: s[2],
+            masked: s[8] == 1.0,
+            precession: prec,
+            forward_most: fwd,
+            backward_run: back,
             sectors: sectors as u32,
             contact_time: ct,
             total_time: tt,
@@ -285,12 +324,15 @@ impl BearingSample {
     }
 
     /// Precession rate of the journal about the ring centre, `(e × ė)/|e|² / 2π` [Hz], positive
-    /// about +Z (0 at the centre).
-    pub fn whirl_rate(&self) -> f64 {
+    /// about +Z.
+    /// Taken only where the journal is at least `eccentricity_fraction` of the air gap from the
+    /// ring centre, as the indicator's angle (0 inside: near the centre the rate is unbounded).
+    pub fn whirl_rate(&self, eccentricity_fraction: f64) -> f64 {
         let [ex, ey] = self.relative;
         let [vx, vy] = self.relative_velocity;
         let r2 = ex * ex + ey * ey;
-        if r2 > 0.0 {
+        let r_min = eccentricity_fraction * self.air_gap;
+        if r2 > 0.0 && r2 >= r_min * r_min {
             (ex * vy - ey * vx) / r2 / (2.0 * PI)
         } else {
             0.0
@@ -447,9 +489,12 @@ impl Severity {
         }
     }
 
-    /// Restores [`Self::save`]'s values, checking each: peaks, energies and powers finite and not
-    /// negative, times finite (or absent), the whirl tracker consistent.
-    pub fn restore(s: &[f64]) -> Result<Self, String> {
+    /// Restores [`Self::save`]'s values for a simulation at `time` that dropped at `drop_time`
+    /// (if it did), checking each: peaks, energies and powers finite, not negative and below
+    /// [`SAVED_VALUE_LIMIT`]; before the drop, everything empty; after it, the last sample time
+    /// between the drop and `time`, the time to rolling and the tracked time no longer than the
+    /// time since the drop; the whirl tracker consistent.
+    pub fn restore(s: &[f64], time: f64, drop_time: Option<f64>) -> Result<Self, String> {
         if s.len() != Self::SAVED_LEN {
             return Err(format!(
                 "severity metrics have {} values, expected {}",
@@ -457,16 +502,37 @@ impl Severity {
                 Self::SAVED_LEN
             ));
         }
-        let opt = |x: f64, what: &str| -> Result<Option<f64>, String> {
-            if x.is_nan() {
-                Ok(None)
-            } else if x.is_finite() {
-                Ok(Some(x))
-            } else {
-                Err(format!("{what} {x} is not finite"))
+        if drop_time.is_none() {
+            // Before the drop nothing is tracked: the values must be those of empty metrics.
+            let mut empty = Vec::with_capacity(Self::SAVED_LEN);
+            Self::default().save(&mut empty);
+            if s.iter()
+                .zip(&empty)
+                .any(|(a, b)| a.to_bits() != b.to_bits())
+            {
+                return Err("severity metrics must be empty before the drop".into());
+            }
+            return Ok(Self::default());
+        }
+        // Round-off allowance on time comparisons [s].
+        let eps = 1e-9 * (1.0 + time.abs());
+        let last_time = match s[0] {
+            x if x.is_nan() => None,
+            x if x.is_finite() => Some(x),
+            x => return Err(format!("last metrics time {x} is not finite")),
+        };
+        let since_drop = match (drop_time, last_time) {
+            (None, _) => 0.0,
+            (Some(_), None) => 0.0,
+            (Some(td), Some(tl)) => {
+                if !(tl >= td - eps && tl <= time + eps) {
+                    return Err(format!(
+                        "last metrics time {tl} s is not between the drop at {td} s and the time {time} s"
+                    ));
+                }
+                tl - td
             }
         };
-        let last_time = opt(s[0], "last metrics time")?;
         let mut bearings = [BearingSeverity::default(); 2];
         for (k, b) in bearings.iter_mut().enumerate() {
             let v = &s[1 + k * (9 + WhirlTracker::SAVED_LEN)..];
@@ -477,18 +543,26 @@ impl Severity {
                 "largest orbit squared",
                 "contact friction energy",
                 "bearing friction energy",
+                "time to rolling",
+                "contact friction power",
+                "bearing friction power",
             ];
-            for (x, name) in v[..6].iter().zip(names) {
-                if !(x.is_finite() && *x >= 0.0) {
-                    return Err(format!("rb{}: {name} {x} must be finite and >= 0", k + 1));
+            for (i, (x, name)) in v[..9].iter().zip(names).enumerate() {
+                let absent_ok = i == 6 && x.is_nan();
+                if !(absent_ok || x.is_finite() && *x >= 0.0 && *x <= SAVED_VALUE_LIMIT) {
+                    return Err(format!(
+                        "rb{}: {name} {x} must be finite, >= 0 and below {SAVED_VALUE_LIMIT:e}",
+                        k + 1
+                    ));
                 }
             }
-            if !(v[7].is_finite() && v[8].is_finite()) {
-                return Err(format!("rb{}: friction powers must be finite", k + 1));
-            }
-            let ttr = opt(v[6], "time to rolling")?;
-            if ttr.is_some_and(|x| x < 0.0) {
-                return Err(format!("rb{}: time to rolling must be >= 0", k + 1));
+            let ttr = (!v[6].is_nan()).then_some(v[6]);
+            if ttr.is_some_and(|x| x > since_drop + eps) {
+                return Err(format!(
+                    "rb{}: time to rolling {} s is longer than the {since_drop} s since the drop",
+                    k + 1,
+                    v[6]
+                ));
             }
             *b = BearingSeverity {
                 peak_ball_load: v[0],
@@ -500,16 +574,27 @@ impl Severity {
                 time_to_rolling: ttr,
                 last_contact_power: v[7],
                 last_bearing_power: v[8],
-                whirl: WhirlTracker::restore(&v[9..9 + WhirlTracker::SAVED_LEN])
+                whirl: WhirlTracker::restore(&v[9..9 + WhirlTracker::SAVED_LEN], since_drop + eps)
                     .map_err(|e| format!("rb{}: {e}", k + 1))?,
             };
         }
-        Ok(Self {
+        let out = Self {
             bearings,
             last_time,
-        })
+        };
+        if last_time.is_none() && out != Self::default() {
+            return Err(
+                "severity metrics must be empty before the first sample after the drop".into(),
+            );
+        }
+        Ok(out)
     }
 }
+
+/// Largest peak, energy or power a saved state may bring back (SI units): far above anything
+/// physical (the spin energy at 15 000 rpm is 0.1 MJ), low enough that every output derived from
+/// it stays finite.
+pub const SAVED_VALUE_LIMIT: f64 = 1e15;
 
 /// What [`whirl_indicator`] found at one bearing over a time window of a sampled history.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -521,6 +606,8 @@ pub struct WhirlIndicator {
     /// Net precession of the journal about the ring centre in revolutions, positive in the sense
     /// of the spin (backward whirl is negative) [-].
     pub precession_revolutions: f64,
+    /// Largest backward run of the precession in the window [rev] (≥ 0; the verdict's measure).
+    pub backward_revolutions: f64,
     /// Mean whirl frequency over the window, precession_revolutions / window length [Hz].
     pub whirl_frequency: f64,
     /// Fraction of the ring's sectors the contact point visited in contact [-].
@@ -543,6 +630,7 @@ pub fn whirl_indicator(hist: &History, from: f64) -> WhirlIndicator {
         window: (from, from),
         contact_fraction: 0.0,
         precession_revolutions: 0.0,
+        backward_revolutions: 0.0,
         whirl_frequency: 0.0,
         coverage: 0.0,
         max_contact_force: 0.0,
@@ -575,7 +663,8 @@ pub fn whirl_indicator(hist: &History, from: f64) -> WhirlIndicator {
         tracker.push(e, pen, gap, spin_sign, dt, &settings);
     }
     out.contact_fraction = tracker.contact_fraction();
-    out.precession_revolutions = -tracker.backward_revolutions();
+    out.precession_revolutions = tracker.net_revolutions();
+    out.backward_revolutions = tracker.backward_revolutions();
     let span = out.window.1 - out.window.0;
     if span > 0.0 {
         out.whirl_frequency = out.precession_revolutions / span;

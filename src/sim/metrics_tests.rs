@@ -37,11 +37,13 @@ fn steady_backward_whirl_counts_its_revolutions_and_is_a_whirl() {
     assert_eq!(w.coverage(), 1.0);
     assert_eq!(w.contact_fraction(), 1.0);
     assert!(w.whirl(&MetricSettings::default()));
-    // The same motion forward is not a backward whirl.
+    assert!((w.net_revolutions() + 3.5).abs() < 1e-9);
+    // The same motion forward is not a backward whirl: no backward run at all.
     let f = track(0.1, |t| {
         polar(GAP + 100e-6, -PI / 2.0 + 2.0 * PI * 35.0 * t)
     });
-    assert!((f.backward_revolutions() + 3.5).abs() < 1e-9);
+    assert!((f.net_revolutions() - 3.5).abs() < 1e-9);
+    assert!(f.backward_revolutions() < 1e-12);
     assert!(!f.whirl(&MetricSettings::default()));
 }
 
@@ -88,60 +90,157 @@ fn bouncing(t: f64) -> [f64; 2] {
 #[test]
 fn bouncing_journal_is_no_whirl_and_never_touches_the_top() {
     let w = track(0.3, bouncing);
-    // The landings walk to and fro over 120° of the bottom: no net precession beyond the last
-    // half-swing (0.17 rev), contact about 20 % of the time, at most 5 of the 12 sectors.
-    assert!(w.backward_revolutions().abs() < 0.2, "{w:?}");
+    // The landings walk to and fro over 120° of the bottom: the largest backward run is one
+    // swing (1/3 rev), contact about 20 % of the time, at most 5 of the 12 sectors.
+    assert!(
+        w.backward_revolutions() < 0.34 && w.net_revolutions().abs() < 0.2,
+        "{w:?}"
+    );
     assert!((w.contact_fraction() - 0.2).abs() < 0.03, "{w:?}");
     assert!(w.coverage() <= 5.0 / 12.0, "{w:?}");
     assert!(!w.whirl(&MetricSettings::default()));
 }
 
 #[test]
-fn climbing_and_falling_back_is_no_whirl_even_when_counted_backward() {
+fn climbing_and_falling_back_is_no_whirl_however_often_it_repeats() {
     // The paper's drop at 15 000 rpm: each impact throws the journal 145° up the backward side
-    // in contact, from where it falls back in free flight. Here the fall is taken as a jump back
-    // to the bottom through the masked disc, and with a masking so wide (κ = 0.99) that only the
-    // climbs are seen: the indicator then counts 0.4 rev backward per cycle, 1.6 rev in four
-    // cycles — yet the contact point never reached the top sectors, so it is no whirl.
-    let set = MetricSettings {
-        whirl_eccentricity: 0.99,
-        ..MetricSettings::default()
-    };
+    // in contact, from where it falls back in free flight, straight down through the masked disc
+    // (a chord 0.57 c_r from the centre at the default κ = 0.5 it just misses; the shorter arc
+    // across any masked stretch recovers it anyway), and rolls back to the bottom. Ten such
+    // cycles: the backward run stays one climb (0.4 rev), so it is no whirl.
+    let set = MetricSettings::default();
     let mut w = WhirlTracker::default();
-    for cycle in 0..4 {
+    let mut first = true;
+    let mut push = |w: &mut WhirlTracker, e: [f64; 2]| {
+        let pen = e[0].hypot(e[1]) - GAP;
+        w.push(e, pen, GAP, 1.0, if first { 0.0 } else { DT }, &set);
+        first = false;
+    };
+    let climb = (145f64).to_radians();
+    let top = -PI / 2.0 - climb;
+    for _ in 0..10 {
         for k in 0..=40 {
-            let a = -PI / 2.0 - (145f64).to_radians() * k as f64 / 40.0;
+            push(
+                &mut w,
+                polar(GAP + 20e-6, -PI / 2.0 - climb * k as f64 / 40.0),
+            );
+        }
+        // Free fall: vertically down from the top of the climb to the ring at the same x.
+        let [x, y0] = polar(GAP, top);
+        let y1 = -(GAP * GAP - x * x).sqrt();
+        for k in 1..=30 {
+            let s = k as f64 / 30.0;
+            push(&mut w, [x, y0 + (y1 - y0) * s * s]);
+        }
+        // Rolling back to the bottom in contact.
+        let a1 = y1.atan2(x);
+        for k in 1..=10 {
+            push(
+                &mut w,
+                polar(GAP + 20e-6, a1 + (-PI / 2.0 - a1) * k as f64 / 10.0),
+            );
+        }
+    }
+    assert!(
+        (w.backward_revolutions() - 145.0 / 360.0).abs() < 0.01,
+        "{w:?}"
+    );
+    assert!(w.net_revolutions().abs() < 0.01, "{w:?}");
+    assert!(!w.whirl(&set), "{w:?}");
+    // The same with a fall through the masked disc, 0.3 c_r from the centre (entering and
+    // leaving it 106° apart): the shorter arc recovers the fall, the run stays one climb.
+    let mut w = WhirlTracker::default();
+    for cycle in 0..10 {
+        for k in 0..=40 {
+            let a = -PI / 2.0 - (PI - (0.3f64).acos()) * k as f64 / 40.0;
             let dt = if cycle == 0 && k == 0 { 0.0 } else { DT };
             w.push(polar(GAP + 20e-6, a), 20e-6, GAP, 1.0, dt, &set);
         }
-        // The fall: masked samples near the centre, then the landing at the bottom.
-        for r in [0.5, 0.1, 0.5] {
-            w.push(polar(r * GAP, 0.3), (r - 1.0) * GAP, GAP, 1.0, DT, &set);
+        let x = -0.3 * GAP;
+        let y0 = (GAP * GAP - x * x).sqrt();
+        for k in 1..=30 {
+            let y = y0 - 2.0 * y0 * k as f64 / 30.0;
+            w.push([x, y], [x, y][0].hypot(y) - GAP, GAP, 1.0, DT, &set);
         }
-        // Landing just behind the bottom (the shorter arc from the last climb point, 145° up,
-        // is back down the same side).
-        w.push(polar(GAP + 20e-6, -PI / 2.0), 20e-6, GAP, 1.0, DT, &set);
+        for k in 1..=10 {
+            let a0 = (-y0).atan2(x);
+            let a = a0 + (-PI / 2.0 - a0) * k as f64 / 10.0;
+            w.push(polar(GAP + 20e-6, a), 20e-6, GAP, 1.0, DT, &set);
+        }
     }
-    assert!(w.coverage() < 1.0, "{w:?}");
+    assert!(
+        w.backward_revolutions() < 0.5 && w.net_revolutions().abs() < 0.01,
+        "{w:?}"
+    );
     assert!(!w.whirl(&set), "{w:?}");
 }
 
 #[test]
+fn hopping_whirl_that_lifts_off_over_the_top_is_a_whirl() {
+    // Backward at 25 Hz, below √(g/c_r)/2π ≈ 29 Hz, where contact cannot hold at the top: the
+    // journal leaves the ring over the top 80° of each turn (30 µm inside the gap) and lands
+    // again. Ten backward revolutions in 0.4 s: a whirl, though it never touches the top sectors.
+    let w = track(0.4, |t| {
+        let a = -PI / 2.0 - 2.0 * PI * 25.0 * t;
+        let from_top = wrap_pi(a - PI / 2.0).abs();
+        let r = if from_top < (40f64).to_radians() {
+            GAP - 30e-6
+        } else {
+            GAP + 60e-6
+        };
+        polar(r, a)
+    });
+    assert!((w.backward_revolutions() - 10.0).abs() < 1e-6, "{w:?}");
+    assert!(w.coverage() < 1.0 && w.contact_fraction() < 0.8, "{w:?}");
+    assert!(w.whirl(&MetricSettings::default()));
+}
+
+#[test]
+fn forward_rub_before_a_backward_whirl_does_not_hide_it() {
+    // One forward revolution (a forward rub), then 1.5 backward: net 0.5 rev backward, but the
+    // backward run is 1.5 rev, a whirl.
+    let w = track(0.1, |t| {
+        let a = if t < 0.04 {
+            2.0 * PI * 25.0 * t
+        } else {
+            2.0 * PI - 2.0 * PI * 25.0 * (t - 0.04)
+        };
+        polar(GAP + 50e-6, -PI / 2.0 + a)
+    });
+    assert!((w.net_revolutions() + 0.5).abs() < 1e-9, "{w:?}");
+    assert!((w.backward_revolutions() - 1.5).abs() < 1e-9, "{w:?}");
+    assert!(w.whirl(&MetricSettings::default()));
+}
+
+/// An angle wrapped into (−π, π].
+fn wrap_pi(a: f64) -> f64 {
+    let x = (a + PI).rem_euclid(2.0 * PI) - PI;
+    if x == -PI {
+        PI
+    } else {
+        x
+    }
+}
+
+#[test]
 fn centre_passes_with_small_loops_count_no_revolutions_once_masked() {
-    // A journal crossing the ring centre along x, bouncing between the two sides, while the ring
-    // vibrates about it in small 0.1 c_r circles at 2.5 kHz (4 samples a loop): near the centre the relative
-    // position loops round the origin, each loop a full revolution of the raw angle.
+    // A journal crossing the ring centre along x (2 µm off it), bouncing between the two sides
+    // at 20 Hz, while the ring vibrates about it in 10 µm circles at 2.5 kHz (4 samples a loop):
+    // near the centre the relative position loops round the origin, each loop a full revolution
+    // of the raw angle, always in the same sense.
     let path = |t: f64| {
         let x = GAP * 0.95 * (2.0 * PI * 20.0 * t).sin();
-        let loop_ = polar(0.1 * GAP, 2.0 * PI * 2500.0 * t);
+        let loop_ = polar(10e-6, 2.0 * PI * 2500.0 * t);
         [x + loop_[0], 2e-6 + loop_[1]]
     };
-    // With the default mask (0.5 c_r) the loops are not counted: the net precession stays at
-    // the chord sweeps of the straight crossings, which cancel over whole oscillations.
+    // With the default mask (0.5 c_r) the loops are not seen, and each crossing, entering and
+    // leaving the disc nearly opposite (within 0.13 rad of a half turn: the loops displace the
+    // entry and exit by at most 10 µm at 150 µm), is dropped as a pass of unknown sense.
     let masked = track(0.1, path);
-    assert!(masked.backward_revolutions().abs() < 0.2, "{masked:?}");
-    // Without the mask, the same path reads as many revolutions (the corruption the mask
-    // prevents): at least 5 net.
+    assert!(masked.backward_revolutions() < 0.05, "{masked:?}");
+    assert!(masked.net_revolutions().abs() < 0.05, "{masked:?}");
+    // Without the mask, the same path reads as revolutions (the corruption the mask
+    // prevents): at least 2 net in 0.1 s.
     let set = MetricSettings {
         whirl_eccentricity: 0.0,
         ..MetricSettings::default()
@@ -152,10 +251,7 @@ fn centre_passes_with_small_loops_count_no_revolutions_once_masked() {
         let e = path(t);
         raw.push(e, e[0].hypot(e[1]) - GAP, GAP, 1.0, DT, &set);
     }
-    assert!(raw.backward_revolutions().abs() > 5.0, "{raw:?}");
-    // The straight crossings by themselves (no loops) read zero net with or without the mask.
-    let straight = track(0.1, |t| [GAP * 0.95 * (2.0 * PI * 20.0 * t).sin(), 2e-6]);
-    assert!(straight.backward_revolutions().abs() < 1e-9);
+    assert!(raw.net_revolutions().abs() > 2.0, "{raw:?}");
 }
 
 fn sample(load: f64, p_contact: f64, p_bearing: f64, slip: f64) -> BearingSample {
@@ -219,32 +315,54 @@ fn saved_metrics_restore_bit_for_bit_and_corrupt_fields_are_refused() {
     let mut v = Vec::new();
     s.save(&mut v);
     assert_eq!(v.len(), Severity::SAVED_LEN);
-    let back = Severity::restore(&v).unwrap();
+    let (now, drop) = (0.05, Some(0.0));
+    let back = Severity::restore(&v, now, drop).unwrap();
     assert_eq!(back, s);
     let mut w = Vec::new();
     back.save(&mut w);
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&w), bits(&v));
-    // Each kind of corruption names what is wrong.
+    // Each kind of corruption names what is wrong. Tracker fields from 1 + 9: position x, y,
+    // precession, forward-most, backward run, sectors, contact time, total time, masked.
     let per = 9 + WhirlTracker::SAVED_LEN;
+    let w = 1 + 9;
     for (i, value, what) in [
+        (0, 0.06, "last metrics time"),
+        (0, -0.01, "last metrics time"),
         (1, -1.0, "peak ball load"),
         (1 + 4, f64::INFINITY, "contact friction energy"),
+        (1 + 4, 1e300, "contact friction energy"),
         (1 + per + 5, f64::NAN, "bearing friction energy"),
+        (1 + 7, -5.0, "contact friction power"),
         (1 + 6, -0.5, "time to rolling"),
-        (1 + 9 + 3, 4096.0, "sector mask"),
-        (1 + 9 + 3, 3.5, "sector mask"),
-        (1 + 9, f64::INFINITY, "whirl position"),
-        (1 + 9 + 1, f64::NAN, "whirl position"),
-        (1 + 9 + 4, 1e9, "inconsistent"),
-        (1 + 9 + 6, 0.5, "inconsistent"),
+        (1 + 6, 0.07, "time to rolling"),
+        (w + 5, 4096.0, "sector mask"),
+        (w + 5, 3.5, "sector mask"),
+        (w, f64::INFINITY, "whirl position"),
+        (w + 1, f64::NAN, "whirl position"),
+        (w + 3, -1.0, "inconsistent"),
+        (w + 4, -1.0, "inconsistent"),
+        (w + 2, 1e13, "inconsistent"),
+        (w + 6, 1e9, "contact time"),
+        (w + 7, 1.0, "contact time"),
+        (w + 8, 0.5, "contact time"),
     ] {
         let mut c = v.clone();
         c[i] = value;
-        let e = Severity::restore(&c).unwrap_err();
+        let e = Severity::restore(&c, now, drop).unwrap_err();
         assert!(e.contains(what), "{i} = {value}: {e}");
     }
-    assert!(Severity::restore(&v[1..]).is_err());
+    assert!(Severity::restore(&v[1..], now, drop).is_err());
+    // Metrics without a drop are refused; empty metrics without a drop are fine.
+    assert!(Severity::restore(&v, now, None)
+        .unwrap_err()
+        .contains("empty"));
+    let mut empty = Vec::new();
+    Severity::default().save(&mut empty);
+    assert_eq!(
+        Severity::restore(&empty, now, None).unwrap(),
+        Severity::default()
+    );
 }
 
 #[test]
@@ -259,10 +377,14 @@ fn sector_and_angle_increments_equal_their_atan2_definitions() {
         if frac > 1e-9 && frac < 1.0 - 1e-9 {
             assert_eq!(sector(e), want.min(11), "angle {a}");
         }
-        for d in [1e-6, 3e-3, 0.0999, 0.1001, 0.5, 1.5, 3.0] {
+        // The series branch up to its worst case (x = tan d → 0.1) within the documented
+        // x⁷/7 ≤ 1.43e-8 rad, and atan2 beyond (round-off).
+        for d in [1e-6, 3e-3, 0.05, 0.09, 0.0996, 0.1001, 0.5, 1.5, 3.0] {
             for sgn in [1.0, -1.0] {
                 let got = angle_between(e, polar(2.9e-4, a + sgn * d));
-                assert!((got - sgn * d).abs() < 2e-8 * d.max(1e-3), "{a} {d}: {got}");
+                let series = d < 0.5 * PI && d.tan() <= 0.1;
+                let bound = if series { d.tan().powi(7) / 7.0 } else { 0.0 } + 1e-14;
+                assert!((got - sgn * d).abs() <= bound * 1.01, "{a} {d}: {got}");
             }
         }
     }

@@ -324,7 +324,7 @@ impl Simulation {
                 s.slip(),
                 t.time_to_rolling.unwrap_or(since_drop),
                 bool_value(t.time_to_rolling.is_some()),
-                s.whirl_rate(),
+                s.whirl_rate(set.whirl_eccentricity),
                 t.whirl.backward_revolutions(),
                 t.whirl.contact_fraction(),
                 t.whirl.coverage(),
@@ -381,7 +381,12 @@ impl Simulation {
             return Err(SimError::Usage("state holds non-finite values".into()));
         }
         let k = n + 11 + INTERNAL_STATE_LEN;
-        let metrics = Severity::restore(&s[k..])
+        let saved_drop = if s[n + 1].is_nan() {
+            None
+        } else {
+            Some(s[n + 1])
+        };
+        let metrics = Severity::restore(&s[k..], s[0], saved_drop)
             .map_err(|e| SimError::Usage(format!("severity metrics: {e}")))?;
         let mut internal = [0.0; INTERNAL_STATE_LEN];
         internal.copy_from_slice(&s[n + 11..k]);

@@ -349,7 +349,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real("metrics.whirlEccentricity", crate::sim::metrics::DEFAULT_WHIRL_ECCENTRICITY, "", "", Some(0.0), Some(1.0),
         "the journal's precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise)"),
     real("metrics.whirlRevolutions", crate::sim::metrics::DEFAULT_WHIRL_REVOLUTIONS, "", "", Some(0.01), Some(1000.0),
-        "net backward revolutions of the journal about the ring centre, with every sector of the ring touched in contact, that make a whirl"),
+        "backward run of the journal's precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward)"),
     enumeration("solver.method", &SOLVER_METHOD, "rk4", "time integration method"),
     real("solver.step", 1.5e-5, "s", "us", Some(0.0), None,
         "fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method"),
@@ -484,11 +484,11 @@ outputs! {
     DROPPED = "dropped", true, "", "", "true once the AMBs have failed (latching)";
     RB1_BALL_LOAD = "rb1.ball.maxLoad", false, "N", "kN", "largest ball load now (Eq. 4) at retainer bearing 1";
     RB1_BALL_PEAK = "rb1.ball.peakLoad", false, "N", "kN", "largest ball load since the drop at retainer bearing 1";
-    RB1_INNER_P = "rb1.race.inner.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b) with a, b from Eqs. (6)-(10) at retainer bearing 1";
+    RB1_INNER_P = "rb1.race.inner.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper's fits of Eqs. (7) and (10) at retainer bearing 1";
     RB1_INNER_PEAK = "rb1.race.inner.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race since the drop at retainer bearing 1";
     RB1_OUTER_P = "rb1.race.outer.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race now at retainer bearing 1";
     RB1_OUTER_PEAK = "rb1.race.outer.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race since the drop at retainer bearing 1";
-    RB1_SAFETY = "rb1.staticSafety", false, "", "", "static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the races dent permanently at retainer bearing 1";
+    RB1_SAFETY = "rb1.staticSafety", false, "", "", "static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 1";
     RB1_SAFETY_MIN = "rb1.minStaticSafety", false, "", "", "smallest static safety factor since the drop (see staticSafety) at retainer bearing 1";
     RB1_CONTACT_POWER = "rb1.contact.frictionPower", false, "W", "kW", "power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 1";
     RB1_CONTACT_ENERGY = "rb1.contact.frictionEnergy", false, "J", "kJ", "energy dissipated by the rotor-ring friction since the drop at retainer bearing 1";
@@ -500,18 +500,18 @@ outputs! {
     RB1_TIME_TO_ROLLING = "rb1.innerRing.timeToRolling", false, "s", "ms", "time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 1";
     RB1_ROLLING = "rb1.innerRing.rolling", true, "", "", "true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 1";
     RB1_WHIRL_RATE = "rb1.whirl.rate", false, "Hz", "", "precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 1";
-    RB1_WHIRL_REVS = "rb1.whirl.backwardRevolutions", false, "", "", "net backward revolutions of the journal about the ring centre since the drop (angle taken only beyond metrics.whirlEccentricity of the gap; negative: net forward) at retainer bearing 1";
+    RB1_WHIRL_REVS = "rb1.whirl.backwardRevolutions", false, "", "", "largest backward run of the journal's precession about the inner-ring centre since the drop: how far its angle has fallen behind its forward-most value, in revolutions (angle taken only beyond metrics.whirlEccentricity of the gap) at retainer bearing 1";
     RB1_WHIRL_CONTACT = "rb1.whirl.contactFraction", false, "", "", "fraction of the time since the drop with the journal in contact with the ring at retainer bearing 1";
-    RB1_WHIRL_COVERAGE = "rb1.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it went round the ring in contact, which needs a whirl to pass the top) at retainer bearing 1";
+    RB1_WHIRL_COVERAGE = "rb1.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 1";
     RB1_ORBIT = "rb1.orbit.radius", false, "m", "um", "journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 1";
     RB1_ORBIT_MAX = "rb1.orbit.max", false, "m", "um", "largest journal orbit radius since the drop at retainer bearing 1";
     RB2_BALL_LOAD = "rb2.ball.maxLoad", false, "N", "kN", "largest ball load now (Eq. 4) at retainer bearing 2";
     RB2_BALL_PEAK = "rb2.ball.peakLoad", false, "N", "kN", "largest ball load since the drop at retainer bearing 2";
-    RB2_INNER_P = "rb2.race.inner.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b) with a, b from Eqs. (6)-(10) at retainer bearing 2";
+    RB2_INNER_P = "rb2.race.inner.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper's fits of Eqs. (7) and (10) at retainer bearing 2";
     RB2_INNER_PEAK = "rb2.race.inner.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race since the drop at retainer bearing 2";
     RB2_OUTER_P = "rb2.race.outer.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race now at retainer bearing 2";
     RB2_OUTER_PEAK = "rb2.race.outer.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race since the drop at retainer bearing 2";
-    RB2_SAFETY = "rb2.staticSafety", false, "", "", "static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the races dent permanently at retainer bearing 2";
+    RB2_SAFETY = "rb2.staticSafety", false, "", "", "static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 2";
     RB2_SAFETY_MIN = "rb2.minStaticSafety", false, "", "", "smallest static safety factor since the drop (see staticSafety) at retainer bearing 2";
     RB2_CONTACT_POWER = "rb2.contact.frictionPower", false, "W", "kW", "power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 2";
     RB2_CONTACT_ENERGY = "rb2.contact.frictionEnergy", false, "J", "kJ", "energy dissipated by the rotor-ring friction since the drop at retainer bearing 2";
@@ -523,12 +523,12 @@ outputs! {
     RB2_TIME_TO_ROLLING = "rb2.innerRing.timeToRolling", false, "s", "ms", "time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 2";
     RB2_ROLLING = "rb2.innerRing.rolling", true, "", "", "true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 2";
     RB2_WHIRL_RATE = "rb2.whirl.rate", false, "Hz", "", "precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 2";
-    RB2_WHIRL_REVS = "rb2.whirl.backwardRevolutions", false, "", "", "net backward revolutions of the journal about the ring centre since the drop (angle taken only beyond metrics.whirlEccentricity of the gap; negative: net forward) at retainer bearing 2";
+    RB2_WHIRL_REVS = "rb2.whirl.backwardRevolutions", false, "", "", "largest backward run of the journal's precession about the inner-ring centre since the drop: how far its angle has fallen behind its forward-most value, in revolutions (angle taken only beyond metrics.whirlEccentricity of the gap) at retainer bearing 2";
     RB2_WHIRL_CONTACT = "rb2.whirl.contactFraction", false, "", "", "fraction of the time since the drop with the journal in contact with the ring at retainer bearing 2";
-    RB2_WHIRL_COVERAGE = "rb2.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it went round the ring in contact, which needs a whirl to pass the top) at retainer bearing 2";
+    RB2_WHIRL_COVERAGE = "rb2.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 2";
     RB2_ORBIT = "rb2.orbit.radius", false, "m", "um", "journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 2";
     RB2_ORBIT_MAX = "rb2.orbit.max", false, "m", "um", "largest journal orbit radius since the drop at retainer bearing 2";
-    WHIRL = "whirl", true, "", "", "true once either retainer bearing whirls backward: at least metrics.whirlRevolutions net backward revolutions of the journal with every sector of the ring touched in contact";
+    WHIRL = "whirl", true, "", "", "true once either retainer bearing whirls backward: its whirl.backwardRevolutions (the largest backward run of the journal's precession about the ring centre) has reached metrics.whirlRevolutions";
 }
 
 /// A calculated parameter: a property of the rotor model, known once the parameters are set.
