@@ -355,3 +355,28 @@ fn the_fmu_whirl_output_flags_a_real_backward_whirl_and_not_a_rub() {
         }
     }
 }
+
+#[test]
+fn a_stiff_linear_contact_at_the_papers_step_is_refused_not_run_silently_wrong() {
+    // With Eq. (19) read as a linear spring and K = 2e9 N/m, the light inner ring between
+    // contact and balls oscillates at ~31 kHz, beyond RK4's reach at 1.5e-5 s; because the
+    // contact is engaged only at impacts the run stays finite, with peaks wrong by 10×. The
+    // build must refuse it, naming the parameters and the step that would do; at 5e-6 s it
+    // runs; K = 5e8 N/m at the paper's step runs.
+    let stiff = [("contact.exponent", r(1.0)), ("contact.stiffness", r(2e9))];
+    let e = Simulation::new(&params(&stiff), None, 0.0)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("contact.stiffness") && e.contains("solver.step"),
+        "{e}"
+    );
+    let mut fine = stiff.to_vec();
+    fine.push(("solver.step", r(5e-6)));
+    assert!(Simulation::new(&params(&fine), None, 0.0).is_ok());
+    assert!(Simulation::new(&params(&[("contact.exponent", r(1.0))]), None, 0.0).is_ok());
+    // The adaptive method controls its own step: not refused.
+    let mut adaptive = stiff.to_vec();
+    adaptive.push(("solver.method", Value::String("adaptive".into())));
+    assert!(Simulation::new(&params(&adaptive), None, 0.0).is_ok());
+}

@@ -340,6 +340,9 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
     let w_max = modal.omega.last().copied().unwrap_or(0.0);
     let limit = rk4_stability_limit();
     let method = params.item("solver.method");
+    if method == "rk4" || method == "rk4Modal" {
+        contact_step_check(&model, h, method, &mut warnings)?;
+    }
     let integrator = if method == "rk4" {
         if w_max * h > limit {
             let k = modal.modes_per_plane - 2;
@@ -392,6 +395,57 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
 /// Step [s] above which the inner rings on their balls make explicit steps unstable on the
 /// paper's drop (RK4 at 4e-5 s runs, at 5e-5 s it does not; rotordrop bench).
 const RING_STEP_LIMIT: f64 = 4.5e-5;
+
+/// Contact force at which the contact's stiffness is taken for the step check [N]: above the
+/// peaks of every drop the study runs (1.2 kN in the paper's drop, 3.2 kN with the linear
+/// reading).
+const CONTACT_CHECK_FORCE: f64 = 5_000.0;
+
+/// The explicit step limit of the inner ring between the rotor–ring contact and its balls: the
+/// ring (translational mass m) sees the contact stiffness `k_c = n K δ^(n−1)` at
+/// [`CONTACT_CHECK_FORCE`] in parallel with its balls, whose part is the ~11 kHz measured as
+/// [`RING_STEP_LIMIT`]: `ω² = k_c/m + (2√2/RING_STEP_LIMIT)²`. With the Hertz reading the
+/// contact adds little (k_c ≈ 1.6e7 N/m at 5 kN); a stiff linear reading (K in N/m, e.g. 2e9)
+/// puts ω above RK4's 2√2/h at the paper's step — and since the contact is engaged only at
+/// impacts, the run does not blow up but its peaks are silently wrong (61 kN instead of 5 kN
+/// found by the sensitivity study). Beyond the limit the build is refused; within 20 % of it,
+/// a warning.
+fn contact_step_check(
+    model: &DropModel,
+    h: f64,
+    method: &str,
+    warnings: &mut Vec<String>,
+) -> Result<(), SimError> {
+    let limit = rk4_stability_limit();
+    let ring_mass = model.bearings[0].ring_mass.min(model.bearings[1].ring_mass);
+    let spec = model.bearings[0].contact.spec();
+    let n = spec.exponent;
+    let delta = (CONTACT_CHECK_FORCE / spec.stiffness).powf(1.0 / n);
+    let k_c = n * spec.stiffness * delta.powf(n - 1.0);
+    let w_balls = limit / RING_STEP_LIMIT;
+    let w = (k_c / ring_mass + w_balls * w_balls).sqrt();
+    let describe = || {
+        format!(
+            "contact.stiffness = {:e} with contact.exponent = {n}: the inner ring ({ring_mass:.4} kg) between contact and balls oscillates at {:.0} Hz, which needs solver.step below {:.3e} s for {method} (omega*h <= {limit:.3}); lower solver.step, or use solver.method = adaptive",
+            spec.stiffness,
+            w / (2.0 * std::f64::consts::PI),
+            limit / w
+        )
+    };
+    if w * h > limit {
+        return Err(SimError::Model(format!(
+            "solver.step = {h:e} s is unstable: {}",
+            describe()
+        )));
+    }
+    if w * h > 0.8 * limit {
+        warnings.push(format!(
+            "solver.step = {h:e} s is within 20 % of the stability limit: {}",
+            describe()
+        ));
+    }
+    Ok(())
+}
 
 /// The warning for a fixed step above [`RING_STEP_LIMIT`] with `method`.
 fn ring_step_warning(h: f64, method: &str) -> String {
