@@ -409,7 +409,7 @@ const CONTACT_CHECK_FORCE: f64 = 5_000.0;
 /// puts ω above RK4's 2√2/h at the paper's step — and since the contact is engaged only at
 /// impacts, the run does not blow up but its peaks are silently wrong (61 kN instead of 5 kN
 /// found by the sensitivity study). Beyond the limit the build is refused; within 20 % of it,
-/// a warning.
+/// a warning. (A step beyond [`RING_STEP_LIMIT`] is the balls' problem, warned about apart.)
 fn contact_step_check(
     model: &DropModel,
     h: f64,
@@ -432,6 +432,11 @@ fn contact_step_check(
             limit / w
         )
     };
+    // Beyond RING_STEP_LIMIT the balls alone are the problem: that is warned about elsewhere
+    // (and such a run stops with a non-finite state); here it is the contact's share.
+    if h > RING_STEP_LIMIT {
+        return Ok(());
+    }
     if w * h > limit {
         return Err(SimError::Model(format!(
             "solver.step = {h:e} s is unstable: {}",
