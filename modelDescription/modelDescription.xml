@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{af805baa-e2e8-405f-fdba-d806ffe395c0}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{5b9dcfca-c7a9-6812-ed60-3799dc9626ea}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -318,11 +318,11 @@
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="metrics.whirlEccentricity" valueReference="48" description="the journal&apos;s precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="metrics.whirlEccentricity" valueReference="48" description="the journal&apos;s precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise); a pass closer ends a backward run" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="metrics.whirlRevolutions" valueReference="49" description="backward run of the journal&apos;s precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="metrics.whirlRevolutions" valueReference="49" description="backward run of the journal&apos;s precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward without crossing the centre region)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="1000" start="1"/>
     </ScalarVariable>
     <!-- index 51 -->
@@ -670,7 +670,7 @@
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="rb1.whirl.backwardRevolutions" valueReference="136" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop: how far its angle has fallen behind its forward-most value, in revolutions (angle taken only beyond metrics.whirlEccentricity of the gap) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.whirl.backwardRevolutions" valueReference="136" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 138 -->
@@ -762,7 +762,7 @@
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="rb2.whirl.backwardRevolutions" valueReference="159" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop: how far its angle has fallen behind its forward-most value, in revolutions (angle taken only beyond metrics.whirlEccentricity of the gap) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.whirl.backwardRevolutions" valueReference="159" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 161 -->

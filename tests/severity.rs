@@ -330,7 +330,7 @@ fn a_bearing_parameter_the_physics_refuses_is_named_in_the_error() {
 fn the_fmu_whirl_output_flags_a_real_backward_whirl_and_not_a_rub() {
     // At 17 500 rpm the ring's spin-up gives the journal enough backward impulse to roll over
     // the top (dynamics.rs, more_ring_angular_momentum_...): μ = 0.5 whirls backward at about
-    // 33 Hz (1.3 rev in the last 40 ms, more since the drop), μ = 0.15 only rubs. The since-drop
+    // 33 Hz (1.3 rev in the last 40 ms), μ = 0.15 only rubs. The since-drop
     // outputs must say so: `whirl` set, a backward run of over a revolution at a bearing, and
     // for the rub neither.
     let speed = 17_500.0 * std::f64::consts::PI / 30.0;
@@ -349,7 +349,9 @@ fn the_fmu_whirl_output_flags_a_real_backward_whirl_and_not_a_rub() {
         );
         assert_eq!(out(&o, "whirl") == 1.0, whirls, "mu = {mu}");
         if whirls {
-            assert!(revs >= 1.5, "{revs}");
+            // The run starts after the bouncing (its last flight crosses the centre region) and
+            // covers the whirl proper: ~33 Hz over its last ~45 ms, about 1.4 rev.
+            assert!(revs >= 1.2, "{revs}");
         } else {
             assert!(revs < 0.8, "{revs}");
         }

@@ -25,27 +25,29 @@
 //!   (the ring's own vibration loops the relative position round the centre), and a journal
 //!   crossing the centre turns ψ by about half a turn within a sample or two, in a sense that
 //!   depends on which side it passes (a bouncing journal read this way once counted "+1.1 rev
-//!   forward"). Increments are taken between consecutive *unmasked* samples by the shorter arc,
-//!   also across a masked stretch: a flight that dips into the disc along a chord sweeps less
-//!   than half a turn about the centre, and the shorter arc between where it entered and left
-//!   the disc is that sweep. Only a sweep within 0.1π of a half turn is dropped: that is a pass
-//!   within 0.16 κ c_r of the centre, whose sense cannot be told.
-//! - **A whirl is a backward run of the precession of at least one revolution**
-//!   ([`MetricSettings::whirl_revolutions`]): the most ψ has fallen behind its forward-most value
-//!   since the start (its largest drawdown, so a forward rub before a backward whirl does not
-//!   hide it). No separate contact criterion is needed, because the mechanics leave nothing else
-//!   that could make it: in free flight gravity alone cannot carry the journal round the ring (a
-//!   parabolic arc inside the ring sweeps a large angle about its centre only at the whirl's own
-//!   horizontal speed √(g r) at the top), and in contact the tangential force that turns the
-//!   journal backward is the friction force (it opposes the slip, and points backward while the
-//!   rotor surface outruns the ring's). A journal resting at its friction angle, bouncing, or
-//!   thrown ~145° up the ring by an impact and falling back (the paper's drop at 15 000 rpm) runs
-//!   back and forth by less than a turn, however long it goes on. A contact-time threshold, as
-//!   before, misses the hopping whirl that lifts off near the top every turn (below
-//!   √(g/c_r)/2π ≈ 29 Hz contact cannot hold there) and is a number chosen where the cases
-//!   fall. The fraction of the time in contact and the coverage (the fraction of the ring's
-//!   [`WHIRL_SECTORS`] sectors of 30° the contact point has touched in contact; 1 for a whirl
-//!   that stays in contact over the top) are reported beside the verdict.
+//!   forward"). Increments are taken between consecutive unmasked samples by the shorter arc.
+//! - **A whirl is one backward revolution round the ring in its outer part**: the journal's angle
+//!   runs back by at least [`MetricSettings::whirl_revolutions`] revolutions (one by default)
+//!   behind its forward-most value while the journal stays at least κ c_r from the ring centre;
+//!   a pass into that disc ends the run, and the next one starts where the journal comes out
+//!   (the largest run since the drop is reported; a forward rub before it does not hide it).
+//!   Why this is the mechanical criterion: a whirl is an orbit of the journal round the ring
+//!   centre near the ring, driven backward by the friction force, which points backward while
+//!   the rotor surface outruns the ring's. Free flights across the clearance are what bouncing
+//!   is, and such a chord through the centre region sweeps up to half a turn, in a sense that
+//!   depends on which side of the centre it passes: at 15 000 rpm and μ = 0.5 a climb of 144°
+//!   up the ring, a flight across it and a second climb add up to 1.2 revolutions backward,
+//!   none of it whirl. Restarting at each pass through the centre region removes exactly those.
+//!   A journal resting at its friction angle, bouncing, or thrown ~145° up the ring by an impact
+//!   and falling back runs back by less than a turn however long it goes on, while the hopping
+//!   whirl that lifts off near the top every turn (below √(g/c_r)/2π ≈ 29 Hz contact cannot hold
+//!   there) stays near the ring and counts. No contact-time threshold is used (a number chosen
+//!   where the cases fall, which would also miss the hopping whirl). The fraction of the time in
+//!   contact and the coverage (the fraction of the ring's [`WHIRL_SECTORS`] sectors of 30° the
+//!   contact point has touched in contact; 1 for a whirl that stays in contact over the top) are
+//!   reported beside the verdict.
+//! - The net precession (a chord back out of the disc counted by the shorter arc, unless within
+//!   0.1π of a half turn, a pass of unknown sense) is kept for reports.
 //!
 //! Everything is `Copy` data: the trackers are part of the saved FMU state
 //! ([`Severity::save`], [`Severity::restore`], which validates every field).
@@ -134,9 +136,10 @@ pub struct WhirlTracker {
     masked: bool,
     /// Net precession since the first sample, positive in the sense of the spin [rad].
     precession: f64,
-    /// Forward-most precession so far [rad] (≥ 0).
+    /// Forward-most precession since the run began (the first sample, or the last exit from the
+    /// masked disc) [rad].
     forward_most: f64,
-    /// Largest backward run, `max(forward_most − precession)` [rad] (≥ 0).
+    /// Largest backward run, `max(forward_most − precession)` over all runs [rad] (≥ 0).
     backward_run: f64,
     /// Bit i set: the contact point has been in sector i (of [`WHIRL_SECTORS`]) while in contact.
     sectors: u32,
@@ -176,10 +179,17 @@ impl WhirlTracker {
         }
         if let Some(p) = self.prev {
             let d = angle_between(p, e);
-            if !self.masked || d.abs() < AMBIGUOUS_SWEEP {
+            if !self.masked {
                 self.precession += spin_sign * d;
                 self.forward_most = self.forward_most.max(self.precession);
                 self.backward_run = self.backward_run.max(self.forward_most - self.precession);
+            } else {
+                // Back out of the disc: the net precession takes the chord's sweep unless its
+                // sense is unknown; a run round the ring starts again from here.
+                if d.abs() < AMBIGUOUS_SWEEP {
+                    self.precession += spin_sign * d;
+                }
+                self.forward_most = self.precession;
             }
         }
         self.prev = Some(e);
@@ -189,7 +199,9 @@ impl WhirlTracker {
         }
     }
 
-    /// Largest backward run of the precession since the first sample [rev] (≥ 0).
+    /// Largest backward run of the precession since the first sample [rev] (≥ 0): how far the
+    /// angle fell behind its forward-most value while the journal stayed outside the masked
+    /// disc.
     pub fn backward_revolutions(&self) -> f64 {
         self.backward_run / (2.0 * PI)
     }
@@ -254,7 +266,6 @@ impl WhirlTracker {
         if !(bounded(prec)
             && bounded(fwd)
             && bounded(back)
-            && fwd >= 0.0
             && fwd >= prec
             && back >= 0.0
             && back >= fwd - prec)

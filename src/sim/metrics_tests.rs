@@ -340,7 +340,7 @@ fn saved_metrics_restore_bit_for_bit_and_corrupt_fields_are_refused() {
         (w + 5, 3.5, "sector mask"),
         (w, f64::INFINITY, "whirl position"),
         (w + 1, f64::NAN, "whirl position"),
-        (w + 3, -1.0, "inconsistent"),
+        (w + 3, -20.0, "inconsistent"),
         (w + 4, -1.0, "inconsistent"),
         (w + 2, 1e13, "inconsistent"),
         (w + 6, 1e9, "contact time"),

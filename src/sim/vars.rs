@@ -347,9 +347,9 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real("metrics.rollingSlip", crate::sim::metrics::DEFAULT_ROLLING_SLIP, "", "", Some(0.0), Some(1.0),
         "the inner ring rolls once |rotor surface speed - ring surface speed| is below this fraction of the rotor surface speed (rbK.innerRing.timeToRolling)"),
     real("metrics.whirlEccentricity", crate::sim::metrics::DEFAULT_WHIRL_ECCENTRICITY, "", "", Some(0.0), Some(1.0),
-        "the journal's precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise)"),
+        "the journal's precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise); a pass closer ends a backward run"),
     real("metrics.whirlRevolutions", crate::sim::metrics::DEFAULT_WHIRL_REVOLUTIONS, "", "", Some(0.01), Some(1000.0),
-        "backward run of the journal's precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward)"),
+        "backward run of the journal's precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward without crossing the centre region)"),
     enumeration("solver.method", &SOLVER_METHOD, "rk4", "time integration method"),
     real("solver.step", 1.5e-5, "s", "us", Some(0.0), None,
         "fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method"),
@@ -500,7 +500,7 @@ outputs! {
     RB1_TIME_TO_ROLLING = "rb1.innerRing.timeToRolling", false, "s", "ms", "time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 1";
     RB1_ROLLING = "rb1.innerRing.rolling", true, "", "", "true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 1";
     RB1_WHIRL_RATE = "rb1.whirl.rate", false, "Hz", "", "precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 1";
-    RB1_WHIRL_REVS = "rb1.whirl.backwardRevolutions", false, "", "", "largest backward run of the journal's precession about the inner-ring centre since the drop: how far its angle has fallen behind its forward-most value, in revolutions (angle taken only beyond metrics.whirlEccentricity of the gap) at retainer bearing 1";
+    RB1_WHIRL_REVS = "rb1.whirl.backwardRevolutions", false, "", "", "largest backward run of the journal's precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 1";
     RB1_WHIRL_CONTACT = "rb1.whirl.contactFraction", false, "", "", "fraction of the time since the drop with the journal in contact with the ring at retainer bearing 1";
     RB1_WHIRL_COVERAGE = "rb1.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 1";
     RB1_ORBIT = "rb1.orbit.radius", false, "m", "um", "journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 1";
@@ -523,7 +523,7 @@ outputs! {
     RB2_TIME_TO_ROLLING = "rb2.innerRing.timeToRolling", false, "s", "ms", "time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 2";
     RB2_ROLLING = "rb2.innerRing.rolling", true, "", "", "true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 2";
     RB2_WHIRL_RATE = "rb2.whirl.rate", false, "Hz", "", "precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 2";
-    RB2_WHIRL_REVS = "rb2.whirl.backwardRevolutions", false, "", "", "largest backward run of the journal's precession about the inner-ring centre since the drop: how far its angle has fallen behind its forward-most value, in revolutions (angle taken only beyond metrics.whirlEccentricity of the gap) at retainer bearing 2";
+    RB2_WHIRL_REVS = "rb2.whirl.backwardRevolutions", false, "", "", "largest backward run of the journal's precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 2";
     RB2_WHIRL_CONTACT = "rb2.whirl.contactFraction", false, "", "", "fraction of the time since the drop with the journal in contact with the ring at retainer bearing 2";
     RB2_WHIRL_COVERAGE = "rb2.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 2";
     RB2_ORBIT = "rb2.orbit.radius", false, "m", "um", "journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 2";
