@@ -253,11 +253,12 @@ def _last(r, name):
 def whirl_metrics(r):
     """The FMU's whirl verdict at the end of the run (values since the drop).
 
-    ``whirl`` is the FMU's Boolean (either bearing: net backward precession of the journal
-    relative to its ring >= metrics.whirlRevolutions with the contact point having visited all 12
-    sectors of the ring, angles taken only where the eccentricity is >= metrics.whirlEccentricity
-    of the gap). ``backward_rev``, ``contact_fraction`` and ``coverage`` are those of the bearing
-    that precesses backward most (``whirl_bearing``, 1 or 2); both bearings' values are kept as
+    ``whirl`` is the FMU's Boolean (either bearing: the largest backward run of the journal's
+    precession relative to its ring, i.e. how far its angle fell behind its forward-most value
+    while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre,
+    >= metrics.whirlRevolutions). ``coverage`` (the fraction of the ring's 12 sectors
+    touched in contact) is reported beside it, not part of it. ``backward_rev``, ``contact_fraction`` and ``coverage`` are those of the bearing
+    that runs backward most (``whirl_bearing``, 1 or 2); both bearings' values are kept as
     ``rbK_backward_rev``, ``rbK_contact_fraction``, ``rbK_coverage``, ``rbK_whirl_rate_hz``.
     """
     out = {}

@@ -48,7 +48,7 @@ Metrics (from the FMU's severity outputs, values since the drop, both bearings):
 - peak_contact_force [N]: max of rb1/rb2 contact.peakForce;
 - largest_orbit [um]: max of rb1/rb2 orbit.max;
 - friction_energy [J]: rb1 + rb2 contact.frictionEnergy;
-- whirl_backward_rev [rev]: the larger of rb1/rb2 whirl.backwardRevolutions (net backward precession
+- whirl_backward_rev [rev]: the larger of rb1/rb2 whirl.backwardRevolutions (largest backward run of the precession
   since the drop; continuous, so it screens better than the Boolean);
 - whirl [0/1]: the FMU's Boolean output `whirl`.
 

@@ -332,12 +332,12 @@ def main(argv=None):
              f"on {time.strftime('%Y-%m-%d %H:%M')}. Wall times [s]: "
              + ", ".join(f"{k} {v:.1f}" for k, v in walls.items()) + ".", "",
              "Whirl verdict: the FMU's Boolean output `whirl` (ours; the paper gives none), from the simulation's "
-             "metrics module: either bearing's journal precesses backward (against the spin, relative to its inner "
-             f"ring) by at least metrics.whirlRevolutions = {wm['defaults'].get('metrics.whirlRevolutions')} net "
-             "revolution since the drop, and the contact point has visited all 12 30° sectors of the ring while in "
-             "contact; the angle is taken only where the eccentricity is at least metrics.whirlEccentricity of the "
-             "gap (near the ring centre the angle is noise). 'backward' is that net count [rev] of the bearing that "
-             "precesses most, 'contact' its in-contact fraction since the drop.", "",
+             "metrics module: either bearing's journal has run backward (against the spin, relative to its inner "
+             f"ring) by at least metrics.whirlRevolutions = {wm['defaults'].get('metrics.whirlRevolutions')} "
+             "revolution since the drop (the largest fall of its angle behind its forward-most value while it stays "
+             "at least metrics.whirlEccentricity of the gap from the ring centre; a flight across the centre region "
+             "starts a new run, near the centre the angle is noise). 'backward' is that run [rev] of the bearing that runs back most, "
+             "'contact' its in-contact fraction since the drop.", "",
              "| Claim (DESIGN §6 / paper) | Paper | RotorDrop | Agrees | Why, where not |", "|---|---|---|---|---|"]
     for r in rows:
         lines.append("| " + " | ".join(str(x).replace("|", "/") for x in r) + " |")

@@ -17,11 +17,11 @@ defaults, the paper's scenario):
            ring geometry, cage and density the paper does not give decide J_bb,c);
 - f0:      bearing.f0 (Eq. 15's lubrication factor; the paper's range 0.7-2, and beyond) per row,
            at --base-rpm.
-The whirl verdict is the FMU's own Boolean output `whirl` (either bearing: net backward
-precession of the journal relative to its ring >= metrics.whirlRevolutions since the drop, with
-the contact point having visited every 30-degree sector of the ring); the panels show the
-backward precession [rev] and the in-contact fraction since the drop of the bearing that
-precesses backward most. A row's "smallest_whirling_mu" is the smallest mu of the grid whose
+The whirl verdict is the FMU's own Boolean output `whirl` (either bearing: the largest backward
+run of the journal's precession relative to its ring since the drop, while it stays at least
+metrics.whirlEccentricity of the gap from the ring centre, >= metrics.whirlRevolutions);
+the panels show that backward run [rev] and the in-contact fraction since the drop of the
+bearing that runs backward most. A row's "smallest_whirling_mu" is the smallest mu of the grid whose
 case whirls (null if none does); "bracket" says whether the paper's Figs. 10/11 bracket holds in
 that row: no whirl at any mu <= 0.35 and whirl at mu = 0.45 (null when 0.45 is not in the grid).
 Whirl needs the paper's 0.1 s (its whirl peaks after ~0.08 s): --quick (2 speeds x 3 mu, the
