@@ -149,15 +149,8 @@ def morris(args, common, engine, seed):
 
     prob = problem(NAMES)
     X = ms.sample(prob, args.trajectories, num_levels=LEVELS, seed=seed)
-    rows = run(args, engine, [dict(common, **to_params(NAMES, x)) for x in X], "morris")
-    Y = metric_matrix(rows)
-    k1 = len(NAMES) + 1
-    ok = np.ones(len(X) // k1, dtype=bool)
-    for y in Y.values():
-        ok &= np.all(np.isfinite(y.reshape(-1, k1)), axis=1)
-    if not ok.any():
-        raise rf.FmuError(f"every Morris trajectory has a failed case, e.g.: {first_error(rows)}")
-    keep = np.repeat(ok, k1)
+    rows, Y, ok, keep = run_blocks(args, engine, common, NAMES, X, len(NAMES) + 1, "morris",
+                                   "Morris trajectory")
     res = {}
     for m, y in Y.items():
         with warnings.catch_warnings():
@@ -171,21 +164,29 @@ def morris(args, common, engine, seed):
     return res, meta, rows, X
 
 
+def run_blocks(args, engine, common, names, X, block, label, what):
+    """Runs the sample X (rows of unit-cube inputs for `names`) in blocks of `block` cases that
+    the analysis uses together (a Morris trajectory, a Sobol base sample with its cross
+    samples); returns the case rows, the metric matrix, which blocks are complete (no failed
+    case), and that mask repeated per case. Every block failing is an error naming one cause."""
+    rows = run(args, engine, [dict(common, **to_params(names, x)) for x in X], label)
+    Y = metric_matrix(rows)
+    ok = np.ones(len(X) // block, dtype=bool)
+    for y in Y.values():
+        ok &= np.all(np.isfinite(y.reshape(-1, block)), axis=1)
+    if not ok.any():
+        raise rf.FmuError(f"every {what} has a failed case, e.g.: {first_error(rows)}")
+    return rows, Y, ok, np.repeat(ok, block)
+
+
 def sobol(args, common, engine, seed, names):
     from SALib.analyze import sobol as sa
     from SALib.sample import sobol as ss
 
     prob = problem(names)
     X = ss.sample(prob, args.sobol_n, calc_second_order=False, scramble=True, seed=seed)
-    rows = run(args, engine, [dict(common, **to_params(names, x)) for x in X], "sobol")
-    Y = metric_matrix(rows)
-    block = len(names) + 2
-    ok = np.ones(len(X) // block, dtype=bool)
-    for y in Y.values():
-        ok &= np.all(np.isfinite(y.reshape(-1, block)), axis=1)
-    if not ok.any():
-        raise rf.FmuError(f"every Sobol base sample has a failed case, e.g.: {first_error(rows)}")
-    keep = np.repeat(ok, block)
+    rows, Y, ok, keep = run_blocks(args, engine, common, names, X, len(names) + 2, "sobol",
+                                   "Sobol base sample")
     res = {}
     for m, y in Y.items():
         y = y[keep]
