@@ -5,7 +5,7 @@ Usage: paper_drop.py --fmu RotorDrop.fmu [--out DIR] [--stop-time S] [--step S] 
 
 Writes DIR/drop.csv (time and every output), DIR/orbit_rb2.png (RB2 orbit with the air-gap
 circle and the housing motion), DIR/contact_force.png (contact force magnitudes at RB1 and RB2
-and rotor/ring speeds) and prints where they are.
+and rotor/ring speeds) and prints where they are, with the drop severity per retainer bearing.
 """
 import argparse
 import math
@@ -132,6 +132,20 @@ def main(argv=None):
     r2 = np.hypot(result["rb2.rotor.x"], result["rb2.rotor.y"])
     print(f"paper_drop: simulated {stop} s; peak RB2 contact force {peak:.0f} N; "
           f"max RB2 displacement {1e6 * float(np.max(r2)):.0f} um")
+    # Drop severity since the drop, per retainer bearing (the FMU's own peaks and totals).
+    for b in ("rb1", "rb2"):
+        last = {n: float(result[f"{b}.{n}"][-1]) for n in (
+            "ball.peakLoad", "race.inner.peakPressure", "minStaticSafety", "contact.frictionEnergy",
+            "bearing.frictionEnergy", "whirl.backwardRevolutions", "innerRing.timeToRolling")}
+        rolled = bool(result[f"{b}.innerRing.rolling"][-1])
+        ttr = (f"rolls after {1e3 * last['innerRing.timeToRolling']:.1f} ms" if rolled
+               else "not rolling yet")
+        print(f"paper_drop: {b.upper()}: peak ball load {last['ball.peakLoad']:.0f} N, inner-race "
+              f"pressure {1e-6 * last['race.inner.peakPressure']:.0f} MPa, static safety "
+              f"{last['minStaticSafety']:.2f} (ISO 76), rub {last['contact.frictionEnergy']:.1f} J, "
+              f"bearing friction {last['bearing.frictionEnergy']:.2f} J, ring {ttr}, backward run "
+              f"{last['whirl.backwardRevolutions']:.2f} rev")
+    print(f"paper_drop: whirl: {'yes' if bool(result['whirl'][-1]) else 'no'}")
     for p in written:
         print(f"wrote {p}")
     return 0
