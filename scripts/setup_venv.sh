@@ -11,9 +11,16 @@ if [[ -x "$venv/bin/python" && -f "$stamp" && "$(cat "$stamp")" == "$want" ]]; t
     echo "setup_venv: $venv is up to date"
     exit 0
 fi
+# shellcheck source=scripts/ensure_deps.sh
+source scripts/ensure_deps.sh
+rotordrop_ensure_python_venv
 echo "setup_venv: creating $venv from $req"
 rm -rf "$venv"
-"${PYTHON:-python3}" -m venv "$venv"
+if "${PYTHON:-python3}" -m venv --help >/dev/null 2>&1 && "${PYTHON:-python3}" -c 'import ensurepip' >/dev/null 2>&1; then
+    "${PYTHON:-python3}" -m venv "$venv"
+else
+    "${PYTHON:-python3}" -m virtualenv --quiet "$venv"
+fi
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --upgrade pip
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check -r "$req"
 echo "$want" > "$stamp"

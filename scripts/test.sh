@@ -11,6 +11,10 @@ failures=()
 step() { echo; echo "=== $*"; }
 fatal() { echo; echo "test.sh: FAILED: $*"; exit 1; }
 
+# shellcheck source=scripts/ensure_deps.sh
+source scripts/ensure_deps.sh
+rotordrop_ensure_build_deps || fatal "build dependencies (libclang, a C compiler)"
+
 step "cargo build --workspace --all-targets"
 cargo build --workspace --all-targets || fatal "cargo build"
 

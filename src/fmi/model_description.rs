@@ -1,7 +1,8 @@
 //! `modelDescription.xml` generated from the variable table ([`super::variables`]), and the GUID
 //! as a hash of that text.
 //!
-//! The text is deterministic (fixed `generationDateAndTime`, table order), so the committed copy
+//! The text is deterministic (table order; no `generationDateAndTime`: the attribute is optional
+//! in FMI 2.0, and a fixed fake date would claim what is not true), so the committed copy
 //! at `modelDescription/modelDescription.xml` can be compared with a fresh generation by a test.
 //! The GUID is a 128-bit FNV-1a hash of the description generated with an empty `guid`: any
 //! change of a name, unit, start value, type or order yields a new GUID, which the binary checks
@@ -19,10 +20,6 @@ use super::variables::{
 };
 use super::{LOG_CATEGORIES, MODEL_IDENTIFIER};
 use crate::sim::vars::ENUM_TYPES;
-
-/// `generationDateAndTime`: fixed, so that the committed file is stable. Bump it by hand when
-/// the interface changes meaningfully (the GUID changes by itself).
-pub const GENERATION_DATE_AND_TIME: &str = "2026-01-01T00:00:00Z";
 
 /// `<DefaultExperiment>`: the paper's drop, 0.1 s; a 100 µs communication step (the paper's
 /// figures resolve the bounces at that rate; the solver sub-steps at `solver.step` inside it).
@@ -119,7 +116,7 @@ fn generate_with_guid(guid: &str) -> String {
     out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         out,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{MODEL_IDENTIFIER}\" guid=\"{guid}\" description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" generationDateAndTime=\"{GENERATION_DATE_AND_TIME}\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{MODEL_IDENTIFIER}\" guid=\"{guid}\" description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
         escape("Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)"),
         env!("CARGO_PKG_VERSION"),
         env!("CARGO_PKG_VERSION"),
@@ -341,6 +338,8 @@ mod tests {
         assert_eq!(guid().len(), 38);
         assert!(xml.contains(guid()));
         assert!(undefined_display_units().is_empty());
+        // No fake generation date (issue 11): the optional attribute is left out.
+        assert!(!xml.contains("generationDateAndTime"));
     }
 
     #[test]
