@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{74767769-2ae7-7180-09aa-1792b4e11469}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{cdd0d614-2664-d8a3-7a82-6edb790c310f}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -186,415 +186,415 @@
       <Real unit="N/m^n" min="0" start="5e8"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="contact.exponent" valueReference="15" description="exponent n of the rotor-ring contact force K d^n: 1.5 reads Eq. (19) as printed (Hertz, K in N/m^1.5, soft: ~180 um penetration at 1.2 kN with K = 5e8), 1 reads Table 1&apos;s unit (a linear spring, K in N/m: a few um); Table 1 and Eq. (19) disagree, one is a misprint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.exponent" valueReference="100" description="exponent n of the rotor-ring contact force K d^n: 1.5 reads Eq. (19) as printed (Hertz, K in N/m^1.5, soft: ~180 um penetration at 1.2 kN with K = 5e8), 1 reads Table 1&apos;s unit (a linear spring, K in N/m: a few um); Table 1 and Eq. (19) disagree, one is a misprint" causality="parameter" variability="fixed" initial="exact">
       <Real min="1" max="2" start="1.5"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="contact.dampingModel" valueReference="16" description="reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.dampingModel" valueReference="15" description="reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ContactDamping" start="1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="contact.damping" valueReference="17" description="contact damping C for the linear reading, Table 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.damping" valueReference="16" description="contact damping C for the linear reading, Table 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="contact.dampingOnset" valueReference="18" description="penetration over which the linear contact damper is faded in (smoothstep), so the force does not jump by C times the impact speed at first touch; 0: in full at once" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.dampingOnset" valueReference="17" description="penetration over which the linear contact damper is faded in (smoothstep), so the force does not jump by C times the impact speed at first touch; 0: in full at once" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="19" description="contact damping C for the Hunt-Crossley reading; at 1000 s/m (no rebound) the damping makes the light inner ring too stiff for RK4 at 1.5e-5 s: use solver.method = adaptive" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.huntCrossleyDamping" valueReference="18" description="contact damping C for the Hunt-Crossley reading; at 1000 s/m (no rebound) the damping makes the light inner ring too stiff for RK4 at 1.5e-5 s: use solver.method = adaptive" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s/m" min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="friction.model" valueReference="20" description="friction between rotor and inner ring (paper §2.3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction.model" valueReference="19" description="friction between rotor and inner ring (paper §2.3)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FrictionModel" start="1"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="friction.mu" valueReference="21" description="dynamic (sliding) friction coefficient between rotor and inner ring" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction.mu" valueReference="20" description="dynamic (sliding) friction coefficient between rotor and inner ring" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" start="0.15"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="friction.staticIncrease" valueReference="22" description="static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction.staticIncrease" valueReference="21" description="static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" start="0.05"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="friction.stribeckVelocity" valueReference="23" description="Stribeck velocity of the combined model (friction falls from static to dynamic over it)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction.stribeckVelocity" valueReference="22" description="Stribeck velocity of the combined model (friction falls from static to dynamic over it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" start="0.5"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="friction.regularisationVelocity" valueReference="24" description="slip velocity over which friction is regularised through zero; below about mu*F/9300 m/s the stick damping on the light inner ring exceeds the RK4 stability limit at 1.5e-5 s" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction.regularisationVelocity" valueReference="23" description="slip velocity over which friction is regularised through zero; below about mu*F/9300 m/s the stick damping on the light inner ring exceeds the RK4 stability limit at 1.5e-5 s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="mm/s" min="0" start="0.05"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="bearing.clearanceClass" valueReference="25" description="radial clearance class of both retainer bearings (paper §3.2.4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.clearanceClass" valueReference="24" description="radial clearance class of both retainer bearings (paper §3.2.4)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ClearanceClass" start="1"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="bearing.clearance" valueReference="26" description="diametral clearance of both retainer bearings when the class is &apos;value&apos; (Table 2: 15 um)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.clearance" valueReference="25" description="diametral clearance of both retainer bearings when the class is &apos;value&apos; (Table 2: 15 um)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="bearing.damping" valueReference="27" description="bearing damping Cb on the relative ring velocity (Table 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.damping" valueReference="26" description="bearing damping Cb on the relative ring velocity (Table 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="250"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="bearing.f0" valueReference="28" description="viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.f0" valueReference="27" description="viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" start="1.5"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="bearing.CT" valueReference="29" description="load friction factor C_T of Eq. (16) (paper: 0.0003)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.CT" valueReference="28" description="load friction factor C_T of Eq. (16) (paper: 0.0003)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" start="0.0003"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="bearing.seals" valueReference="30" description="number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.seals" valueReference="29" description="number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="bearing.density" valueReference="31" description="density of the retainer bearings&apos; rings and balls (mass and inertia, Eq. 18; paper: steel 7800)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.density" valueReference="101" description="density of the retainer bearings&apos; rings and balls (mass and inertia, Eq. 18; paper: steel 7800)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="1" max="30000" start="7800"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="bearing.ringShoulderHeight" valueReference="32" description="height of the inner ring&apos;s shoulders above the groove bottom, for its mass and inertia (0: annulus from the bore to the groove bottom; must stay below the ball radius, 2.8 mm)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.ringShoulderHeight" valueReference="102" description="height of the inner ring&apos;s shoulders above the groove bottom, for its mass and inertia (0: annulus from the bore to the groove bottom; must stay below the ball radius, 2.8 mm)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="bearing.cageMass" valueReference="33" description="cage mass of each retainer bearing (0: no cage, as in Eq. 18); a thin ring on the pitch circle at the cage speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.cageMass" valueReference="103" description="cage mass of each retainer bearing (0: no cage, as in Eq. 18); a thin ring on the pitch circle at the cage speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="g" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="rb1.innerRing.inertia" valueReference="34" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18), referred to the inner-ring speed; 0: computed from the geometry (see the calculated rb1.innerRing.combinedInertia)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rb1.innerRing.inertia" valueReference="104" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18), referred to the inner-ring speed; 0: computed from the geometry (see the calculated rb1.innerRing.combinedInertia)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="rb2.innerRing.inertia" valueReference="35" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18); 0: computed from the geometry (see rb2.innerRing.combinedInertia)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rb2.innerRing.inertia" valueReference="105" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18); 0: computed from the geometry (see rb2.innerRing.combinedInertia)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="bearing.frictionSmoothingSpeed" valueReference="36" description="inner-ring speed over which the bearing friction torque T1+T2+T3 (Eqs. 14-17) is blended through zero speed, T = -T_fric tanh(w/w_reg)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.frictionSmoothingSpeed" valueReference="106" description="inner-ring speed over which the bearing friction torque T1+T2+T3 (Eqs. 14-17) is blended through zero speed, T = -T_fric tanh(w/w_reg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="rpm" min="1e-6" max="1000" start="1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="bearing.dampingOnset" valueReference="37" description="largest ball deformation over which the bearing damping Cb is faded in (smoothstep) as the clearance closes" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.dampingOnset" valueReference="107" description="largest ball deformation over which the bearing damping Cb is faded in (smoothstep) as the clearance closes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="um" min="1e-12" max="0.0001" start="1e-6"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="bearing.staticPressureLimit" valueReference="38" description="Hertz contact pressure that defines the static load rating C0 (ISO 76: 4200 MPa for ball bearings); the static safety factor is the ball load that produces it over the largest ball load" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bearing.staticPressureLimit" valueReference="108" description="Hertz contact pressure that defines the static load rating C0 (ISO 76: 4200 MPa for ball bearings); the static safety factor is the ball load that produces it over the largest ball load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="MPa" min="1e8" max="2e10" start="4.2e9"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="lubricant.film" valueReference="39" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lubricant.film" valueReference="30" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="lubricant.viscosity" valueReference="40" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lubricant.viscosity" valueReference="31" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2/s" displayUnit="cSt" min="0" start="2.5e-5"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="lubricant.density" valueReference="41" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lubricant.density" valueReference="32" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0" start="870"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="lubricant.pressureViscosity" valueReference="42" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lubricant.pressureViscosity" valueReference="33" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/Pa" min="0" start="2e-8"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="lubricant.filmLoadFloor" valueReference="43" description="load added to each ball&apos;s dry Hertz load in the film formula, so that W^-0.067 stays finite for unloaded balls" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lubricant.filmLoadFloor" valueReference="109" description="load added to each ball&apos;s dry Hertz load in the film formula, so that W^-0.067 stays finite for unloaded balls" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1e-6" max="10000" start="1"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="lubricant.filmSpeedRegularisation" valueReference="44" description="entrainment speed over which the film is regularised through zero speed, u_eff = sqrt(u^2 + u_reg^2) - u_reg" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lubricant.filmSpeedRegularisation" valueReference="110" description="entrainment speed over which the film is regularised through zero speed, u_eff = sqrt(u^2 + u_reg^2) - u_reg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-9" max="10" start="0.01"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="aero.deceleration" valueReference="45" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aero.deceleration" valueReference="34" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="gravity" valueReference="46" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gravity" valueReference="35" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="metrics.rollingSlip" valueReference="47" description="the inner ring rolls once |rotor surface speed - ring surface speed| is below this fraction of the rotor surface speed (rbK.innerRing.timeToRolling)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="metrics.rollingSlip" valueReference="111" description="the inner ring rolls once |rotor surface speed - ring surface speed| is below this fraction of the rotor surface speed (rbK.innerRing.timeToRolling)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="metrics.whirlEccentricity" valueReference="48" description="the journal&apos;s precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise); a pass closer ends a backward run" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="metrics.whirlEccentricity" valueReference="112" description="the journal&apos;s precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise); a pass closer ends a backward run" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="metrics.whirlRevolutions" valueReference="49" description="backward run of the journal&apos;s precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward without crossing the centre region)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="metrics.whirlRevolutions" valueReference="113" description="backward run of the journal&apos;s precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward without crossing the centre region)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="1000" start="1"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="solver.method" valueReference="50" description="time integration method" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="36" description="time integration method" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="solver.step" valueReference="51" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="37" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="us" min="0" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="solver.tolerance" valueReference="52" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.tolerance" valueReference="38" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="1e-6"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="rotor.mass" valueReference="53" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.mass" valueReference="39" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="rotor.Ip" valueReference="54" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.Ip" valueReference="40" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="rotor.Id" valueReference="55" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.Id" valueReference="41" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="rotor.centerOfMass" valueReference="56" description="axial position of the rotor&apos;s centre of mass from the shaft start (z = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.centerOfMass" valueReference="42" description="axial position of the rotor&apos;s centre of mass from the shaft start (z = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="rotor.freeFree.f1" valueReference="57" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f1" valueReference="43" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="rotor.freeFree.f2" valueReference="58" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f2" valueReference="44" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="rotor.freeFree.f3" valueReference="59" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f3" valueReference="45" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="rotor.freeFree.f4" valueReference="60" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f4" valueReference="46" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="rotor.freeFree.f5" valueReference="61" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f5" valueReference="47" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="rotor.freeFree.f6" valueReference="62" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f6" valueReference="48" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="rotor.freeFree.f7" valueReference="63" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f7" valueReference="49" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="rotor.freeFree.f8" valueReference="64" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rotor.freeFree.f8" valueReference="50" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="modes.highestFrequency" valueReference="65" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="modes.highestFrequency" valueReference="51" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="rb1.innerRing.combinedInertia" valueReference="66" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18) as used: from the geometry, or rb1.innerRing.inertia when set" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.combinedInertia" valueReference="114" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18) as used: from the geometry, or rb1.innerRing.inertia when set" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="rb2.innerRing.combinedInertia" valueReference="67" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18) as used" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rb2.innerRing.combinedInertia" valueReference="115" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18) as used" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="rb1.ball.staticLimitLoad" valueReference="68" description="ball load at which the more stressed race of retainer bearing 1 reaches bearing.staticPressureLimit (static safety factor 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rb1.ball.staticLimitLoad" valueReference="116" description="ball load at which the more stressed race of retainer bearing 1 reaches bearing.staticPressureLimit (static safety factor 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="rb2.ball.staticLimitLoad" valueReference="69" description="ball load at which the more stressed race of retainer bearing 2 reaches bearing.staticPressureLimit (static safety factor 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="rb2.ball.staticLimitLoad" valueReference="117" description="ball load at which the more stressed race of retainer bearing 2 reaches bearing.staticPressureLimit (static safety factor 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="amb1.Fx" valueReference="70" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
+    <ScalarVariable name="amb1.Fx" valueReference="52" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="amb1.Fy" valueReference="71" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
+    <ScalarVariable name="amb1.Fy" valueReference="53" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="amb2.Fx" valueReference="72" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
+    <ScalarVariable name="amb2.Fx" valueReference="54" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="amb2.Fy" valueReference="73" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
+    <ScalarVariable name="amb2.Fy" valueReference="55" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="drop" valueReference="74" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
+    <ScalarVariable name="drop" valueReference="56" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="rb1.rotor.x" valueReference="75" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.x" valueReference="57" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="rb1.rotor.y" valueReference="76" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.y" valueReference="58" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="rb1.rotor.vx" valueReference="77" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.vx" valueReference="59" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="rb1.rotor.vy" valueReference="78" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.vy" valueReference="60" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="rb2.rotor.x" valueReference="79" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.x" valueReference="61" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="rb2.rotor.y" valueReference="80" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.y" valueReference="62" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="rb2.rotor.vx" valueReference="81" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.vx" valueReference="63" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="rb2.rotor.vy" valueReference="82" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.rotor.vy" valueReference="64" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="amb1.sensor.x" valueReference="83" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.x" valueReference="65" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="amb1.sensor.y" valueReference="84" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.y" valueReference="66" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="amb1.sensor.vx" valueReference="85" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.vx" valueReference="67" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="amb1.sensor.vy" valueReference="86" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.sensor.vy" valueReference="68" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="amb2.sensor.x" valueReference="87" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.sensor.x" valueReference="69" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="amb2.sensor.y" valueReference="88" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.sensor.y" valueReference="70" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="amb2.sensor.vx" valueReference="89" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.sensor.vx" valueReference="71" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="amb2.sensor.vy" valueReference="90" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.sensor.vy" valueReference="72" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="amb1.rotor.x" valueReference="91" description="rotor displacement along X at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.rotor.x" valueReference="73" description="rotor displacement along X at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="amb1.rotor.y" valueReference="92" description="rotor displacement along Y at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.rotor.y" valueReference="74" description="rotor displacement along Y at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="amb2.rotor.x" valueReference="93" description="rotor displacement along X at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.rotor.x" valueReference="75" description="rotor displacement along X at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="amb2.rotor.y" valueReference="94" description="rotor displacement along Y at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb2.rotor.y" valueReference="76" description="rotor displacement along Y at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="rb1.housing.x" valueReference="95" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.housing.x" valueReference="77" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="rb1.housing.y" valueReference="96" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.housing.y" valueReference="78" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="rb2.housing.x" valueReference="97" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.housing.x" valueReference="79" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="rb2.housing.y" valueReference="98" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.housing.y" valueReference="80" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="rb1.innerRing.x" valueReference="99" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.x" valueReference="81" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="rb1.innerRing.y" valueReference="100" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.y" valueReference="82" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="rb2.innerRing.x" valueReference="101" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.innerRing.x" valueReference="83" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="rb2.innerRing.y" valueReference="102" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.innerRing.y" valueReference="84" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="rb1.innerRing.speed" valueReference="103" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.speed" valueReference="85" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="rb2.innerRing.speed" valueReference="104" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.innerRing.speed" valueReference="86" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="rotor.speed" valueReference="105" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.speed" valueReference="87" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="rotor.angle" valueReference="106" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor.angle" valueReference="88" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="rb1.contact.force" valueReference="107" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.force" valueReference="89" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="rb1.contact.Fx" valueReference="108" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.Fx" valueReference="90" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="rb1.contact.Fy" valueReference="109" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.Fy" valueReference="91" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="rb1.contact.penetration" valueReference="110" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.penetration" valueReference="92" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="111" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="93" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="rb2.contact.force" valueReference="112" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.force" valueReference="94" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="rb2.contact.Fx" valueReference="113" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.Fx" valueReference="95" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="rb2.contact.Fy" valueReference="114" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.Fy" valueReference="96" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="rb2.contact.penetration" valueReference="115" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.penetration" valueReference="97" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="116" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="98" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="dropped" valueReference="117" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="dropped" valueReference="99" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 119 -->

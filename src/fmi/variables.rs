@@ -129,7 +129,11 @@ pub enum Start {
 #[derive(Debug, Clone)]
 pub struct Variable {
     pub name: &'static str,
+    /// Explicit, from the vocabulary (`sim::vars`): never the position, so adding a variable
+    /// renumbers nothing.
     pub value_reference: u32,
+    /// 0-based position in `<ModelVariables>` (the order of the vocabulary tables).
+    pub position: usize,
     pub ty: FmiType,
     pub causality: Causality,
     pub variability: Variability,
@@ -147,14 +151,14 @@ pub struct Variable {
 impl Variable {
     /// 1-based index in `<ModelVariables>`.
     pub fn index(&self) -> usize {
-        self.value_reference as usize + 1
+        self.position + 1
     }
 }
 
 fn build() -> Vec<Variable> {
     let mut v: Vec<Variable> = Vec::new();
     let mut push = |mut var: Variable| {
-        var.value_reference = v.len() as u32;
+        var.position = v.len();
         v.push(var);
     };
     for (i, p) in PARAMETERS.iter().enumerate() {
@@ -177,7 +181,8 @@ fn build() -> Vec<Variable> {
         let numeric = matches!(ty, FmiType::Real | FmiType::Integer);
         push(Variable {
             name: p.name,
-            value_reference: 0,
+            value_reference: p.vr,
+            position: 0,
             ty,
             causality: Causality::Parameter,
             variability: Variability::Fixed,
@@ -198,7 +203,8 @@ fn build() -> Vec<Variable> {
     for (i, c) in CALCULATED.iter().enumerate() {
         push(Variable {
             name: c.name,
-            value_reference: 0,
+            value_reference: c.vr,
+            position: 0,
             ty: FmiType::Real,
             causality: Causality::CalculatedParameter,
             variability: Variability::Fixed,
@@ -224,7 +230,8 @@ fn build() -> Vec<Variable> {
         };
         push(Variable {
             name: s.name,
-            value_reference: 0,
+            value_reference: s.vr,
+            position: 0,
             ty,
             causality: Causality::Input,
             variability,
@@ -246,7 +253,8 @@ fn build() -> Vec<Variable> {
         };
         push(Variable {
             name: s.name,
-            value_reference: 0,
+            value_reference: s.vr,
+            position: 0,
             ty,
             causality: Causality::Output,
             variability,
@@ -271,7 +279,27 @@ pub fn variables() -> &'static [Variable] {
 
 /// The variable with value reference `vr`.
 pub fn by_value_reference(vr: u32) -> Option<&'static Variable> {
-    variables().get(vr as usize)
+    // Value references are small and dense (new ones take the next number): a table indexed by
+    // them, built once.
+    static BY_VR: OnceLock<Vec<Option<usize>>> = OnceLock::new();
+    let table = BY_VR.get_or_init(|| {
+        let vars = variables();
+        let len = vars
+            .iter()
+            .map(|v| v.value_reference as usize + 1)
+            .max()
+            .unwrap_or(0);
+        let mut t = vec![None; len];
+        for (i, v) in vars.iter().enumerate() {
+            t[v.value_reference as usize] = Some(i);
+        }
+        t
+    });
+    table
+        .get(vr as usize)
+        .copied()
+        .flatten()
+        .map(|i| &variables()[i])
 }
 
 /// The variable called `name`.
@@ -456,12 +484,59 @@ mod tests {
     }
 
     #[test]
-    fn table_covers_every_vocabulary_entry_once_with_vr_equal_to_position() {
+    fn table_covers_every_vocabulary_entry_once_with_unique_value_references() {
         let n = PARAMETERS.len() + CALCULATED.len() + INPUTS.len() + OUTPUTS.len();
         assert_eq!(variables().len(), n);
+        let mut seen = std::collections::HashMap::new();
         for (i, v) in variables().iter().enumerate() {
-            assert_eq!(v.value_reference as usize, i);
+            assert_eq!(v.position, i);
+            if let Some(other) = seen.insert(v.value_reference, v.name) {
+                panic!(
+                    "value reference {} of both {other} and {}",
+                    v.value_reference, v.name
+                );
+            }
             assert_eq!(by_name(v.name).unwrap().value_reference, v.value_reference);
+            assert_eq!(by_value_reference(v.value_reference).unwrap().name, v.name);
+        }
+        let max = variables().iter().map(|v| v.value_reference).max().unwrap();
+        assert!(by_value_reference(max + 1).is_none());
+    }
+
+    #[test]
+    fn released_value_references_never_change() {
+        // modelDescription/value_references.tsv (committed): every released name keeps its
+        // number; a variable not listed there is new and must take a number above all listed
+        // ones (then add it to the file).
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(crate::sim::vars::VALUE_REFERENCES_FILE);
+        let text =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let mut listed = std::collections::HashMap::new();
+        for (k, line) in text.lines().enumerate() {
+            let (name, vr) = line
+                .split_once('\t')
+                .unwrap_or_else(|| panic!("line {}: expected name<TAB>vr", k + 1));
+            let vr: u32 = vr.parse().unwrap_or_else(|e| panic!("line {}: {e}", k + 1));
+            assert!(listed.insert(name, vr).is_none(), "{name} listed twice");
+            let v = by_name(name).unwrap_or_else(|| {
+                panic!("released variable '{name}' (value reference {vr}) is gone: keep it, or retire its number deliberately")
+            });
+            assert_eq!(
+                v.value_reference, vr,
+                "'{name}' was released with value reference {vr}"
+            );
+        }
+        let max_listed = listed.values().copied().max().unwrap_or(0);
+        for v in variables() {
+            if !listed.contains_key(v.name) {
+                assert!(
+                    v.value_reference > max_listed,
+                    "new variable '{}' must take a new number above {max_listed}, not {}",
+                    v.name,
+                    v.value_reference
+                );
+            }
         }
     }
 

@@ -120,6 +120,12 @@ pub static ENUM_TYPES: &[&EnumType] = &[
     &AMB_MODE,
 ];
 
+/// The committed registry of released value references, `name<TAB>vr` per line: a test fails
+/// if a variable listed there lost its name or changed its number (an FMI importer that stored
+/// value references would silently read another variable). A new variable takes the next free
+/// number and is added to the file.
+pub const VALUE_REFERENCES_FILE: &str = "modelDescription/value_references.tsv";
+
 /// A parameter value.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {
@@ -144,6 +150,8 @@ pub enum Default {
 #[derive(Debug)]
 pub struct ParamSpec {
     pub name: &'static str,
+    /// FMI value reference: fixed for good once released (see [`VALUE_REFERENCES_FILE`]).
+    pub vr: u32,
     pub kind: Kind,
     pub default: Default,
     /// SI unit (FMI unit name), "" for none.
@@ -158,6 +166,7 @@ pub struct ParamSpec {
 }
 
 const fn real(
+    vr: u32,
     name: &'static str,
     default: f64,
     unit: &'static str,
@@ -168,6 +177,7 @@ const fn real(
 ) -> ParamSpec {
     ParamSpec {
         name,
+        vr,
         kind: Kind::Real,
         default: Default::Real(default),
         unit,
@@ -179,6 +189,7 @@ const fn real(
 }
 
 const fn enumeration(
+    vr: u32,
     name: &'static str,
     ty: &'static EnumType,
     default: &'static str,
@@ -186,6 +197,7 @@ const fn enumeration(
 ) -> ParamSpec {
     ParamSpec {
         name,
+        vr,
         kind: Kind::Enum(ty),
         default: Default::Enum(default),
         unit: "",
@@ -216,6 +228,7 @@ pub static EVEN: &[&str] = &["modes.flexible"];
 pub static PARAMETERS: &[ParamSpec] = &[
     ParamSpec {
         name: "rotor.file",
+        vr: 0,
         kind: Kind::String,
         default: Default::String("rotor_default.json"),
         unit: "",
@@ -226,6 +239,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
     },
     ParamSpec {
         name: "modes.flexible",
+        vr: 1,
         kind: Kind::Integer,
         default: Default::Integer(32),
         unit: "",
@@ -235,6 +249,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
         description: "number of free-free flexible modes kept, counted over both bending planes (even, at least 2); the 4 rigid-body modes are always kept",
     },
     real(
+        2,
         "modes.dampingScale",
         1.0,
         "",
@@ -243,60 +258,61 @@ pub static PARAMETERS: &[ParamSpec] = &[
         None,
         "factor on the modal damping ratios of Table 3 (1: as measured; 0: undamped rotor)",
     ),
-    real("speed.initial", PAPER_SPEED, "rad/s", "rpm", Some(0.0), None,
+    real(3, "speed.initial", PAPER_SPEED, "rad/s", "rpm", Some(0.0), None,
         "rotor speed at the start and, with the ideal hold, until the drop"),
-    real("drop.time", 0.0, "s", "", None, None,
+    real(4, "drop.time", 0.0, "s", "", None, None,
         "time at which the AMBs fail; at or before the start: at once with amb.mode = idealHold, ignored with forceInputs; negative: never (only the Boolean input drop triggers it)"),
-    real("drop.decayTime", 0.0, "s", "ms", Some(0.0), None,
+    real(5, "drop.decayTime", 0.0, "s", "ms", Some(0.0), None,
         "time constant of the AMB force decay after the drop; 0 cuts the forces at once (the paper)"),
-    enumeration("amb.mode", &AMB_MODE, "idealHold",
+    enumeration(6, "amb.mode", &AMB_MODE, "idealHold",
         "what holds the rotor before the drop: the ideal hold or the AMB force inputs"),
-    real("unbalance.mass", 1e-3, "kg", "g", Some(0.0), None, "unbalance mass (paper §3.2: 1 g)"),
-    real("unbalance.radius", 0.0425, "m", "mm", Some(0.0), None,
+    real(7, "unbalance.mass", 1e-3, "kg", "g", Some(0.0), None, "unbalance mass (paper §3.2: 1 g)"),
+    real(8, "unbalance.radius", 0.0425, "m", "mm", Some(0.0), None,
         "unbalance eccentricity (paper §3.2: 42.5 mm)"),
-    real("unbalance.angle", std::f64::consts::FRAC_PI_2, "rad", "deg", None, None,
+    real(9, "unbalance.angle", std::f64::consts::FRAC_PI_2, "rad", "deg", None, None,
         "angle of the unbalance from +X at rotor angle 0 (paper: 90 deg)"),
-    real("support.stiffness", 3e8, "N/m", "", Some(0.0), None,
+    real(10, "support.stiffness", 3e8, "N/m", "", Some(0.0), None,
         "stiffness Ks of each bearing housing to ground, per direction (paper §3.2)"),
-    real("support.damping", 5000.0, "N.s/m", "", Some(0.0), None,
+    real(11, "support.damping", 5000.0, "N.s/m", "", Some(0.0), None,
         "damping Cs of each bearing housing to ground, per direction (paper §3.2)"),
-    real("housing.mass", 5.0, "kg", "", Some(0.0), None,
+    real(12, "housing.mass", 5.0, "kg", "", Some(0.0), None,
         "mass of each retainer-bearing housing with its outer ring (not in the paper)"),
-    real("contact.airGap", 300e-6, "m", "um", Some(0.0), None,
+    real(13, "contact.airGap", 300e-6, "m", "um", Some(0.0), None,
         "radial air gap c_r between rotor journal and retainer inner ring, Eq. (22), Table 1"),
-    real("contact.stiffness", 5e8, "N/m^n", "", Some(0.0), None,
+    real(14, "contact.stiffness", 5e8, "N/m^n", "", Some(0.0), None,
         "stiffness K of the rotor-ring contact, Eq. (19), Table 1, in N/m^n with n = contact.exponent (N/m^1.5 by default, N/m for n = 1)"),
-    real("contact.exponent", crate::physics::contact::DEFAULT_EXPONENT, "", "", Some(1.0), Some(2.0),
+    real(100, "contact.exponent", crate::physics::contact::DEFAULT_EXPONENT, "", "", Some(1.0), Some(2.0),
         "exponent n of the rotor-ring contact force K d^n: 1.5 reads Eq. (19) as printed (Hertz, K in N/m^1.5, soft: ~180 um penetration at 1.2 kN with K = 5e8), 1 reads Table 1's unit (a linear spring, K in N/m: a few um); Table 1 and Eq. (19) disagree, one is a misprint"),
-    enumeration("contact.dampingModel", &CONTACT_DAMPING, "linear",
+    enumeration(15, "contact.dampingModel", &CONTACT_DAMPING, "linear",
         "reading of Eq. (19): linear damping (C in N s/m) or Hunt-Crossley (C in s/m)"),
-    real("contact.damping", 1000.0, "N.s/m", "", Some(0.0), None,
+    real(16, "contact.damping", 1000.0, "N.s/m", "", Some(0.0), None,
         "contact damping C for the linear reading, Table 1"),
-    real("contact.dampingOnset", crate::physics::contact::DEFAULT_DAMPING_ONSET, "m", "um", Some(0.0), None,
+    real(17, "contact.dampingOnset", crate::physics::contact::DEFAULT_DAMPING_ONSET, "m", "um", Some(0.0), None,
         "penetration over which the linear contact damper is faded in (smoothstep), so the force does not jump by C times the impact speed at first touch; 0: in full at once"),
-    real("contact.huntCrossleyDamping", 1000.0, "s/m", "", Some(0.0), None,
+    real(18, "contact.huntCrossleyDamping", 1000.0, "s/m", "", Some(0.0), None,
         "contact damping C for the Hunt-Crossley reading; at 1000 s/m (no rebound) the damping makes the light inner ring too stiff for RK4 at 1.5e-5 s: use solver.method = adaptive"),
-    enumeration("friction.model", &FRICTION_MODEL, "coulomb",
+    enumeration(19, "friction.model", &FRICTION_MODEL, "coulomb",
         "friction between rotor and inner ring (paper §2.3)"),
-    real("friction.mu", 0.15, "", "", Some(0.0), None,
+    real(20, "friction.mu", 0.15, "", "", Some(0.0), None,
         "dynamic (sliding) friction coefficient between rotor and inner ring"),
-    real("friction.staticIncrease", 0.05, "", "", Some(0.0), None,
+    real(21, "friction.staticIncrease", 0.05, "", "", Some(0.0), None,
         "static minus dynamic friction coefficient, combined model (paper §3.2.3: 0.05)"),
-    real("friction.stribeckVelocity", 0.5, "m/s", "", Some(0.0), None,
+    real(22, "friction.stribeckVelocity", 0.5, "m/s", "", Some(0.0), None,
         "Stribeck velocity of the combined model (friction falls from static to dynamic over it)"),
-    real("friction.regularisationVelocity", 0.05, "m/s", "mm/s", Some(0.0), None,
+    real(23, "friction.regularisationVelocity", 0.05, "m/s", "mm/s", Some(0.0), None,
         "slip velocity over which friction is regularised through zero; below about mu*F/9300 m/s the stick damping on the light inner ring exceeds the RK4 stability limit at 1.5e-5 s"),
-    enumeration("bearing.clearanceClass", &CLEARANCE_CLASS, "value",
+    enumeration(24, "bearing.clearanceClass", &CLEARANCE_CLASS, "value",
         "radial clearance class of both retainer bearings (paper §3.2.4)"),
-    real("bearing.clearance", 15e-6, "m", "um", Some(0.0), None,
+    real(25, "bearing.clearance", 15e-6, "m", "um", Some(0.0), None,
         "diametral clearance of both retainer bearings when the class is 'value' (Table 2: 15 um)"),
-    real("bearing.damping", 250.0, "N.s/m", "", Some(0.0), None,
+    real(26, "bearing.damping", 250.0, "N.s/m", "", Some(0.0), None,
         "bearing damping Cb on the relative ring velocity (Table 2)"),
-    real("bearing.f0", 1.5, "", "", Some(0.0), None,
+    real(27, "bearing.f0", 1.5, "", "", Some(0.0), None,
         "viscous friction factor f0 of Eq. (15) (0.7-2 for deep-groove ball bearings)"),
-    real("bearing.CT", 3e-4, "", "", Some(0.0), None, "load friction factor C_T of Eq. (16) (paper: 0.0003)"),
+    real(28, "bearing.CT", 3e-4, "", "", Some(0.0), None, "load friction factor C_T of Eq. (16) (paper: 0.0003)"),
     ParamSpec {
         name: "bearing.seals",
+        vr: 29,
         kind: Kind::Integer,
         default: Default::Integer(0),
         unit: "",
@@ -305,24 +321,25 @@ pub static PARAMETERS: &[ParamSpec] = &[
         max: Some(2.0),
         description: "number of rubbing seals per retainer bearing, Eq. (17) (0, 1 or 2)",
     },
-    real("bearing.density", 7800.0, "kg/m3", "", Some(1.0), Some(30000.0),
+    real(101, "bearing.density", 7800.0, "kg/m3", "", Some(1.0), Some(30000.0),
         "density of the retainer bearings' rings and balls (mass and inertia, Eq. 18; paper: steel 7800)"),
-    real("bearing.ringShoulderHeight", 0.0, "m", "mm", Some(0.0), None,
+    real(102, "bearing.ringShoulderHeight", 0.0, "m", "mm", Some(0.0), None,
         "height of the inner ring's shoulders above the groove bottom, for its mass and inertia (0: annulus from the bore to the groove bottom; must stay below the ball radius, 2.8 mm)"),
-    real("bearing.cageMass", 0.0, "kg", "g", Some(0.0), Some(1.0),
+    real(103, "bearing.cageMass", 0.0, "kg", "g", Some(0.0), Some(1.0),
         "cage mass of each retainer bearing (0: no cage, as in Eq. 18); a thin ring on the pitch circle at the cage speed"),
-    real("rb1.innerRing.inertia", 0.0, "kg.m2", "", Some(0.0), Some(1.0),
+    real(104, "rb1.innerRing.inertia", 0.0, "kg.m2", "", Some(0.0), Some(1.0),
         "combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18), referred to the inner-ring speed; 0: computed from the geometry (see the calculated rb1.innerRing.combinedInertia)"),
-    real("rb2.innerRing.inertia", 0.0, "kg.m2", "", Some(0.0), Some(1.0),
+    real(105, "rb2.innerRing.inertia", 0.0, "kg.m2", "", Some(0.0), Some(1.0),
         "combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18); 0: computed from the geometry (see rb2.innerRing.combinedInertia)"),
-    real("bearing.frictionSmoothingSpeed", 1.0, "rad/s", "rpm", Some(1e-6), Some(1000.0),
+    real(106, "bearing.frictionSmoothingSpeed", 1.0, "rad/s", "rpm", Some(1e-6), Some(1000.0),
         "inner-ring speed over which the bearing friction torque T1+T2+T3 (Eqs. 14-17) is blended through zero speed, T = -T_fric tanh(w/w_reg)"),
-    real("bearing.dampingOnset", 1e-6, "m", "um", Some(1e-12), Some(1e-4),
+    real(107, "bearing.dampingOnset", 1e-6, "m", "um", Some(1e-12), Some(1e-4),
         "largest ball deformation over which the bearing damping Cb is faded in (smoothstep) as the clearance closes"),
-    real("bearing.staticPressureLimit", crate::physics::bearing::ISO_76_BALL_PRESSURE, "Pa", "MPa", Some(1e8), Some(2e10),
+    real(108, "bearing.staticPressureLimit", crate::physics::bearing::ISO_76_BALL_PRESSURE, "Pa", "MPa", Some(1e8), Some(2e10),
         "Hertz contact pressure that defines the static load rating C0 (ISO 76: 4200 MPa for ball bearings); the static safety factor is the ball load that produces it over the largest ball load"),
     ParamSpec {
         name: "lubricant.film",
+        vr: 30,
         kind: Kind::Boolean,
         default: Default::Boolean(true),
         unit: "",
@@ -331,29 +348,29 @@ pub static PARAMETERS: &[ParamSpec] = &[
         max: None,
         description: "include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)",
     },
-    real("lubricant.viscosity", 25e-6, "m2/s", "cSt", Some(0.0), None,
+    real(31, "lubricant.viscosity", 25e-6, "m2/s", "cSt", Some(0.0), None,
         "kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)"),
-    real("lubricant.density", 870.0, "kg/m3", "", Some(0.0), None,
+    real(32, "lubricant.density", 870.0, "kg/m3", "", Some(0.0), None,
         "lubricant density (not in the paper: mineral oil)"),
-    real("lubricant.pressureViscosity", 2e-8, "1/Pa", "", Some(0.0), None,
+    real(33, "lubricant.pressureViscosity", 2e-8, "1/Pa", "", Some(0.0), None,
         "pressure-viscosity coefficient alpha (not in the paper: mineral oil)"),
-    real("lubricant.filmLoadFloor", crate::physics::bearing::FILM_LOAD_FLOOR, "N", "", Some(1e-6), Some(1e4),
+    real(109, "lubricant.filmLoadFloor", crate::physics::bearing::FILM_LOAD_FLOOR, "N", "", Some(1e-6), Some(1e4),
         "load added to each ball's dry Hertz load in the film formula, so that W^-0.067 stays finite for unloaded balls"),
-    real("lubricant.filmSpeedRegularisation", crate::physics::bearing::FILM_SPEED_REGULARISATION, "m/s", "", Some(1e-9), Some(10.0),
+    real(110, "lubricant.filmSpeedRegularisation", crate::physics::bearing::FILM_SPEED_REGULARISATION, "m/s", "", Some(1e-9), Some(10.0),
         "entrainment speed over which the film is regularised through zero speed, u_eff = sqrt(u^2 + u_reg^2) - u_reg"),
-    real("aero.deceleration", 0.1, "1/s", "", Some(0.0), None,
+    real(34, "aero.deceleration", 0.1, "1/s", "", Some(0.0), None,
         "deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)"),
-    real("gravity", 9.81, "m/s2", "", Some(0.0), None, "gravitational acceleration, acting along -Y"),
-    real("metrics.rollingSlip", crate::sim::metrics::DEFAULT_ROLLING_SLIP, "", "", Some(0.0), Some(1.0),
+    real(35, "gravity", 9.81, "m/s2", "", Some(0.0), None, "gravitational acceleration, acting along -Y"),
+    real(111, "metrics.rollingSlip", crate::sim::metrics::DEFAULT_ROLLING_SLIP, "", "", Some(0.0), Some(1.0),
         "the inner ring rolls once |rotor surface speed - ring surface speed| is below this fraction of the rotor surface speed (rbK.innerRing.timeToRolling)"),
-    real("metrics.whirlEccentricity", crate::sim::metrics::DEFAULT_WHIRL_ECCENTRICITY, "", "", Some(0.0), Some(1.0),
+    real(112, "metrics.whirlEccentricity", crate::sim::metrics::DEFAULT_WHIRL_ECCENTRICITY, "", "", Some(0.0), Some(1.0),
         "the journal's precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise); a pass closer ends a backward run"),
-    real("metrics.whirlRevolutions", crate::sim::metrics::DEFAULT_WHIRL_REVOLUTIONS, "", "", Some(0.01), Some(1000.0),
+    real(113, "metrics.whirlRevolutions", crate::sim::metrics::DEFAULT_WHIRL_REVOLUTIONS, "", "", Some(0.01), Some(1000.0),
         "backward run of the journal's precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward without crossing the centre region)"),
-    enumeration("solver.method", &SOLVER_METHOD, "rk4", "time integration method"),
-    real("solver.step", 1.5e-5, "s", "us", Some(0.0), None,
+    enumeration(36, "solver.method", &SOLVER_METHOD, "rk4", "time integration method"),
+    real(37, "solver.step", 1.5e-5, "s", "us", Some(0.0), None,
         "fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method"),
-    real("solver.tolerance", 1e-6, "", "", Some(0.0), Some(1.0),
+    real(38, "solver.tolerance", 1e-6, "", "", Some(0.0), Some(1.0),
         "relative tolerance of the adaptive method"),
 ];
 
@@ -361,6 +378,8 @@ pub static PARAMETERS: &[ParamSpec] = &[
 #[derive(Debug)]
 pub struct InputSpec {
     pub name: &'static str,
+    /// FMI value reference (fixed once released).
+    pub vr: u32,
     pub boolean: bool,
     pub unit: &'static str,
     pub display_unit: &'static str,
@@ -379,6 +398,7 @@ pub mod input {
 pub static INPUTS: &[InputSpec] = &[
     InputSpec {
         name: "amb1.Fx",
+        vr: 52,
         boolean: false,
         unit: "N",
         display_unit: "kN",
@@ -387,6 +407,7 @@ pub static INPUTS: &[InputSpec] = &[
     },
     InputSpec {
         name: "amb1.Fy",
+        vr: 53,
         boolean: false,
         unit: "N",
         display_unit: "kN",
@@ -394,6 +415,7 @@ pub static INPUTS: &[InputSpec] = &[
     },
     InputSpec {
         name: "amb2.Fx",
+        vr: 54,
         boolean: false,
         unit: "N",
         display_unit: "kN",
@@ -401,6 +423,7 @@ pub static INPUTS: &[InputSpec] = &[
     },
     InputSpec {
         name: "amb2.Fy",
+        vr: 55,
         boolean: false,
         unit: "N",
         display_unit: "kN",
@@ -408,6 +431,7 @@ pub static INPUTS: &[InputSpec] = &[
     },
     InputSpec {
         name: "drop",
+        vr: 56,
         boolean: true,
         unit: "",
         display_unit: "",
@@ -419,6 +443,8 @@ pub static INPUTS: &[InputSpec] = &[
 #[derive(Debug)]
 pub struct OutputSpec {
     pub name: &'static str,
+    /// FMI value reference (fixed once released).
+    pub vr: u32,
     pub boolean: bool,
     pub unit: &'static str,
     pub display_unit: &'static str,
@@ -426,115 +452,117 @@ pub struct OutputSpec {
 }
 
 macro_rules! outputs {
-    ($( $id:ident = $name:literal, $bool:literal, $unit:literal, $disp:literal, $desc:literal; )*) => {
+    ($( $id:ident = $vr:literal, $name:literal, $bool:literal, $unit:literal, $disp:literal, $desc:literal; )*) => {
         /// Index of each output in [`OUTPUTS`].
         #[allow(non_camel_case_types, clippy::upper_case_acronyms)]
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         #[repr(usize)]
         pub enum Output { $( $id, )* }
         pub static OUTPUTS: &[OutputSpec] = &[
-            $( OutputSpec { name: $name, boolean: $bool, unit: $unit, display_unit: $disp, description: $desc }, )*
+            $( OutputSpec { name: $name, vr: $vr, boolean: $bool, unit: $unit, display_unit: $disp, description: $desc }, )*
         ];
     };
 }
 
 outputs! {
-    RB1_ROTOR_X = "rb1.rotor.x", false, "m", "um", "rotor displacement along X at retainer bearing 1";
-    RB1_ROTOR_Y = "rb1.rotor.y", false, "m", "um", "rotor displacement along Y (up) at retainer bearing 1";
-    RB1_ROTOR_VX = "rb1.rotor.vx", false, "m/s", "", "rotor velocity along X at retainer bearing 1";
-    RB1_ROTOR_VY = "rb1.rotor.vy", false, "m/s", "", "rotor velocity along Y at retainer bearing 1";
-    RB2_ROTOR_X = "rb2.rotor.x", false, "m", "um", "rotor displacement along X at retainer bearing 2";
-    RB2_ROTOR_Y = "rb2.rotor.y", false, "m", "um", "rotor displacement along Y (up) at retainer bearing 2";
-    RB2_ROTOR_VX = "rb2.rotor.vx", false, "m/s", "", "rotor velocity along X at retainer bearing 2";
-    RB2_ROTOR_VY = "rb2.rotor.vy", false, "m/s", "", "rotor velocity along Y at retainer bearing 2";
-    AMB1_SENSOR_X = "amb1.sensor.x", false, "m", "um", "rotor displacement along X at the AMB1 sensor plane";
-    AMB1_SENSOR_Y = "amb1.sensor.y", false, "m", "um", "rotor displacement along Y at the AMB1 sensor plane";
-    AMB1_SENSOR_VX = "amb1.sensor.vx", false, "m/s", "", "rotor velocity along X at the AMB1 sensor plane";
-    AMB1_SENSOR_VY = "amb1.sensor.vy", false, "m/s", "", "rotor velocity along Y at the AMB1 sensor plane";
-    AMB2_SENSOR_X = "amb2.sensor.x", false, "m", "um", "rotor displacement along X at the AMB2 sensor plane";
-    AMB2_SENSOR_Y = "amb2.sensor.y", false, "m", "um", "rotor displacement along Y at the AMB2 sensor plane";
-    AMB2_SENSOR_VX = "amb2.sensor.vx", false, "m/s", "", "rotor velocity along X at the AMB2 sensor plane";
-    AMB2_SENSOR_VY = "amb2.sensor.vy", false, "m/s", "", "rotor velocity along Y at the AMB2 sensor plane";
-    AMB1_ROTOR_X = "amb1.rotor.x", false, "m", "um", "rotor displacement along X at the AMB1 actuator plane";
-    AMB1_ROTOR_Y = "amb1.rotor.y", false, "m", "um", "rotor displacement along Y at the AMB1 actuator plane";
-    AMB2_ROTOR_X = "amb2.rotor.x", false, "m", "um", "rotor displacement along X at the AMB2 actuator plane";
-    AMB2_ROTOR_Y = "amb2.rotor.y", false, "m", "um", "rotor displacement along Y at the AMB2 actuator plane";
-    RB1_HOUSING_X = "rb1.housing.x", false, "m", "um", "displacement of bearing housing 1 along X";
-    RB1_HOUSING_Y = "rb1.housing.y", false, "m", "um", "displacement of bearing housing 1 along Y";
-    RB2_HOUSING_X = "rb2.housing.x", false, "m", "um", "displacement of bearing housing 2 along X";
-    RB2_HOUSING_Y = "rb2.housing.y", false, "m", "um", "displacement of bearing housing 2 along Y";
-    RB1_RING_X = "rb1.innerRing.x", false, "m", "um", "displacement of the inner ring of retainer bearing 1 along X";
-    RB1_RING_Y = "rb1.innerRing.y", false, "m", "um", "displacement of the inner ring of retainer bearing 1 along Y";
-    RB2_RING_X = "rb2.innerRing.x", false, "m", "um", "displacement of the inner ring of retainer bearing 2 along X";
-    RB2_RING_Y = "rb2.innerRing.y", false, "m", "um", "displacement of the inner ring of retainer bearing 2 along Y";
-    RB1_RING_SPEED = "rb1.innerRing.speed", false, "rad/s", "rpm", "angular speed of the inner ring of retainer bearing 1";
-    RB2_RING_SPEED = "rb2.innerRing.speed", false, "rad/s", "rpm", "angular speed of the inner ring of retainer bearing 2";
-    ROTOR_SPEED = "rotor.speed", false, "rad/s", "rpm", "rotor angular speed";
-    ROTOR_ANGLE = "rotor.angle", false, "rad", "", "rotor angle of rotation";
-    RB1_CONTACT_FORCE = "rb1.contact.force", false, "N", "kN", "magnitude of the rotor-ring normal contact force at retainer bearing 1";
-    RB1_CONTACT_FX = "rb1.contact.Fx", false, "N", "kN", "contact force (normal and friction) on the rotor along X at retainer bearing 1";
-    RB1_CONTACT_FY = "rb1.contact.Fy", false, "N", "kN", "contact force (normal and friction) on the rotor along Y at retainer bearing 1";
-    RB1_CONTACT_PEN = "rb1.contact.penetration", false, "m", "um", "rotor-ring penetration at retainer bearing 1 (negative: gap open)";
-    RB1_CONTACT_SLIP = "rb1.contact.slipVelocity", false, "m/s", "", "slip velocity rotor surface minus ring surface at retainer bearing 1";
-    RB2_CONTACT_FORCE = "rb2.contact.force", false, "N", "kN", "magnitude of the rotor-ring normal contact force at retainer bearing 2";
-    RB2_CONTACT_FX = "rb2.contact.Fx", false, "N", "kN", "contact force (normal and friction) on the rotor along X at retainer bearing 2";
-    RB2_CONTACT_FY = "rb2.contact.Fy", false, "N", "kN", "contact force (normal and friction) on the rotor along Y at retainer bearing 2";
-    RB2_CONTACT_PEN = "rb2.contact.penetration", false, "m", "um", "rotor-ring penetration at retainer bearing 2 (negative: gap open)";
-    RB2_CONTACT_SLIP = "rb2.contact.slipVelocity", false, "m/s", "", "slip velocity rotor surface minus ring surface at retainer bearing 2";
-    DROPPED = "dropped", true, "", "", "true once the AMBs have failed (latching)";
-    RB1_BALL_LOAD = "rb1.ball.maxLoad", false, "N", "kN", "largest ball load now (Eq. 4) at retainer bearing 1";
-    RB1_BALL_PEAK = "rb1.ball.peakLoad", false, "N", "kN", "largest ball load since the drop at retainer bearing 1";
-    RB1_INNER_P = "rb1.race.inner.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper's fits of Eqs. (7) and (10) at retainer bearing 1";
-    RB1_INNER_PEAK = "rb1.race.inner.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race since the drop at retainer bearing 1";
-    RB1_OUTER_P = "rb1.race.outer.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race now at retainer bearing 1";
-    RB1_OUTER_PEAK = "rb1.race.outer.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race since the drop at retainer bearing 1";
-    RB1_SAFETY = "rb1.staticSafety", false, "", "", "static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 1";
-    RB1_SAFETY_MIN = "rb1.minStaticSafety", false, "", "", "smallest static safety factor since the drop (see staticSafety) at retainer bearing 1";
-    RB1_CONTACT_POWER = "rb1.contact.frictionPower", false, "W", "kW", "power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 1";
-    RB1_CONTACT_ENERGY = "rb1.contact.frictionEnergy", false, "J", "kJ", "energy dissipated by the rotor-ring friction since the drop at retainer bearing 1";
-    RB1_BEARING_POWER = "rb1.bearing.frictionPower", false, "W", "", "power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 1";
-    RB1_BEARING_ENERGY = "rb1.bearing.frictionEnergy", false, "J", "", "energy dissipated by the bearing friction torque since the drop at retainer bearing 1";
-    RB1_PEAK_FORCE = "rb1.contact.peakForce", false, "N", "kN", "largest rotor-ring normal contact force since the drop at retainer bearing 1";
-    RB1_PEAK_PEN = "rb1.contact.peakPenetration", false, "m", "um", "largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 1";
-    RB1_RING_SLIP = "rb1.innerRing.slip", false, "", "", "slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 1";
-    RB1_TIME_TO_ROLLING = "rb1.innerRing.timeToRolling", false, "s", "ms", "time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 1";
-    RB1_ROLLING = "rb1.innerRing.rolling", true, "", "", "true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 1";
-    RB1_WHIRL_RATE = "rb1.whirl.rate", false, "Hz", "", "precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 1";
-    RB1_WHIRL_REVS = "rb1.whirl.backwardRevolutions", false, "", "", "largest backward run of the journal's precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 1";
-    RB1_WHIRL_CONTACT = "rb1.whirl.contactFraction", false, "", "", "fraction of the time since the drop with the journal in contact with the ring at retainer bearing 1";
-    RB1_WHIRL_COVERAGE = "rb1.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 1";
-    RB1_ORBIT = "rb1.orbit.radius", false, "m", "um", "journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 1";
-    RB1_ORBIT_MAX = "rb1.orbit.max", false, "m", "um", "largest journal orbit radius since the drop at retainer bearing 1";
-    RB2_BALL_LOAD = "rb2.ball.maxLoad", false, "N", "kN", "largest ball load now (Eq. 4) at retainer bearing 2";
-    RB2_BALL_PEAK = "rb2.ball.peakLoad", false, "N", "kN", "largest ball load since the drop at retainer bearing 2";
-    RB2_INNER_P = "rb2.race.inner.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper's fits of Eqs. (7) and (10) at retainer bearing 2";
-    RB2_INNER_PEAK = "rb2.race.inner.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race since the drop at retainer bearing 2";
-    RB2_OUTER_P = "rb2.race.outer.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race now at retainer bearing 2";
-    RB2_OUTER_PEAK = "rb2.race.outer.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race since the drop at retainer bearing 2";
-    RB2_SAFETY = "rb2.staticSafety", false, "", "", "static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 2";
-    RB2_SAFETY_MIN = "rb2.minStaticSafety", false, "", "", "smallest static safety factor since the drop (see staticSafety) at retainer bearing 2";
-    RB2_CONTACT_POWER = "rb2.contact.frictionPower", false, "W", "kW", "power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 2";
-    RB2_CONTACT_ENERGY = "rb2.contact.frictionEnergy", false, "J", "kJ", "energy dissipated by the rotor-ring friction since the drop at retainer bearing 2";
-    RB2_BEARING_POWER = "rb2.bearing.frictionPower", false, "W", "", "power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 2";
-    RB2_BEARING_ENERGY = "rb2.bearing.frictionEnergy", false, "J", "", "energy dissipated by the bearing friction torque since the drop at retainer bearing 2";
-    RB2_PEAK_FORCE = "rb2.contact.peakForce", false, "N", "kN", "largest rotor-ring normal contact force since the drop at retainer bearing 2";
-    RB2_PEAK_PEN = "rb2.contact.peakPenetration", false, "m", "um", "largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 2";
-    RB2_RING_SLIP = "rb2.innerRing.slip", false, "", "", "slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 2";
-    RB2_TIME_TO_ROLLING = "rb2.innerRing.timeToRolling", false, "s", "ms", "time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 2";
-    RB2_ROLLING = "rb2.innerRing.rolling", true, "", "", "true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 2";
-    RB2_WHIRL_RATE = "rb2.whirl.rate", false, "Hz", "", "precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 2";
-    RB2_WHIRL_REVS = "rb2.whirl.backwardRevolutions", false, "", "", "largest backward run of the journal's precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 2";
-    RB2_WHIRL_CONTACT = "rb2.whirl.contactFraction", false, "", "", "fraction of the time since the drop with the journal in contact with the ring at retainer bearing 2";
-    RB2_WHIRL_COVERAGE = "rb2.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 2";
-    RB2_ORBIT = "rb2.orbit.radius", false, "m", "um", "journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 2";
-    RB2_ORBIT_MAX = "rb2.orbit.max", false, "m", "um", "largest journal orbit radius since the drop at retainer bearing 2";
-    WHIRL = "whirl", true, "", "", "true once either retainer bearing whirls backward: its whirl.backwardRevolutions (the largest backward run of the journal's precession about the ring centre) has reached metrics.whirlRevolutions";
+    RB1_ROTOR_X = 57, "rb1.rotor.x", false, "m", "um", "rotor displacement along X at retainer bearing 1";
+    RB1_ROTOR_Y = 58, "rb1.rotor.y", false, "m", "um", "rotor displacement along Y (up) at retainer bearing 1";
+    RB1_ROTOR_VX = 59, "rb1.rotor.vx", false, "m/s", "", "rotor velocity along X at retainer bearing 1";
+    RB1_ROTOR_VY = 60, "rb1.rotor.vy", false, "m/s", "", "rotor velocity along Y at retainer bearing 1";
+    RB2_ROTOR_X = 61, "rb2.rotor.x", false, "m", "um", "rotor displacement along X at retainer bearing 2";
+    RB2_ROTOR_Y = 62, "rb2.rotor.y", false, "m", "um", "rotor displacement along Y (up) at retainer bearing 2";
+    RB2_ROTOR_VX = 63, "rb2.rotor.vx", false, "m/s", "", "rotor velocity along X at retainer bearing 2";
+    RB2_ROTOR_VY = 64, "rb2.rotor.vy", false, "m/s", "", "rotor velocity along Y at retainer bearing 2";
+    AMB1_SENSOR_X = 65, "amb1.sensor.x", false, "m", "um", "rotor displacement along X at the AMB1 sensor plane";
+    AMB1_SENSOR_Y = 66, "amb1.sensor.y", false, "m", "um", "rotor displacement along Y at the AMB1 sensor plane";
+    AMB1_SENSOR_VX = 67, "amb1.sensor.vx", false, "m/s", "", "rotor velocity along X at the AMB1 sensor plane";
+    AMB1_SENSOR_VY = 68, "amb1.sensor.vy", false, "m/s", "", "rotor velocity along Y at the AMB1 sensor plane";
+    AMB2_SENSOR_X = 69, "amb2.sensor.x", false, "m", "um", "rotor displacement along X at the AMB2 sensor plane";
+    AMB2_SENSOR_Y = 70, "amb2.sensor.y", false, "m", "um", "rotor displacement along Y at the AMB2 sensor plane";
+    AMB2_SENSOR_VX = 71, "amb2.sensor.vx", false, "m/s", "", "rotor velocity along X at the AMB2 sensor plane";
+    AMB2_SENSOR_VY = 72, "amb2.sensor.vy", false, "m/s", "", "rotor velocity along Y at the AMB2 sensor plane";
+    AMB1_ROTOR_X = 73, "amb1.rotor.x", false, "m", "um", "rotor displacement along X at the AMB1 actuator plane";
+    AMB1_ROTOR_Y = 74, "amb1.rotor.y", false, "m", "um", "rotor displacement along Y at the AMB1 actuator plane";
+    AMB2_ROTOR_X = 75, "amb2.rotor.x", false, "m", "um", "rotor displacement along X at the AMB2 actuator plane";
+    AMB2_ROTOR_Y = 76, "amb2.rotor.y", false, "m", "um", "rotor displacement along Y at the AMB2 actuator plane";
+    RB1_HOUSING_X = 77, "rb1.housing.x", false, "m", "um", "displacement of bearing housing 1 along X";
+    RB1_HOUSING_Y = 78, "rb1.housing.y", false, "m", "um", "displacement of bearing housing 1 along Y";
+    RB2_HOUSING_X = 79, "rb2.housing.x", false, "m", "um", "displacement of bearing housing 2 along X";
+    RB2_HOUSING_Y = 80, "rb2.housing.y", false, "m", "um", "displacement of bearing housing 2 along Y";
+    RB1_RING_X = 81, "rb1.innerRing.x", false, "m", "um", "displacement of the inner ring of retainer bearing 1 along X";
+    RB1_RING_Y = 82, "rb1.innerRing.y", false, "m", "um", "displacement of the inner ring of retainer bearing 1 along Y";
+    RB2_RING_X = 83, "rb2.innerRing.x", false, "m", "um", "displacement of the inner ring of retainer bearing 2 along X";
+    RB2_RING_Y = 84, "rb2.innerRing.y", false, "m", "um", "displacement of the inner ring of retainer bearing 2 along Y";
+    RB1_RING_SPEED = 85, "rb1.innerRing.speed", false, "rad/s", "rpm", "angular speed of the inner ring of retainer bearing 1";
+    RB2_RING_SPEED = 86, "rb2.innerRing.speed", false, "rad/s", "rpm", "angular speed of the inner ring of retainer bearing 2";
+    ROTOR_SPEED = 87, "rotor.speed", false, "rad/s", "rpm", "rotor angular speed";
+    ROTOR_ANGLE = 88, "rotor.angle", false, "rad", "", "rotor angle of rotation";
+    RB1_CONTACT_FORCE = 89, "rb1.contact.force", false, "N", "kN", "magnitude of the rotor-ring normal contact force at retainer bearing 1";
+    RB1_CONTACT_FX = 90, "rb1.contact.Fx", false, "N", "kN", "contact force (normal and friction) on the rotor along X at retainer bearing 1";
+    RB1_CONTACT_FY = 91, "rb1.contact.Fy", false, "N", "kN", "contact force (normal and friction) on the rotor along Y at retainer bearing 1";
+    RB1_CONTACT_PEN = 92, "rb1.contact.penetration", false, "m", "um", "rotor-ring penetration at retainer bearing 1 (negative: gap open)";
+    RB1_CONTACT_SLIP = 93, "rb1.contact.slipVelocity", false, "m/s", "", "slip velocity rotor surface minus ring surface at retainer bearing 1";
+    RB2_CONTACT_FORCE = 94, "rb2.contact.force", false, "N", "kN", "magnitude of the rotor-ring normal contact force at retainer bearing 2";
+    RB2_CONTACT_FX = 95, "rb2.contact.Fx", false, "N", "kN", "contact force (normal and friction) on the rotor along X at retainer bearing 2";
+    RB2_CONTACT_FY = 96, "rb2.contact.Fy", false, "N", "kN", "contact force (normal and friction) on the rotor along Y at retainer bearing 2";
+    RB2_CONTACT_PEN = 97, "rb2.contact.penetration", false, "m", "um", "rotor-ring penetration at retainer bearing 2 (negative: gap open)";
+    RB2_CONTACT_SLIP = 98, "rb2.contact.slipVelocity", false, "m/s", "", "slip velocity rotor surface minus ring surface at retainer bearing 2";
+    DROPPED = 99, "dropped", true, "", "", "true once the AMBs have failed (latching)";
+    RB1_BALL_LOAD = 118, "rb1.ball.maxLoad", false, "N", "kN", "largest ball load now (Eq. 4) at retainer bearing 1";
+    RB1_BALL_PEAK = 119, "rb1.ball.peakLoad", false, "N", "kN", "largest ball load since the drop at retainer bearing 1";
+    RB1_INNER_P = 120, "rb1.race.inner.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper's fits of Eqs. (7) and (10) at retainer bearing 1";
+    RB1_INNER_PEAK = 121, "rb1.race.inner.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race since the drop at retainer bearing 1";
+    RB1_OUTER_P = 122, "rb1.race.outer.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race now at retainer bearing 1";
+    RB1_OUTER_PEAK = 123, "rb1.race.outer.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race since the drop at retainer bearing 1";
+    RB1_SAFETY = 124, "rb1.staticSafety", false, "", "", "static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 1";
+    RB1_SAFETY_MIN = 125, "rb1.minStaticSafety", false, "", "", "smallest static safety factor since the drop (see staticSafety) at retainer bearing 1";
+    RB1_CONTACT_POWER = 126, "rb1.contact.frictionPower", false, "W", "kW", "power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 1";
+    RB1_CONTACT_ENERGY = 127, "rb1.contact.frictionEnergy", false, "J", "kJ", "energy dissipated by the rotor-ring friction since the drop at retainer bearing 1";
+    RB1_BEARING_POWER = 128, "rb1.bearing.frictionPower", false, "W", "", "power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 1";
+    RB1_BEARING_ENERGY = 129, "rb1.bearing.frictionEnergy", false, "J", "", "energy dissipated by the bearing friction torque since the drop at retainer bearing 1";
+    RB1_PEAK_FORCE = 130, "rb1.contact.peakForce", false, "N", "kN", "largest rotor-ring normal contact force since the drop at retainer bearing 1";
+    RB1_PEAK_PEN = 131, "rb1.contact.peakPenetration", false, "m", "um", "largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 1";
+    RB1_RING_SLIP = 132, "rb1.innerRing.slip", false, "", "", "slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 1";
+    RB1_TIME_TO_ROLLING = 133, "rb1.innerRing.timeToRolling", false, "s", "ms", "time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 1";
+    RB1_ROLLING = 134, "rb1.innerRing.rolling", true, "", "", "true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 1";
+    RB1_WHIRL_RATE = 135, "rb1.whirl.rate", false, "Hz", "", "precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 1";
+    RB1_WHIRL_REVS = 136, "rb1.whirl.backwardRevolutions", false, "", "", "largest backward run of the journal's precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 1";
+    RB1_WHIRL_CONTACT = 137, "rb1.whirl.contactFraction", false, "", "", "fraction of the time since the drop with the journal in contact with the ring at retainer bearing 1";
+    RB1_WHIRL_COVERAGE = 138, "rb1.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 1";
+    RB1_ORBIT = 139, "rb1.orbit.radius", false, "m", "um", "journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 1";
+    RB1_ORBIT_MAX = 140, "rb1.orbit.max", false, "m", "um", "largest journal orbit radius since the drop at retainer bearing 1";
+    RB2_BALL_LOAD = 141, "rb2.ball.maxLoad", false, "N", "kN", "largest ball load now (Eq. 4) at retainer bearing 2";
+    RB2_BALL_PEAK = 142, "rb2.ball.peakLoad", false, "N", "kN", "largest ball load since the drop at retainer bearing 2";
+    RB2_INNER_P = 143, "rb2.race.inner.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper's fits of Eqs. (7) and (10) at retainer bearing 2";
+    RB2_INNER_PEAK = 144, "rb2.race.inner.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the inner race since the drop at retainer bearing 2";
+    RB2_OUTER_P = 145, "rb2.race.outer.pressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race now at retainer bearing 2";
+    RB2_OUTER_PEAK = 146, "rb2.race.outer.peakPressure", false, "Pa", "MPa", "largest Hertz contact pressure at the outer race since the drop at retainer bearing 2";
+    RB2_SAFETY = 147, "rb2.staticSafety", false, "", "", "static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 2";
+    RB2_SAFETY_MIN = 148, "rb2.minStaticSafety", false, "", "", "smallest static safety factor since the drop (see staticSafety) at retainer bearing 2";
+    RB2_CONTACT_POWER = 149, "rb2.contact.frictionPower", false, "W", "kW", "power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 2";
+    RB2_CONTACT_ENERGY = 150, "rb2.contact.frictionEnergy", false, "J", "kJ", "energy dissipated by the rotor-ring friction since the drop at retainer bearing 2";
+    RB2_BEARING_POWER = 151, "rb2.bearing.frictionPower", false, "W", "", "power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 2";
+    RB2_BEARING_ENERGY = 152, "rb2.bearing.frictionEnergy", false, "J", "", "energy dissipated by the bearing friction torque since the drop at retainer bearing 2";
+    RB2_PEAK_FORCE = 153, "rb2.contact.peakForce", false, "N", "kN", "largest rotor-ring normal contact force since the drop at retainer bearing 2";
+    RB2_PEAK_PEN = 154, "rb2.contact.peakPenetration", false, "m", "um", "largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 2";
+    RB2_RING_SLIP = 155, "rb2.innerRing.slip", false, "", "", "slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 2";
+    RB2_TIME_TO_ROLLING = 156, "rb2.innerRing.timeToRolling", false, "s", "ms", "time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 2";
+    RB2_ROLLING = 157, "rb2.innerRing.rolling", true, "", "", "true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 2";
+    RB2_WHIRL_RATE = 158, "rb2.whirl.rate", false, "Hz", "", "precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 2";
+    RB2_WHIRL_REVS = 159, "rb2.whirl.backwardRevolutions", false, "", "", "largest backward run of the journal's precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 2";
+    RB2_WHIRL_CONTACT = 160, "rb2.whirl.contactFraction", false, "", "", "fraction of the time since the drop with the journal in contact with the ring at retainer bearing 2";
+    RB2_WHIRL_COVERAGE = 161, "rb2.whirl.coverage", false, "", "", "fraction of the ring's 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 2";
+    RB2_ORBIT = 162, "rb2.orbit.radius", false, "m", "um", "journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 2";
+    RB2_ORBIT_MAX = 163, "rb2.orbit.max", false, "m", "um", "largest journal orbit radius since the drop at retainer bearing 2";
+    WHIRL = 164, "whirl", true, "", "", "true once either retainer bearing whirls backward: its whirl.backwardRevolutions (the largest backward run of the journal's precession about the ring centre) has reached metrics.whirlRevolutions";
 }
 
 /// A calculated parameter: a property of the rotor model, known once the parameters are set.
 #[derive(Debug)]
 pub struct CalculatedSpec {
     pub name: &'static str,
+    /// FMI value reference (fixed once released).
+    pub vr: u32,
     pub unit: &'static str,
     pub display_unit: &'static str,
     pub description: &'static str,
@@ -543,78 +571,91 @@ pub struct CalculatedSpec {
 pub static CALCULATED: &[CalculatedSpec] = &[
     CalculatedSpec {
         name: "rotor.mass",
+        vr: 39,
         unit: "kg",
         display_unit: "",
         description: "rotor mass including layers and disks (Table 1)",
     },
     CalculatedSpec {
         name: "rotor.Ip",
+        vr: 40,
         unit: "kg.m2",
         display_unit: "",
         description: "rotor polar moment of inertia (Table 1)",
     },
     CalculatedSpec {
         name: "rotor.Id",
+        vr: 41,
         unit: "kg.m2",
         display_unit: "",
         description: "rotor diametral moment of inertia about the centre of mass (Table 1)",
     },
     CalculatedSpec {
         name: "rotor.centerOfMass",
+        vr: 42,
         unit: "m",
         display_unit: "mm",
         description: "axial position of the rotor's centre of mass from the shaft start (z = 0)",
     },
     CalculatedSpec {
         name: "rotor.freeFree.f1",
+        vr: 43,
         unit: "Hz",
         display_unit: "",
         description: "1st free-free bending frequency (Table 3)",
     },
     CalculatedSpec {
         name: "rotor.freeFree.f2",
+        vr: 44,
         unit: "Hz",
         display_unit: "",
         description: "2nd free-free bending frequency (Table 3)",
     },
     CalculatedSpec {
         name: "rotor.freeFree.f3",
+        vr: 45,
         unit: "Hz",
         display_unit: "",
         description: "3rd free-free bending frequency (Table 3)",
     },
     CalculatedSpec {
         name: "rotor.freeFree.f4",
+        vr: 46,
         unit: "Hz",
         display_unit: "",
         description: "4th free-free bending frequency (Table 3)",
     },
     CalculatedSpec {
         name: "rotor.freeFree.f5",
+        vr: 47,
         unit: "Hz",
         display_unit: "",
         description: "5th free-free bending frequency",
     },
     CalculatedSpec {
         name: "rotor.freeFree.f6",
+        vr: 48,
         unit: "Hz",
         display_unit: "",
         description: "6th free-free bending frequency",
     },
     CalculatedSpec {
         name: "rotor.freeFree.f7",
+        vr: 49,
         unit: "Hz",
         display_unit: "",
         description: "7th free-free bending frequency",
     },
     CalculatedSpec {
         name: "rotor.freeFree.f8",
+        vr: 50,
         unit: "Hz",
         display_unit: "",
         description: "8th free-free bending frequency",
     },
     CalculatedSpec {
         name: "modes.highestFrequency",
+        vr: 51,
         unit: "Hz",
         display_unit: "",
         description:
@@ -622,24 +663,28 @@ pub static CALCULATED: &[CalculatedSpec] = &[
     },
     CalculatedSpec {
         name: "rb1.innerRing.combinedInertia",
+        vr: 114,
         unit: "kg.m2",
         display_unit: "",
         description: "combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18) as used: from the geometry, or rb1.innerRing.inertia when set",
     },
     CalculatedSpec {
         name: "rb2.innerRing.combinedInertia",
+        vr: 115,
         unit: "kg.m2",
         display_unit: "",
         description: "combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18) as used",
     },
     CalculatedSpec {
         name: "rb1.ball.staticLimitLoad",
+        vr: 116,
         unit: "N",
         display_unit: "kN",
         description: "ball load at which the more stressed race of retainer bearing 1 reaches bearing.staticPressureLimit (static safety factor 1)",
     },
     CalculatedSpec {
         name: "rb2.ball.staticLimitLoad",
+        vr: 117,
         unit: "N",
         display_unit: "kN",
         description: "ball load at which the more stressed race of retainer bearing 2 reaches bearing.staticPressureLimit (static safety factor 1)",
