@@ -85,7 +85,7 @@ rotordrop_ensure_build_deps() {
     rotordrop_have_libclang && return 0
     local dir
     if dir="$(rotordrop_wheel_libclang_dir)"; then
-        export LIBCLANG_PATH="$dir"
+        rotordrop_use_wheel_libclang "$dir"
         return 0
     fi
     if rotordrop_can_apt; then
@@ -102,6 +102,17 @@ rotordrop_ensure_build_deps() {
         echo "ensure_deps: the libclang wheel has no clang/native/libclang.so" >&2
         return 1
     }
-    export LIBCLANG_PATH="$dir"
+    rotordrop_use_wheel_libclang "$dir"
     echo "ensure_deps: LIBCLANG_PATH=$LIBCLANG_PATH"
+}
+
+# The wheel's libclang has no clang resource headers (stddef.h, ...): bindgen gets the C
+# compiler's own builtin include folder instead.
+rotordrop_use_wheel_libclang() {
+    export LIBCLANG_PATH="$1"
+    local inc
+    inc="$(cc -print-file-name=include 2>/dev/null)"
+    if [[ -n "$inc" && -e "$inc/stddef.h" ]]; then
+        export BINDGEN_EXTRA_CLANG_ARGS="${BINDGEN_EXTRA_CLANG_ARGS:+$BINDGEN_EXTRA_CLANG_ARGS }-I$inc"
+    fi
 }
