@@ -165,6 +165,9 @@ pub struct ParamSpec {
     pub description: &'static str,
 }
 
+// One argument per column of the table (value reference, name, default, unit, display unit,
+// range, description): a struct literal per row would triple the table's length.
+#[allow(clippy::too_many_arguments)]
 const fn real(
     vr: u32,
     name: &'static str,
