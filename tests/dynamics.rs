@@ -13,25 +13,11 @@ use rotordrop::sim::runner::{self, History, RunSettings, Scenario};
 use rotordrop::sim::vars::{Output, ParamValues, Value, OUTPUTS};
 use rotordrop::sim::{SimError, Simulation};
 
+mod support;
+use support::{i, outputs, params, r};
+
 // ---------------------------------------------------------------------------------------------
 // Helpers
-
-fn params(sets: &[(&str, Value)]) -> ParamValues {
-    let mut p = ParamValues::default();
-    for (k, v) in sets {
-        p.set(k, v.clone())
-            .unwrap_or_else(|e| panic!("setting {k}: {e}"));
-    }
-    p
-}
-
-fn r(x: f64) -> Value {
-    Value::Real(x)
-}
-
-fn i(x: i32) -> Value {
-    Value::Integer(x)
-}
 
 fn run(p: &ParamValues, stop: f64, interval: f64) -> History {
     let sc = Scenario {
@@ -45,12 +31,6 @@ fn run(p: &ParamValues, stop: f64, interval: f64) -> History {
     runner::run(&sc, None, |_| {})
         .unwrap_or_else(|e| panic!("run failed: {e}"))
         .1
-}
-
-fn outputs(sim: &Simulation) -> Vec<f64> {
-    let mut o = vec![0.0; OUTPUTS.len()];
-    sim.outputs(&mut o);
-    o
 }
 
 fn default_rotor() -> RotorModel {

@@ -4,35 +4,11 @@
 //!
 //! Every test prints what it measured (`cargo test --release --test severity -- --nocapture`).
 
-use rotordrop::sim::vars::{ParamValues, Value, OUTPUTS};
+use rotordrop::sim::vars::Value;
 use rotordrop::sim::Simulation;
 
-fn params(sets: &[(&str, Value)]) -> ParamValues {
-    let mut p = ParamValues::default();
-    for (k, v) in sets {
-        p.set(k, v.clone())
-            .unwrap_or_else(|e| panic!("setting {k}: {e}"));
-    }
-    p
-}
-
-fn r(x: f64) -> Value {
-    Value::Real(x)
-}
-
-fn outputs(sim: &Simulation) -> Vec<f64> {
-    let mut o = vec![0.0; OUTPUTS.len()];
-    sim.outputs(&mut o);
-    o
-}
-
-fn out(o: &[f64], name: &str) -> f64 {
-    let i = OUTPUTS
-        .iter()
-        .position(|s| s.name == name)
-        .unwrap_or_else(|| panic!("no output {name}"));
-    o[i]
-}
+mod support;
+use support::{out, outputs, params, r};
 
 /// Sum over both bearings of output `rbK.<what>`.
 fn both(o: &[f64], what: &str) -> f64 {
