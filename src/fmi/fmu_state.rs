@@ -23,8 +23,9 @@ use crate::sim::vars::{ParamValues, Value, CALCULATED, INPUTS, PARAMETERS};
 /// Marks a live FmuState (checked before a pointer from the importer is used).
 const STATE_MAGIC: u64 = 0x5244_4653_5441_5445; // "RDFSTATE"
 const HEADER_MAGIC: &[u8; 8] = b"RDFMUST\0";
-/// Version of the serialized format; bump on any layout change.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version of the serialized format; bump on any layout change. 2: the simulation state ends
+/// with the drop-severity metrics (`Severity::save`).
+pub const FORMAT_VERSION: u32 = 2;
 const HEADER_LEN: usize = 8 + 4 + 8;
 
 /// A copy of an instance's values.
