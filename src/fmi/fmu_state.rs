@@ -324,7 +324,7 @@ mod tests {
         claims_more[12] = claims_more[12].wrapping_add(1);
         assert!(FmuState::deserialize(&claims_more).is_err());
         let mut v2 = b.clone();
-        v2[8] = 2;
+        v2[8] = (FORMAT_VERSION + 1) as u8;
         assert!(FmuState::deserialize(&v2)
             .unwrap_err()
             .message
