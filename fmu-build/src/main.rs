@@ -6,9 +6,15 @@
 //! `resources/` (every file of the repository's `resources/rotors/`) and
 //! `documentation/index.html`.
 //!
+//! The binaries folder is named after the platform the library is built for (FMI 2.0 §2.1.4:
+//! `linux64`, `win64`, `darwin64`, and the 32-bit `linux32`, `win32`), the library after the
+//! model identifier with the platform's extension (`.so`, `.dll`, `.dylib`).
+//!
 //! Options: `--write-model-description` regenerates the committed
 //! `modelDescription/modelDescription.xml` and exits; `--no-build` packages the library already
-//! built; `--out PATH` writes the FMU elsewhere.
+//! built; `--out PATH` writes the FMU elsewhere; `--add-binary PLATFORM=PATH` (repeatable) adds a
+//! library built on another machine, e.g. `--add-binary win64=RotorDrop.dll`, so that one FMU
+//! carries several platforms (the file's extension must be that platform's).
 
 mod doc;
 mod zip;
@@ -70,6 +76,97 @@ fn check_exports(lib: &Path) -> Result<(), String> {
     }
 }
 
+/// FMI 2.0 platform folder names and their shared-library extensions.
+const PLATFORMS: &[(&str, &str)] = &[
+    ("linux64", "so"),
+    ("linux32", "so"),
+    ("win64", "dll"),
+    ("win32", "dll"),
+    ("darwin64", "dylib"),
+];
+
+/// The platform this build targets, and the file name cargo gives the cdylib there.
+fn native_platform() -> Result<(&'static str, &'static str), String> {
+    let bits64 = cfg!(target_pointer_width = "64");
+    if cfg!(target_os = "linux") {
+        Ok((
+            if bits64 { "linux64" } else { "linux32" },
+            "librotordrop.so",
+        ))
+    } else if cfg!(target_os = "windows") {
+        Ok((if bits64 { "win64" } else { "win32" }, "rotordrop.dll"))
+    } else if cfg!(target_os = "macos") && bits64 {
+        Ok(("darwin64", "librotordrop.dylib"))
+    } else {
+        Err("this target has no FMI 2.0 platform folder (linux, windows, macOS 64-bit)".into())
+    }
+}
+
+/// The extension of a platform's libraries, or an error naming the known platforms.
+fn platform_extension(platform: &str) -> Result<&'static str, String> {
+    PLATFORMS
+        .iter()
+        .find(|(p, _)| *p == platform)
+        .map(|(_, e)| *e)
+        .ok_or_else(|| {
+            let known: Vec<&str> = PLATFORMS.iter().map(|(p, _)| *p).collect();
+            format!("unknown platform '{platform}' (one of {known:?})")
+        })
+}
+
+/// Parses the `--add-binary PLATFORM=PATH` options: platform known, not the native one, not
+/// twice, the file's extension that of the platform.
+fn added_binaries(args: &[String], native: &str) -> Result<Vec<(String, PathBuf)>, String> {
+    let mut out: Vec<(String, PathBuf)> = Vec::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        if a != "--add-binary" {
+            continue;
+        }
+        let spec = it.next().ok_or("--add-binary needs PLATFORM=PATH")?;
+        let (platform, path) = spec
+            .split_once('=')
+            .ok_or_else(|| format!("--add-binary {spec}: expected PLATFORM=PATH"))?;
+        let ext = platform_extension(platform)?;
+        if platform == native {
+            return Err(format!(
+                "--add-binary {platform}: that is the platform this build packages itself"
+            ));
+        }
+        if out.iter().any(|(p, _)| p == platform) {
+            return Err(format!("--add-binary {platform} given twice"));
+        }
+        let path = PathBuf::from(path);
+        if path.extension().and_then(|e| e.to_str()) != Some(ext) {
+            return Err(format!(
+                "--add-binary {platform}={}: a {platform} library ends in .{ext}",
+                path.display()
+            ));
+        }
+        out.push((platform.to_string(), path));
+    }
+    Ok(out)
+}
+
+/// The archive paths of the binaries: the native one and the added ones, sorted by platform.
+fn binary_entries(
+    native: (&str, Vec<u8>),
+    added: Vec<(String, Vec<u8>)>,
+) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let mut all = vec![(native.0.to_string(), native.1)];
+    all.extend(added);
+    all.sort_by(|a, b| a.0.cmp(&b.0));
+    all.into_iter()
+        .map(|(platform, data)| {
+            let ext = platform_extension(&platform)?;
+            Ok((
+                format!("binaries/{platform}/{MODEL_IDENTIFIER}.{ext}"),
+                data,
+            ))
+        })
+        .collect()
+}
+
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let root = workspace_root();
@@ -84,20 +181,33 @@ fn run() -> Result<(), String> {
     if !args.iter().any(|a| a == "--no-build") {
         build_library(&root)?;
     }
+    let (platform, lib_name) = native_platform()?;
+    let added = added_binaries(&args, platform)?;
     let target = target_dir(&root);
-    let lib = target.join("release").join("librotordrop.so");
+    let lib = target.join("release").join(lib_name);
     check_exports(&lib)?;
     let so = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    let mut extra = Vec::new();
+    for (p, path) in added {
+        let data = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        if data.is_empty() {
+            return Err(format!(
+                "--add-binary {p}={}: the file is empty",
+                path.display()
+            ));
+        }
+        extra.push((p, data));
+    }
+    let binaries = binary_entries((platform, so), extra)?;
 
     let mut z = zip::ZipWriter::default();
     z.file("modelDescription.xml", xml.as_bytes(), false);
     z.dir("binaries/");
-    z.dir("binaries/linux64/");
-    z.file(
-        &format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
-        &so,
-        true,
-    );
+    for (entry, data) in &binaries {
+        let folder = &entry[..entry.rfind('/').expect("binaries/PLATFORM/") + 1];
+        z.dir(folder);
+        z.file(entry, data, true);
+    }
     z.dir("resources/");
     let rotors = root.join("resources/rotors");
     let mut files: Vec<PathBuf> = match std::fs::read_dir(&rotors) {
@@ -131,7 +241,16 @@ fn run() -> Result<(), String> {
         std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
     }
     std::fs::write(&out, z.finish()).map_err(|e| format!("{}: {e}", out.display()))?;
-    println!("wrote {} ({} resource files)", out.display(), files.len());
+    let platforms: Vec<&str> = binaries
+        .iter()
+        .map(|(e, _)| e.split('/').nth(1).unwrap_or(""))
+        .collect();
+    println!(
+        "wrote {} ({} resource files; binaries for {})",
+        out.display(),
+        files.len(),
+        platforms.join(", ")
+    );
     Ok(())
 }
 
@@ -142,5 +261,65 @@ fn main() -> ExitCode {
             eprintln!("fmu-build: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(a: &[&str]) -> Vec<String> {
+        a.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn added_binaries_are_checked_and_named_after_their_platform() {
+        let a = args(&[
+            "--no-build",
+            "--add-binary",
+            "win64=x/RotorDrop.dll",
+            "--add-binary",
+            "darwin64=y.dylib",
+        ]);
+        let added = added_binaries(&a, "linux64").unwrap();
+        assert_eq!(added.len(), 2);
+        let entries = binary_entries(
+            ("linux64", vec![1]),
+            added.into_iter().map(|(p, _)| (p, vec![2])).collect(),
+        )
+        .unwrap();
+        let names: Vec<&str> = entries.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "binaries/darwin64/RotorDrop.dylib",
+                "binaries/linux64/RotorDrop.so",
+                "binaries/win64/RotorDrop.dll"
+            ]
+        );
+        for (bad, why) in [
+            (&["--add-binary", "win65=a.dll"][..], "unknown platform"),
+            (&["--add-binary", "win64=a.so"][..], "ends in .dll"),
+            (
+                &["--add-binary", "linux64=a.so"][..],
+                "this build packages itself",
+            ),
+            (&["--add-binary", "win64"][..], "PLATFORM=PATH"),
+            (&["--add-binary"][..], "PLATFORM=PATH"),
+            (
+                &["--add-binary", "win64=a.dll", "--add-binary", "win64=b.dll"][..],
+                "twice",
+            ),
+        ] {
+            let e = added_binaries(&args(bad), "linux64").unwrap_err();
+            assert!(e.contains(why), "{bad:?}: {e}");
+        }
+    }
+
+    #[test]
+    fn the_native_platform_is_a_known_fmi_platform() {
+        let (p, lib) = native_platform().unwrap();
+        let ext = platform_extension(p).unwrap();
+        assert!(lib.ends_with(ext), "{p}: {lib}");
     }
 }

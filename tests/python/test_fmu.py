@@ -192,3 +192,26 @@ def test_fmutool_check_passes(fmu):
     assert "compliant with FMI-2.0" in text
     assert "No semantic error" in text
     assert "ERROR" not in text
+
+
+def test_fmu_build_adds_binaries_built_elsewhere_under_their_platform(tmp_path):
+    # A release FMU for several platforms: the native library plus a placeholder "win64"
+    # library, packaged by fmu-build --add-binary (issue 11). fmpy then lists both platforms.
+    import fmpy
+    root = Path(__file__).resolve().parents[2]
+    dll = tmp_path / "RotorDrop.dll"
+    dll.write_bytes(b"placeholder for a win64 build")
+    out = tmp_path / "multi.fmu"
+    p = subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--no-build",
+                        "--add-binary", f"win64={dll}", "--out", str(out)],
+                       cwd=root, capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    names = zipfile.ZipFile(out).namelist()
+    assert "binaries/win64/RotorDrop.dll" in names and "binaries/linux64/RotorDrop.so" in names
+    assert zipfile.ZipFile(out).read("binaries/win64/RotorDrop.dll") == dll.read_bytes()
+    assert set(fmpy.supported_platforms(str(out))) >= {"win64", "linux64"}
+    # A file that cannot be that platform's library is refused with one line naming it.
+    bad = subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--no-build",
+                          "--add-binary", f"win64={tmp_path / 'x.so'}", "--out", str(out)],
+                         cwd=root, capture_output=True, text=True, timeout=600)
+    assert bad.returncode != 0 and "ends in .dll" in bad.stderr
