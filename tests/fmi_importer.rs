@@ -749,6 +749,27 @@ fn missing_or_malformed_rotor_files_fail_initialization_naming_the_file() {
         "{}",
         f.last_error()
     );
+    // Rotor files that read but are not physical (issue 11): a disk with Ip > 2 Id, a layer inside
+    // the shaft. fmi2Error with the key in the log; the instance (and the host) survive.
+    let rotor: serde_json::Value =
+        serde_json::from_str(rotordrop::rotor::DEFAULT_ROTOR_JSON).unwrap();
+    let mut bad_disk = rotor.clone();
+    bad_disk["disks"][0]["polar_inertia"] = serde_json::json!(1.0);
+    let mut bad_layer = rotor.clone();
+    bad_layer["layers"][0]["inner_diameter"] = serde_json::json!(0.05);
+    for (file, v, key) in [
+        ("disk.json", bad_disk, "polar_inertia"),
+        ("layer.json", bad_layer, "inner_diameter"),
+    ] {
+        let path = dir.join(file);
+        std::fs::write(&path, v.to_string()).unwrap();
+        assert_eq!(unsafe { lib().fmi2Reset(f.c) }, OK);
+        assert_eq!(f.set_string("rotor.file", path.to_str().unwrap()), OK);
+        assert_eq!(f.setup(0.0, None), OK);
+        assert_eq!(f.enter_init(), OK);
+        assert_eq!(f.exit_init(), ERROR);
+        assert!(f.last_error().contains(key), "{}", f.last_error());
+    }
     // too many modes for the mesh
     assert_eq!(unsafe { lib().fmi2Reset(f.c) }, OK);
     assert_eq!(f.set_integer("modes.flexible", 100_000), OK);

@@ -145,6 +145,11 @@ fn campbell_cmd(args: &[String]) -> Result<(), String> {
     let model = a.rotor()?;
     let modes = PlaneModes::solve(&model).map_err(|e| e.to_string())?;
     let k = a.number("--stiffness", 3e8)?;
+    if k < 0.0 {
+        // A negative support stiffness makes rigid-body modes unstable (imaginary frequencies):
+        // not a Campbell diagram.
+        return Err(format!("option --stiffness: {k} N/m must not be negative"));
+    }
     let count = a.count("--count", 4)?;
     let speeds_rpm: Vec<f64> = match a.value("--speeds") {
         None => (0..=20).map(|i| i as f64 * 1000.0).collect(),
@@ -153,7 +158,9 @@ fn campbell_cmd(args: &[String]) -> Result<(), String> {
             .map(|x| {
                 x.trim()
                     .parse::<f64>()
-                    .map_err(|_| format!("--speeds: '{x}' is not a number"))
+                    .ok()
+                    .filter(|v| v.is_finite() && *v >= 0.0)
+                    .ok_or_else(|| format!("--speeds: '{x}' is not a finite speed >= 0 rpm"))
             })
             .collect::<Result<_, _>>()?,
     };

@@ -121,6 +121,9 @@ pub struct RotorDescription {
     pub stations: Stations,
     /// Longest element of the mesh [m]; intervals between required nodes are split evenly.
     pub max_element_length: f64,
+    /// What was accepted but may not be what the author meant (e.g. a layer of a stiff material,
+    /// which adds mass and rotary inertia only), one line each naming the key.
+    pub warnings: Vec<String>,
 }
 
 impl RotorDescription {
@@ -229,7 +232,8 @@ impl RotorDescription {
             }
         };
 
-        let mut layers = Vec::new();
+        let mut warnings = Vec::new();
+        let mut layers: Vec<Layer> = Vec::new();
         if let Some(arr) = root.opt_array("layers")? {
             for (i, v) in arr.iter().enumerate() {
                 let mut l = Obj::new(v, &format!("layers[{i}]"))?;
@@ -250,7 +254,44 @@ impl RotorDescription {
                 if inner_diameter >= outer_diameter {
                     return Err(l.invalid("inner_diameter", "must be smaller than outer_diameter"));
                 }
+                // A layer sits on the shaft: inside the shaft's outer diameter it would count the
+                // shaft's own material a second time.
+                let mut z0 = 0.0;
+                for (k, sec) in shaft.iter().enumerate() {
+                    let z1 = z0 + sec.length;
+                    let overlap = end.min(z1) - start.max(z0);
+                    if overlap > 1e-9 * length && inner_diameter < sec.outer_diameter * (1.0 - 1e-9)
+                    {
+                        return Err(l.invalid(
+                            "inner_diameter",
+                            &format!(
+                                "{inner_diameter} m is inside the outer diameter {} m of shaft[{k}] (z = {z0:.6}..{z1:.6} m): the layer would count the shaft's material twice",
+                                sec.outer_diameter
+                            ),
+                        ));
+                    }
+                    z0 = z1;
+                }
                 let material = material_index(&l, "material", &mname)?;
+                if materials[material].youngs_modulus.is_some() {
+                    warnings.push(format!(
+                        "layers[{i}] ('{lname}'): material '{mname}' has a youngs_modulus, but a layer adds mass and rotary inertia only, no stiffness (model a stiff sleeve as part of the shaft sections)"
+                    ));
+                }
+                for (j, other) in layers.iter().enumerate() {
+                    let axial = end.min(other.end) - start.max(other.start);
+                    let radial = outer_diameter.min(other.outer_diameter)
+                        - inner_diameter.max(other.inner_diameter);
+                    if axial > 1e-9 * length && radial > 1e-9 * outer_diameter {
+                        return Err(RotorError::Invalid {
+                            key: format!("layers[{i}]"),
+                            reason: format!(
+                                "'{lname}' overlaps layers[{j}] ('{}') over {axial:.6} m axially and {radial:.6} m radially: both would count the same material",
+                                other.name
+                            ),
+                        });
+                    }
+                }
                 layers.push(Layer {
                     name: lname,
                     start,
@@ -273,6 +314,17 @@ impl RotorDescription {
                 let diametral_inertia = d.non_negative("diametral_inertia")?;
                 d.finish()?;
                 inside(&d, "position", position)?;
+                // Principal moments of a rigid body obey the triangle inequality: with I_x =
+                // I_y = I_d about the diameters, I_p = I_z ≤ I_x + I_y = 2 I_d (equal for a thin
+                // flat disk).
+                if polar_inertia > 2.0 * diametral_inertia * (1.0 + 1e-12) {
+                    return Err(d.invalid(
+                        "polar_inertia",
+                        &format!(
+                            "{polar_inertia} kg m² is more than twice diametral_inertia ({diametral_inertia} kg m²), which no rigid body can have (I_p ≤ 2 I_d)"
+                        ),
+                    ));
+                }
                 disks.push(Disk {
                     name: dname,
                     position,
@@ -318,6 +370,7 @@ impl RotorDescription {
             disks,
             stations,
             max_element_length,
+            warnings,
         })
     }
 }
@@ -502,6 +555,62 @@ mod tests {
                 .youngs_modulus,
             None
         );
+    }
+
+    #[test]
+    fn a_layer_inside_the_shaft_is_an_error_naming_the_section() {
+        // The layer over z = 0.4..0.6 m reaches into the second section (OD 0.07) with its
+        // 0.07 inner diameter, but the first (OD 0.08) over 0.4..0.5: 10 mm of shaft counted twice.
+        let mut v = valid();
+        v["layers"][0]["start"] = json!(0.4);
+        v["layers"][0]["end"] = json!(0.6);
+        v["layers"][0]["inner_diameter"] = json!(0.07);
+        let e = err_of(v.clone());
+        assert!(
+            e.contains("layers[0].inner_diameter") && e.contains("shaft[0]"),
+            "{e}"
+        );
+        // On the thinner section alone the same layer fits.
+        v["layers"][0]["start"] = json!(0.5);
+        assert!(RotorDescription::from_json(&v).is_ok());
+    }
+
+    #[test]
+    fn overlapping_layers_are_an_error_naming_both() {
+        let mut v = valid();
+        v["layers"] = json!([
+            { "name": "stack", "start": 0.2, "end": 0.4, "outer_diameter": 0.15, "inner_diameter": 0.08, "material": "lam" },
+            { "name": "sleeve", "start": 0.35, "end": 0.45, "outer_diameter": 0.12, "inner_diameter": 0.08, "material": "lam" }
+        ]);
+        let e = err_of(v.clone());
+        assert!(
+            e.contains("layers[1]") && e.contains("stack") && e.contains("sleeve"),
+            "{e}"
+        );
+        // Touching end to end, or nested radially (a sleeve on a sleeve), is fine.
+        v["layers"][1]["start"] = json!(0.4);
+        assert!(RotorDescription::from_json(&v).is_ok());
+        v["layers"][1]["start"] = json!(0.3);
+        v["layers"][1]["inner_diameter"] = json!(0.15);
+        v["layers"][1]["outer_diameter"] = json!(0.17);
+        assert!(RotorDescription::from_json(&v).is_ok());
+    }
+
+    #[test]
+    fn a_disk_with_ip_above_twice_id_is_an_error_and_a_stiff_layer_a_warning() {
+        let mut v = valid();
+        v["disks"][0]["polar_inertia"] = json!(0.0101);
+        let e = err_of(v.clone());
+        assert!(e.contains("disks[0].polar_inertia"), "{e}");
+        // A thin flat disk, Ip = 2 Id exactly, is a rigid body.
+        v["disks"][0]["polar_inertia"] = json!(0.010);
+        let d = RotorDescription::from_json(&v).unwrap();
+        assert!(d.warnings.is_empty(), "{:?}", d.warnings);
+        // A steel layer is accepted, with a warning that it carries no stiffness.
+        v["layers"][0]["material"] = json!("steel");
+        let d = RotorDescription::from_json(&v).unwrap();
+        assert_eq!(d.warnings.len(), 1);
+        assert!(d.warnings[0].contains("layers[0]") && d.warnings[0].contains("stiffness"));
     }
 
     #[test]

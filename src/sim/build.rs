@@ -218,6 +218,7 @@ fn bearing_spec(params: &ParamValues, base: BallBearingSpec) -> Result<BallBeari
 pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built, SimError> {
     let mut warnings = Vec::new();
     let desc = load_rotor(params, resource_dir)?;
+    warnings.extend(desc.warnings.iter().map(|w| format!("rotor file: {w}")));
     let rotor_model = RotorModel::new(&desc, 1).map_err(|e| SimError::Rotor(e.to_string()))?;
     let modes = PlaneModes::solve(&rotor_model).map_err(|e| SimError::Rotor(e.to_string()))?;
     let flexible = flexible_count(params)?;
