@@ -44,12 +44,31 @@ pub struct Material {
 pub struct ShaftSection {
     /// Length [m].
     pub length: f64,
-    /// Outer diameter [m].
+    /// Outer diameter at the start [m].
     pub outer_diameter: f64,
-    /// Inner diameter [m].
+    /// Inner diameter at the start [m].
     pub inner_diameter: f64,
+    /// Outer and inner diameter at the end [m]: a tapered (conical) section varies linearly
+    /// between start and end (keys `outer_diameter_end`, `inner_diameter_end`; by default the
+    /// start values, a cylinder). The mesh takes each element's section at its midpoint, a
+    /// stepped approximation that converges as the elements shrink (`mesh.max_element_length`).
+    pub outer_diameter_end: f64,
+    pub inner_diameter_end: f64,
     /// Index into [`RotorDescription::materials`].
     pub material: usize,
+}
+
+impl ShaftSection {
+    /// Outer diameter at `x` [m] from the section's start (linear between its ends).
+    pub fn outer_diameter_at(&self, x: f64) -> f64 {
+        let t = (x / self.length).clamp(0.0, 1.0);
+        self.outer_diameter + (self.outer_diameter_end - self.outer_diameter) * t
+    }
+    /// Inner diameter at `x` [m] from the section's start.
+    pub fn inner_diameter_at(&self, x: f64) -> f64 {
+        let t = (x / self.length).clamp(0.0, 1.0);
+        self.inner_diameter + (self.inner_diameter_end - self.inner_diameter) * t
+    }
 }
 
 /// A layer: mass and rotary inertia without stiffness between `start` and `end`.
@@ -198,10 +217,24 @@ impl RotorDescription {
             let length = s.positive("length")?;
             let outer_diameter = s.positive("outer_diameter")?;
             let inner_diameter = s.non_negative("inner_diameter")?;
+            let outer_diameter_end = match s.opt_number("outer_diameter_end")? {
+                Some(_) => s.positive("outer_diameter_end")?,
+                None => outer_diameter,
+            };
+            let inner_diameter_end = match s.opt_number("inner_diameter_end")? {
+                Some(_) => s.non_negative("inner_diameter_end")?,
+                None => inner_diameter,
+            };
             let mname = s.string("material")?;
             s.finish()?;
             if inner_diameter >= outer_diameter {
                 return Err(s.invalid("inner_diameter", "must be smaller than outer_diameter"));
+            }
+            if inner_diameter_end >= outer_diameter_end {
+                return Err(s.invalid(
+                    "inner_diameter_end",
+                    "must be smaller than outer_diameter_end",
+                ));
             }
             let material = material_index(&s, "material", &mname)?;
             if materials[material].youngs_modulus.is_none() {
@@ -214,6 +247,8 @@ impl RotorDescription {
                 length,
                 outer_diameter,
                 inner_diameter,
+                outer_diameter_end,
+                inner_diameter_end,
                 material,
             });
         }
@@ -259,14 +294,16 @@ impl RotorDescription {
                 let mut z0 = 0.0;
                 for (k, sec) in shaft.iter().enumerate() {
                     let z1 = z0 + sec.length;
-                    let overlap = end.min(z1) - start.max(z0);
-                    if overlap > 1e-9 * length && inner_diameter < sec.outer_diameter * (1.0 - 1e-9)
-                    {
+                    let (a, b) = (start.max(z0), end.min(z1));
+                    // The section's largest outer diameter under the layer (linear in z).
+                    let od = sec
+                        .outer_diameter_at(a - z0)
+                        .max(sec.outer_diameter_at(b - z0));
+                    if b - a > 1e-9 * length && inner_diameter < od * (1.0 - 1e-9) {
                         return Err(l.invalid(
                             "inner_diameter",
                             &format!(
-                                "{inner_diameter} m is inside the outer diameter {} m of shaft[{k}] (z = {z0:.6}..{z1:.6} m): the layer would count the shaft's material twice",
-                                sec.outer_diameter
+                                "{inner_diameter} m is inside the outer diameter {od} m of shaft[{k}] (z = {z0:.6}..{z1:.6} m): the layer would count the shaft's material twice"
                             ),
                         ));
                     }
