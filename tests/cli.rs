@@ -41,3 +41,23 @@ fn campbell_and_the_critical_speed_map_refuse_negative_or_non_finite_stiffness_a
     ]);
     assert_eq!(code, 0, "{err}");
 }
+
+#[test]
+fn modes_reads_a_rotor_without_stations_and_campbell_says_it_needs_them() {
+    let mut v: serde_json::Value =
+        serde_json::from_str(rotordrop::rotor::DEFAULT_ROTOR_JSON).unwrap();
+    v.as_object_mut().unwrap().remove("stations");
+    let path =
+        std::env::temp_dir().join(format!("rotordrop-no-stations-{}.json", std::process::id()));
+    std::fs::write(&path, v.to_string()).unwrap();
+    let p = path.to_str().unwrap();
+    let (code, err) = run(&["modes", "--rotor", p, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let (code, err) = run(&["campbell", "--rotor", p]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("stations") && err.contains("campbell"),
+        "{err}"
+    );
+    let _ = std::fs::remove_file(&path);
+}

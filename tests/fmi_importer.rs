@@ -757,9 +757,12 @@ fn missing_or_malformed_rotor_files_fail_initialization_naming_the_file() {
     bad_disk["disks"][0]["polar_inertia"] = serde_json::json!(1.0);
     let mut bad_layer = rotor.clone();
     bad_layer["layers"][0]["inner_diameter"] = serde_json::json!(0.05);
+    let mut no_stations = rotor.clone();
+    no_stations.as_object_mut().unwrap().remove("stations");
     for (file, v, key) in [
         ("disk.json", bad_disk, "polar_inertia"),
         ("layer.json", bad_layer, "inner_diameter"),
+        ("no_stations.json", no_stations, "stations"),
     ] {
         let path = dir.join(file);
         std::fs::write(&path, v.to_string()).unwrap();

@@ -80,12 +80,17 @@ impl Args {
         }
     }
 
-    fn rotor(&self) -> Result<RotorModel, String> {
+    /// The rotor of `--rotor` (or the default); `needs_stations` names the command if it needs
+    /// the file's stations (the supports sit at rb1 and rb2).
+    fn rotor(&self, needs_stations: Option<&str>) -> Result<RotorModel, String> {
         let desc = match self.value("--rotor") {
             Some(path) => RotorDescription::from_file(std::path::Path::new(path)),
             None => RotorDescription::from_json_str(rotor::DEFAULT_ROTOR_JSON),
         }
         .map_err(|e| e.to_string())?;
+        if let Some(what) = needs_stations {
+            desc.require_stations(what).map_err(|e| e.to_string())?;
+        }
         RotorModel::new(&desc, 1).map_err(|e| e.to_string())
     }
 }
@@ -97,7 +102,7 @@ fn json_list(v: &[f64]) -> serde_json::Value {
 fn modes(args: &[String]) -> Result<(), String> {
     let a = Args::parse(args, &["--json"], &["--rotor"])?;
     let start = std::time::Instant::now();
-    let model = a.rotor()?;
+    let model = a.rotor(None)?;
     let modes = PlaneModes::solve(&model).map_err(|e| e.to_string())?;
     let elapsed = start.elapsed().as_secs_f64();
     let f = modes.bending_frequencies_hz();
@@ -142,7 +147,7 @@ fn campbell_cmd(args: &[String]) -> Result<(), String> {
         &["--json"],
         &["--rotor", "--stiffness", "--speeds", "--count"],
     )?;
-    let model = a.rotor()?;
+    let model = a.rotor(Some("campbell"))?;
     let modes = PlaneModes::solve(&model).map_err(|e| e.to_string())?;
     let k = a.number("--stiffness", 3e8)?;
     if k < 0.0 {
@@ -217,7 +222,7 @@ fn critical_speed_map(args: &[String]) -> Result<(), String> {
         &["--json"],
         &["--rotor", "--kmin", "--kmax", "--points", "--count"],
     )?;
-    let model = a.rotor()?;
+    let model = a.rotor(Some("critical-speed-map"))?;
     let modes = PlaneModes::solve(&model).map_err(|e| e.to_string())?;
     let kmin = a.number("--kmin", 1e5)?;
     let kmax = a.number("--kmax", 1e10)?;

@@ -58,6 +58,22 @@ pub struct ShaftSection {
     pub material: usize,
 }
 
+impl RotorDescription {
+    /// An error naming what needs them if the file gives no `stations`.
+    pub fn require_stations(&self, what: &str) -> Result<(), RotorError> {
+        if self.has_stations {
+            Ok(())
+        } else {
+            Err(RotorError::Invalid {
+                key: "stations".into(),
+                reason: format!(
+                    "missing: {what} needs the stations amb1, amb2, rb1, rb2, sensor1, sensor2 and unbalance"
+                ),
+            })
+        }
+    }
+}
+
 impl ShaftSection {
     /// Outer diameter at `x` [m] from the section's start (linear between its ends).
     pub fn outer_diameter_at(&self, x: f64) -> f64 {
@@ -137,7 +153,10 @@ pub struct RotorDescription {
     pub shaft: Vec<ShaftSection>,
     pub layers: Vec<Layer>,
     pub disks: Vec<Disk>,
+    /// The stations; all at 0 (and not meshed) when the file gives none ([`Self::has_stations`]).
     pub stations: Stations,
+    /// Whether the file gives `stations` (see [`Self::require_stations`]).
+    pub has_stations: bool,
     /// Longest element of the mesh [m]; intervals between required nodes are split evenly.
     pub max_element_length: f64,
     /// What was accepted but may not be what the author meant (e.g. a layer of a stiff material,
@@ -372,22 +391,40 @@ impl RotorDescription {
             }
         }
 
-        let mut st = root.object("stations")?;
-        let mut get = |key: &str| -> Result<f64, RotorError> {
-            let z = st.non_negative(key)?;
-            inside(&st, key, z)?;
-            Ok(z)
+        // `stations` is optional: a rotor for `rotordrop modes` needs none; what needs them (the
+        // drop model, the Campbell diagram's supports) asks with `require_stations`.
+        let (stations, has_stations) = match root.opt_object("stations")? {
+            Some(mut st) => {
+                let mut get = |key: &str| -> Result<f64, RotorError> {
+                    let z = st.non_negative(key)?;
+                    inside(&st, key, z)?;
+                    Ok(z)
+                };
+                let stations = Stations {
+                    amb1: get("amb1")?,
+                    amb2: get("amb2")?,
+                    rb1: get("rb1")?,
+                    rb2: get("rb2")?,
+                    sensor1: get("sensor1")?,
+                    sensor2: get("sensor2")?,
+                    unbalance: get("unbalance")?,
+                };
+                st.finish()?;
+                (stations, true)
+            }
+            None => (
+                Stations {
+                    amb1: 0.0,
+                    amb2: 0.0,
+                    rb1: 0.0,
+                    rb2: 0.0,
+                    sensor1: 0.0,
+                    sensor2: 0.0,
+                    unbalance: 0.0,
+                },
+                false,
+            ),
         };
-        let stations = Stations {
-            amb1: get("amb1")?,
-            amb2: get("amb2")?,
-            rb1: get("rb1")?,
-            rb2: get("rb2")?,
-            sensor1: get("sensor1")?,
-            sensor2: get("sensor2")?,
-            unbalance: get("unbalance")?,
-        };
-        st.finish()?;
 
         let max_element_length = match root.opt_object("mesh")? {
             Some(mut m) => {
@@ -406,6 +443,7 @@ impl RotorDescription {
             layers,
             disks,
             stations,
+            has_stations,
             max_element_length,
             warnings,
         })
@@ -648,6 +686,26 @@ mod tests {
         let d = RotorDescription::from_json(&v).unwrap();
         assert_eq!(d.warnings.len(), 1);
         assert!(d.warnings[0].contains("layers[0]") && d.warnings[0].contains("stiffness"));
+    }
+
+    #[test]
+    fn stations_are_optional_until_something_needs_them() {
+        let mut v = valid();
+        v.as_object_mut().unwrap().remove("stations");
+        let d = RotorDescription::from_json(&v).unwrap();
+        assert!(!d.has_stations);
+        let e = d
+            .require_stations("the drop model")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("stations") && e.contains("the drop model"),
+            "{e}"
+        );
+        assert!(RotorDescription::from_json(&valid())
+            .unwrap()
+            .require_stations("x")
+            .is_ok());
     }
 
     #[test]

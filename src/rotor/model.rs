@@ -83,8 +83,10 @@ impl RotorModel {
         for k in &d.disks {
             hard.push(k.position);
         }
-        for (_, z) in d.stations.all() {
-            hard.push(z);
+        if d.has_stations {
+            for (_, z) in d.stations.all() {
+                hard.push(z);
+            }
         }
         hard.sort_by(|a, b| a.total_cmp(b));
         hard.dedup_by(|a, b| (*a - *b).abs() < POS_TOL * length.max(1.0));

@@ -218,6 +218,8 @@ fn bearing_spec(params: &ParamValues, base: BallBearingSpec) -> Result<BallBeari
 pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built, SimError> {
     let mut warnings = Vec::new();
     let desc = load_rotor(params, resource_dir)?;
+    desc.require_stations("the drop model")
+        .map_err(|e| SimError::Rotor(format!("'{}': {e}", params.string("rotor.file"))))?;
     warnings.extend(desc.warnings.iter().map(|w| format!("rotor file: {w}")));
     let rotor_model = RotorModel::new(&desc, 1).map_err(|e| SimError::Rotor(e.to_string()))?;
     let modes = PlaneModes::solve(&rotor_model).map_err(|e| SimError::Rotor(e.to_string()))?;
