@@ -759,10 +759,13 @@ fn missing_or_malformed_rotor_files_fail_initialization_naming_the_file() {
     bad_layer["layers"][0]["inner_diameter"] = serde_json::json!(0.05);
     let mut no_stations = rotor.clone();
     no_stations.as_object_mut().unwrap().remove("stations");
+    let mut overlap = rotor.clone();
+    overlap["layers"][1]["start"] = serde_json::json!(0.25);
     for (file, v, key) in [
         ("disk.json", bad_disk, "polar_inertia"),
         ("layer.json", bad_layer, "inner_diameter"),
         ("no_stations.json", no_stations, "stations"),
+        ("overlap.json", overlap, "overlaps"),
     ] {
         let path = dir.join(file);
         std::fs::write(&path, v.to_string()).unwrap();
@@ -773,6 +776,25 @@ fn missing_or_malformed_rotor_files_fail_initialization_naming_the_file() {
         assert_eq!(f.exit_init(), ERROR);
         assert!(f.last_error().contains(key), "{}", f.last_error());
     }
+    // A layer of a stiff material is accepted, with a warning in the log that it adds no
+    // stiffness.
+    let mut stiff = rotor.clone();
+    stiff["layers"][0]["material"] = serde_json::json!("steel");
+    let path = dir.join("stiff.json");
+    std::fs::write(&path, stiff.to_string()).unwrap();
+    assert_eq!(unsafe { lib().fmi2Reset(f.c) }, OK);
+    assert_eq!(f.set_string("rotor.file", path.to_str().unwrap()), OK);
+    assert_eq!(f.setup(0.0, None), OK);
+    assert_eq!(f.enter_init(), OK);
+    assert_eq!(f.exit_init(), OK);
+    assert!(
+        f.log
+            .lines()
+            .iter()
+            .any(|l| l.category == "logStatusWarning" && l.message.contains("no stiffness")),
+        "{:?}",
+        f.log.lines()
+    );
     // too many modes for the mesh
     assert_eq!(unsafe { lib().fmi2Reset(f.c) }, OK);
     assert_eq!(f.set_integer("modes.flexible", 100_000), OK);
