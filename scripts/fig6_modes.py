@@ -124,4 +124,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(rf.main_guard("fig6_modes", main))
