@@ -1,4 +1,4 @@
-"""Issue 6: RotorDrop coupled to the pythonfmu AMB controller FMU (scripts/amb_cosim.py).
+"""Issue 6: RotorDrop coupled to the pythonfmu AMB controller FMU (scripts/amb/amb_cosim.py).
 
 FMU from $ROTORDROP_FMU (default target/fmu/RotorDrop.fmu). Each coupled run is 75 ms simulated
 (~0.1-0.2 s wall); the whole file takes a few seconds plus the controller build.
@@ -12,7 +12,7 @@ import pytest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
+sys.path.insert(0, os.path.join(ROOT, "scripts", "amb"))
 FMU = os.environ.get("ROTORDROP_FMU", os.path.join(ROOT, "target", "fmu", "RotorDrop.fmu"))
 
 import pythonfmu  # noqa: E402,F401  (scripts/requirements.txt installs it; missing is a failure)

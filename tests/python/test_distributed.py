@@ -18,7 +18,7 @@ import time
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-SCRIPTS = ROOT / "scripts"
+SCRIPTS = ROOT / "scripts" / "study"
 sys.path.insert(0, str(SCRIPTS))
 DASK = pathlib.Path(sys.executable).with_name("dask")
 # the engine's own keys: everything else must not depend on where the cases ran

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-SCRIPTS = ROOT / "scripts"
+SCRIPTS = ROOT / "scripts" / "study"
 sys.path.insert(0, str(SCRIPTS))
 
 
@@ -83,7 +83,7 @@ def test_fig6_modes_quick_converges(fmu, tmp_path):
 
 def test_paper_drop_main_command(fmu, tmp_path):
     out = tmp_path / "paper-drop"
-    p = subprocess.run([sys.executable, str(SCRIPTS / "paper_drop.py"), "--fmu", fmu, "--out", str(out)],
+    p = subprocess.run([sys.executable, str(ROOT / "scripts" / "paper_drop.py"), "--fmu", fmu, "--out", str(out)],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stderr
     assert "wrote" in p.stdout

@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def readme_scripts():
     text = (ROOT / "README.md").read_text()
-    return sorted(set(re.findall(r"^\.venv/bin/python scripts/(\w+\.py)", text, flags=re.M)))
+    return sorted(set(re.findall(r"^\.venv/bin/python scripts/([\w/]+\.py)", text, flags=re.M)))
 
 
 def readme_cli():
@@ -41,7 +41,8 @@ def run(clone, *args, timeout=300):
 
 
 def test_the_readme_shows_the_scripts_and_commands_this_test_runs():
-    assert {"validation_report.py", "whirl_map.py", "sensitivity.py", "fig6_modes.py"} <= set(readme_scripts())
+    assert {"study/validation_report.py", "study/whirl_map.py", "study/sensitivity.py",
+            "study/fig6_modes.py", "amb/amb_cosim.py"} <= set(readme_scripts())
     assert {"modes", "campbell", "critical-speed-map", "simulate", "bench"} <= set(readme_cli())
 
 
@@ -49,7 +50,7 @@ def test_the_readme_shows_the_scripts_and_commands_this_test_runs():
 def test_every_readme_script_has_help_and_fails_cleanly_without_its_fmu(clone, script):
     p = run(clone, f"scripts/{script}", "--help", timeout=60)
     assert p.returncode == 0 and "usage" in p.stdout.lower(), p.stderr
-    if script == "amb_cosim.py":
+    if script == "amb/amb_cosim.py":
         return  # builds its controller FMU itself; no --fmu option
     p = run(clone, f"scripts/{script}", "--fmu", str(clone / "no" / "such.fmu"), "--quick", timeout=120)
     assert p.returncode != 0, f"{script} accepted a missing FMU"
@@ -60,7 +61,7 @@ def test_every_readme_script_has_help_and_fails_cleanly_without_its_fmu(clone, s
 def test_validation_report_quick_runs_from_the_clone_with_the_binary_drop_sh_built(clone):
     # The newcomer's failure: the report needs target/release/rotordrop, which drop.sh now builds.
     assert (clone / "target" / "release" / "rotordrop").exists()
-    p = run(clone, "scripts/validation_report.py", "--fmu", "target/fmu/RotorDrop.fmu", "--quick", timeout=600)
+    p = run(clone, "scripts/study/validation_report.py", "--fmu", "target/fmu/RotorDrop.fmu", "--quick", timeout=600)
     assert p.returncode == 0, p.stderr[-2000:]
     assert (clone / "out" / "report" / "README.md").exists()
 

@@ -31,8 +31,11 @@ import time
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-if HERE not in sys.path:
-    sys.path.insert(0, HERE)
+# scripts/ (the main job's paper_drop.py) and scripts/study/ (this module and the study scripts).
+SCRIPTS = os.path.dirname(HERE)
+for _d in (SCRIPTS, HERE):
+    if _d not in sys.path:
+        sys.path.insert(0, _d)
 
 import fmpy  # noqa: E402
 from fmpy.model_description import read_model_description  # noqa: E402
@@ -64,7 +67,7 @@ def _restore_fmpy_logger():
     cb.logger = _PRINT_LOGGER
     addLoggerProxy(byref(cb))
 
-REPO = os.path.dirname(HERE)
+REPO = os.path.dirname(os.path.dirname(HERE))  # scripts/study/ → the repository
 RPM = 30.0 / math.pi  # rad/s -> rpm
 
 BEARINGS = ("rb1", "rb2")
@@ -342,7 +345,7 @@ def case_task(fmu_path, case, stop_time, output_interval):
 
 
 # Modules a remote dask cluster needs to unpickle case_task (uploaded with Client.upload_file).
-SHIPPED = ("paper_drop.py", "rotordrop_fmu.py")
+SHIPPED = (os.path.join(SCRIPTS, "paper_drop.py"), os.path.join(HERE, "rotordrop_fmu.py"))
 
 
 def run_cases(fmu_path, cases, stop_time, output_interval=1e-4, serial=False, workers=2, scheduler=None,
@@ -396,7 +399,7 @@ class Engine:
             except (OSError, TimeoutError) as e:
                 raise ConnectionError(f"cannot reach the dask scheduler at {self.scheduler}: {e}") from None
             for f in SHIPPED:
-                self.client.upload_file(os.path.join(HERE, f))
+                self.client.upload_file(f)
         else:
             # the workers are spawned processes that inherit this process's sys.path, so they
             # import rotordrop_fmu from here (upload_file would also re-import it in this process,

@@ -32,7 +32,7 @@ import zipfile
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+ROOT = os.path.dirname(os.path.dirname(HERE))  # scripts/amb/ → the repository
 BUILD = os.path.join(ROOT, "build", "amb")
 DEFAULT_FMU = os.environ.get("ROTORDROP_FMU", os.path.join(ROOT, "target", "fmu", "RotorDrop.fmu"))
 CONTROLLER_SRC = os.path.join(HERE, "amb_controller.py")

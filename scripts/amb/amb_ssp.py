@@ -106,7 +106,7 @@ def write_ssp(out, plant_fmu, ctrl_fmu, plant_params=None, ctrl_params=None, sto
 
 if __name__ == "__main__":
     here = os.path.dirname(os.path.abspath(__file__))
-    root = os.path.dirname(here)
+    root = os.path.dirname(os.path.dirname(here))  # scripts/amb/ → the repository
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "amb", "RotorDropAmb.ssp")
     plant = sys.argv[2] if len(sys.argv) > 2 else os.environ.get("ROTORDROP_FMU", os.path.join(root, "target", "fmu", "RotorDrop.fmu"))
     sys.path.insert(0, here)

@@ -44,7 +44,7 @@ needs a radial thickness of 29.5 mm (OD 141.7 mm, +7.6 kg): a steel sleeve on th
 has little leverage on f1, and no mass-only layer can raise a frequency.
 
 Usage
-  scripts/calibrate_rotor.py [--rotordrop PATH] [--reading A|B] [--check] [--restarts N]
+  scripts/calibration/calibrate_rotor.py [--rotordrop PATH] [--reading A|B] [--check] [--restarts N]
   --check   only evaluate the committed files and print the table (no optimisation).
 """
 
@@ -58,7 +58,7 @@ import tempfile
 
 import numpy as np
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # scripts/calibration/
 DEFAULT_FILE = os.path.join(ROOT, "resources", "rotors", "rotor_default.json")
 VARIANT_FILE = os.path.join(ROOT, "resources", "rotors", "rotor_197hz.json")
 
@@ -357,7 +357,7 @@ def describe(desc, reading, p, layout, variant=False):
             "and 7.41 kg m2 of the bare rotor")
     lay = LAYOUTS[layout]
     h = round(p["length"] / NE * 1e6) / 1e6
-    text = (f"Calibrated by scripts/calibrate_rotor.py (layout {layout}) to paper Table 1 and Table 3 "
+    text = (f"Calibrated by scripts/calibration/calibrate_rotor.py (layout {layout}) to paper Table 1 and Table 3 "
             f"(calculated free-free 193.5/414.0/790.7/1341.1 Hz). {read}. Steel shaft rho 7800, E "
             f"{desc['materials']['steel']['youngs_modulus'] / 1e9:.1f} GPa (a calibration variable "
             f"within 200-215), through bore {p['bore'] * 1e3:.1f} mm; 14 equal elements of "

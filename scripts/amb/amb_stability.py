@@ -41,7 +41,7 @@ import sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+ROOT = os.path.dirname(os.path.dirname(HERE))  # scripts/amb/ → the repository
 ZETA_TABLE3 = [0.00164, 0.00055, 0.00064, 0.00116]
 
 
