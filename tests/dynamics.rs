@@ -14,7 +14,7 @@ use rotordrop::sim::vars::{Output, ParamValues, Value, OUTPUTS};
 use rotordrop::sim::{SimError, Simulation};
 
 mod support;
-use support::{i, outputs, params, r};
+use support::{conservative, i, outputs, params, r};
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
@@ -169,24 +169,6 @@ fn static_rest_on_both_retainer_bearings_matches_hand_force_balance_within_1_per
 
 // ---------------------------------------------------------------------------------------------
 // 2. Energy
-
-/// Every dissipation and outside forcing off (DESIGN §6 energy balance).
-fn conservative(extra: &[(&str, Value)]) -> ParamValues {
-    let mut sets = vec![
-        ("modes.dampingScale", r(0.0)),
-        ("friction.mu", r(0.0)),
-        ("lubricant.film", Value::Boolean(false)),
-        ("aero.deceleration", r(0.0)),
-        ("unbalance.mass", r(0.0)),
-        ("contact.damping", r(0.0)),
-        ("bearing.damping", r(0.0)),
-        ("support.damping", r(0.0)),
-        ("bearing.f0", r(0.0)),
-        ("bearing.CT", r(0.0)),
-    ];
-    sets.extend(extra.iter().cloned());
-    params(&sets)
-}
 
 /// Runs to `stop`, sampling every `dt`: (time, energy minus the initial energy, impacts counted
 /// as openings→closings of either contact).

@@ -8,7 +8,7 @@ use rotordrop::sim::vars::Value;
 use rotordrop::sim::Simulation;
 
 mod support;
-use support::{out, outputs, params, r};
+use support::{conservative, out, outputs, params, r};
 
 /// Sum over both bearings of output `rbK.<what>`.
 fn both(o: &[f64], what: &str) -> f64 {
@@ -27,16 +27,12 @@ fn friction_energy_is_the_whole_energy_lost_when_friction_is_the_only_loss() {
     // dynamics.rs; a few times 1e-3 J at the paper's step over many impacts), the second-order
     // rule for the energy integral, and the cage's ball-pattern ripple of the ball energy
     // (tenths of a mJ). The friction energy is several J, so 1 % of it is a tight bound.
-    let p = params(&[
+    // `conservative` turns every loss off; friction back on, at the contact and in the bearing.
+    let p = conservative(&[
         ("modes.flexible", Value::Integer(8)),
-        ("modes.dampingScale", r(0.0)),
         ("friction.mu", r(0.3)),
-        ("lubricant.film", Value::Boolean(false)),
-        ("aero.deceleration", r(0.0)),
-        ("unbalance.mass", r(0.0)),
-        ("contact.damping", r(0.0)),
-        ("bearing.damping", r(0.0)),
-        ("support.damping", r(0.0)),
+        ("bearing.f0", r(1.5)),
+        ("bearing.CT", r(3e-4)),
     ]);
     let mut sim = Simulation::new(&p, None, 0.0).unwrap();
     let e0 = sim.energy();

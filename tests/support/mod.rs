@@ -38,3 +38,21 @@ pub fn out(o: &[f64], name: &str) -> f64 {
         .unwrap_or_else(|| panic!("no output {name}"));
     o[k]
 }
+
+/// Every dissipation and outside forcing off (DESIGN §6 energy balance).
+pub fn conservative(extra: &[(&str, Value)]) -> ParamValues {
+    let mut sets = vec![
+        ("modes.dampingScale", r(0.0)),
+        ("friction.mu", r(0.0)),
+        ("lubricant.film", Value::Boolean(false)),
+        ("aero.deceleration", r(0.0)),
+        ("unbalance.mass", r(0.0)),
+        ("contact.damping", r(0.0)),
+        ("bearing.damping", r(0.0)),
+        ("support.damping", r(0.0)),
+        ("bearing.f0", r(0.0)),
+        ("bearing.CT", r(0.0)),
+    ];
+    sets.extend(extra.iter().cloned());
+    params(&sets)
+}
