@@ -247,6 +247,13 @@ fn peaks_and_totals_follow_the_live_values_at_every_accepted_step() {
             out(&o, &format!("{pre}innerRing.timeToRolling")) * 1e3,
         );
         assert!(out(&o, &format!("{pre}ball.peakLoad")) > 0.0);
+        // The outputs are where their names say: the convex inner race is the more stressed
+        // (bearing.rs tests it on the contact data), and the smallest static safety is
+        // (p_limit / p_inner,peak)³ with 4200 MPa.
+        let p_in = out(&o, &format!("{pre}race.inner.peakPressure"));
+        assert!(p_in > out(&o, &format!("{pre}race.outer.peakPressure")));
+        let s0 = (4.2e9 / p_in).powi(3);
+        assert!((out(&o, &format!("{pre}minStaticSafety")) / s0 - 1.0).abs() < 1e-9);
     }
     assert!(o.iter().all(|x| x.is_finite()));
 }

@@ -349,8 +349,8 @@ pub(crate) mod test_problems {
 
         /// Checks the record after a run whose final state is `(t, y)` and that took `steps`
         /// accepted steps: times non-decreasing, a repeat only of the identical state (the
-        /// restart of an `advance` call), one distinct accepted state per step plus the start,
-        /// and the final state among them.
+        /// restart of an `advance` call), one distinct accepted state per step besides the first,
+        /// and the final state the last one.
         pub fn check(&self, t: f64, y: &[f64], steps: u64) {
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             let mut distinct = 0u64;
@@ -367,7 +367,10 @@ pub(crate) mod test_problems {
                     distinct += 1;
                 }
             }
-            assert_eq!(distinct + 1, steps + 1, "distinct accepted states vs steps");
+            // Each step's end is a new accepted state (Dormand–Prince), or each step's start is
+            // (RK4, with the state after the last step offered by the next call): one time
+            // increase per step either way.
+            assert_eq!(distinct, steps, "distinct accepted states vs steps");
             let last = self.accepted.last().expect("something accepted");
             assert_eq!(last.0, t);
             assert_eq!(bits(&last.1), bits(y));
