@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{cdd0d614-2664-d8a3-7a82-6edb790c310f}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{a563d274-132d-ff2a-687a-0196db5dbf3e}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -331,464 +331,467 @@
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="solver.step" valueReference="37" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" displayUnit="us" min="0" start="1.5e-5"/>
+      <Real unit="s" displayUnit="us" min="1e-9" max="1" start="1.5e-5"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="solver.tolerance" valueReference="38" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="1e-6"/>
     </ScalarVariable>
     <!-- index 54 -->
+    <ScalarVariable name="solver.maxStepsPerCall" valueReference="165" description="most integration steps one fmi2DoStep may take: RK4 refuses a longer communication step before any work (fmi2Error, the instance unchanged); the adaptive method stops where the budget runs out (fmi2Discard, consistent at the last successful time)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000000" start="1000000"/>
+    </ScalarVariable>
+    <!-- index 55 -->
     <ScalarVariable name="rotor.mass" valueReference="39" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="rotor.Ip" valueReference="40" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="rotor.Id" valueReference="41" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="rotor.centerOfMass" valueReference="42" description="axial position of the rotor&apos;s centre of mass from the shaft start (z = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="rotor.freeFree.f1" valueReference="43" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="rotor.freeFree.f2" valueReference="44" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="rotor.freeFree.f3" valueReference="45" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="rotor.freeFree.f4" valueReference="46" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="rotor.freeFree.f5" valueReference="47" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="rotor.freeFree.f6" valueReference="48" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="rotor.freeFree.f7" valueReference="49" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="rotor.freeFree.f8" valueReference="50" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="modes.highestFrequency" valueReference="51" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="rb1.innerRing.combinedInertia" valueReference="114" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18) as used: from the geometry, or rb1.innerRing.inertia when set" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 69 -->
     <ScalarVariable name="rb2.innerRing.combinedInertia" valueReference="115" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18) as used" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 70 -->
     <ScalarVariable name="rb1.ball.staticLimitLoad" valueReference="116" description="ball load at which the more stressed race of retainer bearing 1 reaches bearing.staticPressureLimit (static safety factor 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 71 -->
     <ScalarVariable name="rb2.ball.staticLimitLoad" valueReference="117" description="ball load at which the more stressed race of retainer bearing 2 reaches bearing.staticPressureLimit (static safety factor 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 72 -->
     <ScalarVariable name="amb1.Fx" valueReference="52" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 73 -->
     <ScalarVariable name="amb1.Fy" valueReference="53" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 74 -->
     <ScalarVariable name="amb2.Fx" valueReference="54" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 75 -->
     <ScalarVariable name="amb2.Fy" valueReference="55" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
       <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 76 -->
     <ScalarVariable name="drop" valueReference="56" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 77 -->
     <ScalarVariable name="rb1.rotor.x" valueReference="57" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 78 -->
     <ScalarVariable name="rb1.rotor.y" valueReference="58" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 79 -->
     <ScalarVariable name="rb1.rotor.vx" valueReference="59" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 80 -->
     <ScalarVariable name="rb1.rotor.vy" valueReference="60" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 81 -->
     <ScalarVariable name="rb2.rotor.x" valueReference="61" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 82 -->
     <ScalarVariable name="rb2.rotor.y" valueReference="62" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 83 -->
     <ScalarVariable name="rb2.rotor.vx" valueReference="63" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 84 -->
     <ScalarVariable name="rb2.rotor.vy" valueReference="64" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 85 -->
     <ScalarVariable name="amb1.sensor.x" valueReference="65" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 86 -->
     <ScalarVariable name="amb1.sensor.y" valueReference="66" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 87 -->
     <ScalarVariable name="amb1.sensor.vx" valueReference="67" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 88 -->
     <ScalarVariable name="amb1.sensor.vy" valueReference="68" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 89 -->
     <ScalarVariable name="amb2.sensor.x" valueReference="69" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 90 -->
     <ScalarVariable name="amb2.sensor.y" valueReference="70" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 91 -->
     <ScalarVariable name="amb2.sensor.vx" valueReference="71" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 92 -->
     <ScalarVariable name="amb2.sensor.vy" valueReference="72" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 93 -->
     <ScalarVariable name="amb1.rotor.x" valueReference="73" description="rotor displacement along X at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 94 -->
     <ScalarVariable name="amb1.rotor.y" valueReference="74" description="rotor displacement along Y at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 95 -->
     <ScalarVariable name="amb2.rotor.x" valueReference="75" description="rotor displacement along X at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 96 -->
     <ScalarVariable name="amb2.rotor.y" valueReference="76" description="rotor displacement along Y at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 97 -->
     <ScalarVariable name="rb1.housing.x" valueReference="77" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 98 -->
     <ScalarVariable name="rb1.housing.y" valueReference="78" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 99 -->
     <ScalarVariable name="rb2.housing.x" valueReference="79" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 100 -->
     <ScalarVariable name="rb2.housing.y" valueReference="80" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 101 -->
     <ScalarVariable name="rb1.innerRing.x" valueReference="81" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 102 -->
     <ScalarVariable name="rb1.innerRing.y" valueReference="82" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 103 -->
     <ScalarVariable name="rb2.innerRing.x" valueReference="83" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 104 -->
     <ScalarVariable name="rb2.innerRing.y" valueReference="84" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 105 -->
     <ScalarVariable name="rb1.innerRing.speed" valueReference="85" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 106 -->
     <ScalarVariable name="rb2.innerRing.speed" valueReference="86" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 107 -->
     <ScalarVariable name="rotor.speed" valueReference="87" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 108 -->
     <ScalarVariable name="rotor.angle" valueReference="88" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 109 -->
     <ScalarVariable name="rb1.contact.force" valueReference="89" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 110 -->
     <ScalarVariable name="rb1.contact.Fx" valueReference="90" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 111 -->
     <ScalarVariable name="rb1.contact.Fy" valueReference="91" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 112 -->
     <ScalarVariable name="rb1.contact.penetration" valueReference="92" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 113 -->
     <ScalarVariable name="rb1.contact.slipVelocity" valueReference="93" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 114 -->
     <ScalarVariable name="rb2.contact.force" valueReference="94" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 115 -->
     <ScalarVariable name="rb2.contact.Fx" valueReference="95" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 116 -->
     <ScalarVariable name="rb2.contact.Fy" valueReference="96" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 117 -->
     <ScalarVariable name="rb2.contact.penetration" valueReference="97" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 118 -->
     <ScalarVariable name="rb2.contact.slipVelocity" valueReference="98" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 119 -->
     <ScalarVariable name="dropped" valueReference="99" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 120 -->
     <ScalarVariable name="rb1.ball.maxLoad" valueReference="118" description="largest ball load now (Eq. 4) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 121 -->
     <ScalarVariable name="rb1.ball.peakLoad" valueReference="119" description="largest ball load since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 122 -->
     <ScalarVariable name="rb1.race.inner.pressure" valueReference="120" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper&apos;s fits of Eqs. (7) and (10) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 123 -->
     <ScalarVariable name="rb1.race.inner.peakPressure" valueReference="121" description="largest Hertz contact pressure at the inner race since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 124 -->
     <ScalarVariable name="rb1.race.outer.pressure" valueReference="122" description="largest Hertz contact pressure at the outer race now at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 125 -->
     <ScalarVariable name="rb1.race.outer.peakPressure" valueReference="123" description="largest Hertz contact pressure at the outer race since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 126 -->
     <ScalarVariable name="rb1.staticSafety" valueReference="124" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 127 -->
     <ScalarVariable name="rb1.minStaticSafety" valueReference="125" description="smallest static safety factor since the drop (see staticSafety) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 128 -->
     <ScalarVariable name="rb1.contact.frictionPower" valueReference="126" description="power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <!-- index 128 -->
+    <!-- index 129 -->
     <ScalarVariable name="rb1.contact.frictionEnergy" valueReference="127" description="energy dissipated by the rotor-ring friction since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <!-- index 129 -->
+    <!-- index 130 -->
     <ScalarVariable name="rb1.bearing.frictionPower" valueReference="128" description="power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 130 -->
+    <!-- index 131 -->
     <ScalarVariable name="rb1.bearing.frictionEnergy" valueReference="129" description="energy dissipated by the bearing friction torque since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 131 -->
+    <!-- index 132 -->
     <ScalarVariable name="rb1.contact.peakForce" valueReference="130" description="largest rotor-ring normal contact force since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 133 -->
     <ScalarVariable name="rb1.contact.peakPenetration" valueReference="131" description="largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 134 -->
     <ScalarVariable name="rb1.innerRing.slip" valueReference="132" description="slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 135 -->
     <ScalarVariable name="rb1.innerRing.timeToRolling" valueReference="133" description="time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="s" displayUnit="ms"/>
     </ScalarVariable>
-    <!-- index 135 -->
+    <!-- index 136 -->
     <ScalarVariable name="rb1.innerRing.rolling" valueReference="134" description="true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 1" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 136 -->
+    <!-- index 137 -->
     <ScalarVariable name="rb1.whirl.rate" valueReference="135" description="precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 137 -->
+    <!-- index 138 -->
     <ScalarVariable name="rb1.whirl.backwardRevolutions" valueReference="136" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 138 -->
+    <!-- index 139 -->
     <ScalarVariable name="rb1.whirl.contactFraction" valueReference="137" description="fraction of the time since the drop with the journal in contact with the ring at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 139 -->
+    <!-- index 140 -->
     <ScalarVariable name="rb1.whirl.coverage" valueReference="138" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 140 -->
+    <!-- index 141 -->
     <ScalarVariable name="rb1.orbit.radius" valueReference="139" description="journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 141 -->
+    <!-- index 142 -->
     <ScalarVariable name="rb1.orbit.max" valueReference="140" description="largest journal orbit radius since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 142 -->
+    <!-- index 143 -->
     <ScalarVariable name="rb2.ball.maxLoad" valueReference="141" description="largest ball load now (Eq. 4) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 143 -->
+    <!-- index 144 -->
     <ScalarVariable name="rb2.ball.peakLoad" valueReference="142" description="largest ball load since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 144 -->
+    <!-- index 145 -->
     <ScalarVariable name="rb2.race.inner.pressure" valueReference="143" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper&apos;s fits of Eqs. (7) and (10) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- index 145 -->
+    <!-- index 146 -->
     <ScalarVariable name="rb2.race.inner.peakPressure" valueReference="144" description="largest Hertz contact pressure at the inner race since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- index 146 -->
+    <!-- index 147 -->
     <ScalarVariable name="rb2.race.outer.pressure" valueReference="145" description="largest Hertz contact pressure at the outer race now at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- index 147 -->
+    <!-- index 148 -->
     <ScalarVariable name="rb2.race.outer.peakPressure" valueReference="146" description="largest Hertz contact pressure at the outer race since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <!-- index 148 -->
+    <!-- index 149 -->
     <ScalarVariable name="rb2.staticSafety" valueReference="147" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 149 -->
+    <!-- index 150 -->
     <ScalarVariable name="rb2.minStaticSafety" valueReference="148" description="smallest static safety factor since the drop (see staticSafety) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 150 -->
+    <!-- index 151 -->
     <ScalarVariable name="rb2.contact.frictionPower" valueReference="149" description="power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" displayUnit="kW"/>
     </ScalarVariable>
-    <!-- index 151 -->
+    <!-- index 152 -->
     <ScalarVariable name="rb2.contact.frictionEnergy" valueReference="150" description="energy dissipated by the rotor-ring friction since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <!-- index 152 -->
+    <!-- index 153 -->
     <ScalarVariable name="rb2.bearing.frictionPower" valueReference="151" description="power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 153 -->
+    <!-- index 154 -->
     <ScalarVariable name="rb2.bearing.frictionEnergy" valueReference="152" description="energy dissipated by the bearing friction torque since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 154 -->
+    <!-- index 155 -->
     <ScalarVariable name="rb2.contact.peakForce" valueReference="153" description="largest rotor-ring normal contact force since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 155 -->
+    <!-- index 156 -->
     <ScalarVariable name="rb2.contact.peakPenetration" valueReference="154" description="largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 156 -->
+    <!-- index 157 -->
     <ScalarVariable name="rb2.innerRing.slip" valueReference="155" description="slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 157 -->
+    <!-- index 158 -->
     <ScalarVariable name="rb2.innerRing.timeToRolling" valueReference="156" description="time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="s" displayUnit="ms"/>
     </ScalarVariable>
-    <!-- index 158 -->
+    <!-- index 159 -->
     <ScalarVariable name="rb2.innerRing.rolling" valueReference="157" description="true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 2" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 159 -->
+    <!-- index 160 -->
     <ScalarVariable name="rb2.whirl.rate" valueReference="158" description="precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 160 -->
+    <!-- index 161 -->
     <ScalarVariable name="rb2.whirl.backwardRevolutions" valueReference="159" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 161 -->
+    <!-- index 162 -->
     <ScalarVariable name="rb2.whirl.contactFraction" valueReference="160" description="fraction of the time since the drop with the journal in contact with the ring at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 162 -->
+    <!-- index 163 -->
     <ScalarVariable name="rb2.whirl.coverage" valueReference="161" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 163 -->
+    <!-- index 164 -->
     <ScalarVariable name="rb2.orbit.radius" valueReference="162" description="journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 164 -->
+    <!-- index 165 -->
     <ScalarVariable name="rb2.orbit.max" valueReference="163" description="largest journal orbit radius since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 165 -->
+    <!-- index 166 -->
     <ScalarVariable name="whirl" valueReference="164" description="true once either retainer bearing whirls backward: its whirl.backwardRevolutions (the largest backward run of the journal&apos;s precession about the ring centre) has reached metrics.whirlRevolutions" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
@@ -830,8 +833,8 @@
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies="75" dependenciesKind="dependent"/>
-      <Unknown index="119" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies="76" dependenciesKind="dependent"/>
       <Unknown index="120" dependencies=""/>
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
@@ -878,9 +881,9 @@
       <Unknown index="163" dependencies=""/>
       <Unknown index="164" dependencies=""/>
       <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
@@ -897,7 +900,7 @@
       <Unknown index="68"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
-      <Unknown index="76"/>
+      <Unknown index="71"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
@@ -987,6 +990,7 @@
       <Unknown index="163"/>
       <Unknown index="164"/>
       <Unknown index="165"/>
+      <Unknown index="166"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

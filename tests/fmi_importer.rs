@@ -163,7 +163,7 @@ fn outputs_and_calculated_parameters_cannot_be_set() {
     let f = Fmu::new("ro");
     assert_eq!(f.set_real("rb2.rotor.y", 1.0), ERROR);
     assert!(
-        f.last_error().contains("'rb2.rotor.y' is a output"),
+        f.last_error().contains("'rb2.rotor.y' is an output"),
         "{}",
         f.last_error()
     );

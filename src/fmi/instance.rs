@@ -260,20 +260,20 @@ impl Instance {
     ) -> FmiResult {
         if !start.is_finite() {
             return Err(FmiError::usage(format!(
-                "startTime must be finite, got {start}"
+                "startTime must be finite, got {start:?}"
             )));
         }
         if let Some(stop) = stop {
             if !stop.is_finite() || stop < start {
                 return Err(FmiError::usage(format!(
-                    "stopTime {stop} must be finite and not before startTime {start}"
+                    "stopTime {stop:?} must be finite and not before startTime {start:?}"
                 )));
             }
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
                 return Err(FmiError::usage(format!(
-                    "tolerance must be finite and > 0, got {tol}"
+                    "tolerance must be finite and > 0, got {tol:?}"
                 )));
             }
         }
@@ -332,11 +332,11 @@ impl Instance {
         if let Some(tol) = self.values.tolerance {
             if params.item("solver.method") == "adaptive" {
                 self.event(&format!(
-                    "solver.tolerance = {tol} from fmi2SetupExperiment"
+                    "solver.tolerance = {tol:?} from fmi2SetupExperiment"
                 ));
             } else {
                 self.event(&format!(
-                    "fmi2SetupExperiment tolerance {tol} not used: solver.method = rk4 has a fixed step"
+                    "fmi2SetupExperiment tolerance {tol:?} not used: solver.method = rk4 has a fixed step"
                 ));
             }
         }
@@ -351,7 +351,10 @@ impl Instance {
                     .map_err(|e| FmiError::usage(format!("input '{}': {e}", spec.name)))?;
             }
         }
-        self.event(&format!("model built at t = {} s", self.values.start_time));
+        self.event(&format!(
+            "model built at t = {:?} s",
+            self.values.start_time
+        ));
         for w in sim.warnings() {
             self.log(fmi2Status_fmi2Warning, Category::StatusWarning, w);
         }
@@ -522,8 +525,9 @@ impl Instance {
             ),
             Causality::CalculatedParameter | Causality::Output => {
                 return Err(FmiError::usage(format!(
-                    "'{}' is a {} and cannot be set",
+                    "'{}' is {} {} and cannot be set",
                     v.name,
+                    article(v.causality.as_str()),
                     v.causality.as_str()
                 )))
             }
@@ -655,36 +659,42 @@ impl Instance {
     }
 
     /// `fmi2DoStep`: from `t` (within [`TIME_TOLERANCE`] of the FMU's time) to exactly `t + h`.
+    /// The model is integrated in time since the start (`Simulation::step_elapsed_to`): it
+    /// advances by `h` itself, so that a start time of 1e12 s gives the same trajectory as 0.
     pub fn do_step(&mut self, t: f64, h: f64) -> FmiResult {
         if !(h > 0.0 && h.is_finite()) {
             return Err(FmiError::usage(format!(
-                "communicationStepSize must be > 0 and finite, got {h}"
+                "communicationStepSize must be > 0 and finite, got {h:?}"
             )));
         }
         let now = self.time();
         if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
             return Err(FmiError::usage(format!(
-                "currentCommunicationPoint {t} does not match the FMU's time {now} (tolerance {} s)",
+                "currentCommunicationPoint {t:?} s does not match the FMU's time {now:?} s (tolerance {:?} s)",
                 time_tolerance(now)
             )));
         }
-        let mut target = t + h;
-        if let Some(stop) = self.values.stop_time {
-            if target > stop + time_tolerance(stop) {
-                return Err(FmiError::usage(format!(
-                    "step to {target} s would pass the stop time {stop} s"
-                )));
-            }
-            target = target.min(stop.max(now));
-        }
-        let target = target.max(now);
+        let start = self.values.start_time;
+        let stop = self.values.stop_time;
         self.invalidate_outputs();
         let sim = self
             .sim
             .as_mut()
             .ok_or_else(|| FmiError::failed("no model (internal)"))?;
+        let tau = sim.elapsed();
+        let mut tau_target = tau + h;
+        let target = start + tau_target;
+        if let Some(stop) = stop {
+            let tau_stop = stop - start;
+            if tau_target > tau_stop + time_tolerance(stop) {
+                return Err(FmiError::usage(format!(
+                    "step to {target:?} s would pass the stop time {stop:?} s"
+                )));
+            }
+            tau_target = tau_target.min(tau_stop.max(tau));
+        }
         let was_dropped = sim.dropped();
-        match sim.step_to(target) {
+        match sim.step_elapsed_to(tau_target) {
             Ok(()) => {
                 self.values.last_successful_time = sim.time();
                 self.values.last_step_status = fmi2Status_fmi2OK;
@@ -695,15 +705,22 @@ impl Instance {
                 self.values.last_step_status = fmi2Status_fmi2Discard;
                 return Err(FmiError::discard(
                     format!(
-                        "integration failed at t = {time} s ({cause}); last successful time {} s",
+                        "integration failed {time:?} s after the start ({cause}); last successful time {:?} s",
                         sim.time()
                     ),
                     Some(Mode::StepFailed),
                 ));
             }
+            Err(SimError::Usage(m)) => {
+                // Refused before any work (e.g. more steps than solver.maxStepsPerCall): the
+                // instance is unchanged and the master may retry with a shorter step.
+                return Err(FmiError::usage(m));
+            }
             Err(e) => {
                 self.values.last_step_status = fmi2Status_fmi2Error;
-                return Err(FmiError::failed(format!("step to {target} s failed: {e}")));
+                return Err(FmiError::failed(format!(
+                    "step to {target:?} s failed: {e}"
+                )));
             }
         }
         // Read what is needed from the cached outputs without copying them (no allocation here
@@ -721,13 +738,13 @@ impl Instance {
         if let Some((i, x)) = bad {
             self.values.last_step_status = fmi2Status_fmi2Error;
             return Err(FmiError::failed(format!(
-                "output '{}' is {x} at t = {target} s",
+                "output '{}' is {x} at t = {target:?} s",
                 OUTPUTS[i].name
             )));
         }
         if !was_dropped && dropped_now {
             self.event(&format!(
-                "drop: the AMBs failed in the step to t = {target} s"
+                "drop: the AMBs failed in the step to t = {target:?} s"
             ));
         }
         Ok(())
@@ -772,7 +789,7 @@ impl Instance {
         self.mode = s.mode;
         self.invalidate_outputs();
         self.event(&format!(
-            "FMU state restored (state {:?}, t = {} s)",
+            "FMU state restored (state {:?}, t = {:?} s)",
             self.mode,
             self.time()
         ));
@@ -787,6 +804,15 @@ impl Variable {
             Source::Parameter(i) => Some(values.params.value(i)),
             _ => None,
         }
+    }
+}
+
+/// "a" or "an" before `word` (by its first letter: the causality names need no more).
+fn article(word: &str) -> &'static str {
+    if word.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
     }
 }
 

@@ -349,11 +349,11 @@ impl DormandPrince {
     ) -> Result<(), IntegrationError> {
         let h = if s[0].is_nan() {
             None
-        } else if s[0].is_finite() && s[0] > 0.0 {
+        } else if s[0].is_finite() && s[0] > 0.0 && s[0] <= self.settings.max_step {
             Some(s[0])
         } else {
             return Err(IntegrationError::InvalidSettings {
-                what: "Dormand-Prince carried step must be positive and finite (or NaN for none)",
+                what: "Dormand-Prince carried step must be positive, finite and at most max_step (or NaN for none)",
             });
         };
         if !(s[1].is_finite() && s[1] >= ERR_PREV_MIN) {

@@ -294,6 +294,9 @@ struct ModalCache {
     stage_a: Vec<[f64; 2]>,
 }
 
+/// Largest grid index |k| [`Rk4::advance`] accepts (2^52: every integer up to it is exact in f64).
+const MAX_GRID_INDEX: f64 = 4_503_599_627_370_496.0;
+
 /// Relative (to h) snap tolerance of the time grid; see the module docs.
 const GRID_SNAP_REL: f64 = 1e-9;
 
@@ -538,6 +541,15 @@ impl Rk4 {
         check_call(self.dim(), sys, *t, y, t_end)?;
         let h = self.h;
         let origin = *self.origin.get_or_insert(*t);
+        // Grid indices are exact integers in f64 and i64 only below 2^52; beyond it `locate`
+        // could not find the grid point (a corrupt or foreign origin, or an absurd time).
+        if !(((*t - origin) / h).abs() < MAX_GRID_INDEX
+            && ((t_end - origin) / h).abs() < MAX_GRID_INDEX)
+        {
+            return Err(IntegrationError::InvalidSettings {
+                what: "time is more than 2^52 steps from the RK4 grid origin",
+            });
+        }
         let snap = self.snap(t_end);
         if t_end - *t <= snap {
             *t = t_end;

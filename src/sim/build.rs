@@ -62,6 +62,17 @@ pub fn load_rotor(
     }
 }
 
+/// `solver.maxStepsPerCall`, checked.
+pub fn max_steps_per_call(params: &ParamValues) -> Result<u64, SimError> {
+    let k = params.integer("solver.maxStepsPerCall");
+    if k < 1 {
+        return Err(SimError::Model(format!(
+            "solver.maxStepsPerCall = {k} must be at least 1"
+        )));
+    }
+    Ok(k as u64)
+}
+
 fn flexible_count(params: &ParamValues) -> Result<usize, SimError> {
     let k = params.integer("modes.flexible");
     if k < 0 {
@@ -378,6 +389,7 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
         let settings = DopriSettings {
             rtol: params.real("solver.tolerance"),
             max_step: h,
+            max_steps_per_call: Some(max_steps_per_call(params)?),
             ..DopriSettings::default()
         };
         Integrator::DormandPrince(DormandPrince::new(&atol, settings).map_err(model_err)?)

@@ -39,7 +39,10 @@ impl fmt::Display for SimError {
             SimError::Rotor(e) => write!(f, "rotor: {e}"),
             SimError::Model(e) => write!(f, "{e}"),
             SimError::Integration { time, cause } => {
-                write!(f, "integration failed at t = {time:.9} s: {cause}")
+                write!(
+                    f,
+                    "integration failed at {time:?} s after the start: {cause}"
+                )
             }
             SimError::Usage(e) => write!(f, "{e}"),
         }
@@ -61,9 +64,17 @@ pub struct Simulation {
     model: DropModel,
     integrator: Integrator,
     y: Vec<f64>,
+    /// The start time [s] (absolute); every other time here is relative to it.
+    start: f64,
+    /// Time since the start [s]: the model is integrated in it, so that accuracy does not depend
+    /// on the absolute start time (a start at 1e12 s steps exactly like one at 0).
     time: f64,
-    /// Timed drop (parameter `drop.time`), if enabled and not yet reached.
+    /// Timed drop (parameter `drop.time`) since the start [s], if enabled and not yet reached.
     timed_drop: Option<f64>,
+    /// The timed drop as built (what a restored pending drop must equal).
+    scheduled_drop: Option<f64>,
+    /// Most integration steps one call may take (`solver.maxStepsPerCall`).
+    max_steps: u64,
     calculated: Vec<f64>,
     warnings: Vec<String>,
 }
@@ -95,9 +106,9 @@ impl Simulation {
         let mut warnings = built.warnings;
         if drop_time >= 0.0 {
             if !at_start {
-                timed_drop = Some(drop_time);
+                timed_drop = Some(drop_time - start_time);
             } else if model.ideal_hold {
-                model.latch_drop(start_time);
+                model.latch_drop(0.0);
             } else {
                 warnings.push(format!(
                     "drop.time = {drop_time} s is not after the start time {start_time} s: ignored with amb.mode = forceInputs (the input 'drop' triggers the drop)"
@@ -109,8 +120,11 @@ impl Simulation {
             model,
             integrator: built.integrator,
             y: built.initial_state,
-            time: start_time,
+            start: start_time,
+            time: 0.0,
             timed_drop,
+            scheduled_drop: timed_drop,
+            max_steps: build::max_steps_per_call(params)?,
             calculated: built.calculated,
             warnings,
         })
@@ -121,9 +135,19 @@ impl Simulation {
         &self.params
     }
 
-    /// Current time [s].
+    /// Current time [s] (absolute: the start time plus [`Simulation::elapsed`]).
     pub fn time(&self) -> f64 {
+        self.start + self.time
+    }
+
+    /// Time since the start [s], the time the model is integrated in.
+    pub fn elapsed(&self) -> f64 {
         self.time
+    }
+
+    /// The start time [s].
+    pub fn start_time(&self) -> f64 {
+        self.start
     }
 
     /// Warnings found while building (e.g. a step close to the stability limit), for the log.
@@ -193,20 +217,45 @@ impl Simulation {
         })
     }
 
-    /// Advances to `t_end` exactly. On failure the state is that of the last successful time
-    /// ([`Simulation::time`]).
+    /// Advances to the absolute time `t_end`, i.e. to [`Simulation::step_elapsed_to`]`(t_end −
+    /// start)`. With a large start time that difference carries the round-off of `t_end`; a
+    /// master that knows its step should use [`Simulation::step_elapsed_to`].
     pub fn step_to(&mut self, t_end: f64) -> Result<(), SimError> {
-        if !t_end.is_finite() || t_end < self.time {
+        if !t_end.is_finite() {
+            return Err(SimError::Usage(format!("cannot step to t = {t_end} s")));
+        }
+        self.step_elapsed_to(t_end - self.start)
+    }
+
+    /// Advances to `tau_end` [s] after the start, exactly. On failure the state is that of the
+    /// last successful time ([`Simulation::elapsed`]). Refused before any work
+    /// ([`SimError::Usage`]) when a fixed-step method would need more than
+    /// `solver.maxStepsPerCall` steps; the adaptive method stops with
+    /// [`SimError::Integration`] at the time it reached when it runs out of them.
+    pub fn step_elapsed_to(&mut self, tau_end: f64) -> Result<(), SimError> {
+        if !tau_end.is_finite() || tau_end < self.time {
             return Err(SimError::Usage(format!(
-                "cannot step from t = {} to {t_end}",
+                "cannot step from {:?} s to {tau_end:?} s after the start",
                 self.time
             )));
+        }
+        if let Integrator::Rk4(rk4) = &self.integrator {
+            // Steps on the grid plus at most two shortened ones (onto the grid, onto the end).
+            let needed = ((tau_end - self.time) / rk4.step_size()).ceil() + 2.0;
+            if needed > self.max_steps as f64 {
+                return Err(SimError::Usage(format!(
+                    "a step of {:?} s needs about {needed:.3e} steps of solver.step = {:?} s, more than solver.maxStepsPerCall = {}: take shorter communication steps (or raise the limit)",
+                    tau_end - self.time,
+                    rk4.step_size(),
+                    self.max_steps
+                )));
+            }
         }
         if let Some(td) = self.timed_drop {
             // A drop time within round-off of the end time (a master's accumulated steps) is
             // taken as the end time, so the drop shows at that communication point.
-            if td <= t_end + TIME_EPS * (1.0 + t_end.abs()) {
-                let td = td.min(t_end);
+            if td <= tau_end + TIME_EPS * (1.0 + tau_end.abs()) {
+                let td = td.min(tau_end);
                 if td > self.time {
                     self.advance(td)?;
                 }
@@ -214,8 +263,8 @@ impl Simulation {
                 self.timed_drop = None;
             }
         }
-        if t_end > self.time {
-            self.advance(t_end)?;
+        if tau_end > self.time {
+            self.advance(tau_end)?;
         }
         Ok(())
     }
@@ -346,8 +395,8 @@ impl Simulation {
         self.y.len() + 11 + INTERNAL_STATE_LEN + Severity::SAVED_LEN
     }
 
-    /// The whole dynamic state as values (for FMU get/set and serialization): time, the state
-    /// vector, the drop time (NaN: not dropped), the timed drop (NaN: none), the four AMB inputs,
+    /// The whole dynamic state as values (for FMU get/set and serialization): the time since the
+    /// start, the state vector, the drop time and the pending timed drop since the start (NaN: none), the four AMB inputs,
     /// the four AMB forces latched at the drop, the integrator's internal state, and the severity
     /// metrics ([`Severity::save`]).
     pub fn save_state(&self) -> Vec<f64> {
@@ -363,7 +412,19 @@ impl Simulation {
         v
     }
 
-    /// Restores a state from [`Simulation::save_state`] of a model built with the same parameters.
+    /// Restores a state from [`Simulation::save_state`] of a model built with the same parameters
+    /// and start time. Nothing changes unless every field is valid, in form and in meaning:
+    /// - the length fits this model (its state vector, hence its mode count);
+    /// - the time since the start is finite and not negative; the state vector, the AMB inputs
+    ///   and the latched forces are finite;
+    /// - a drop time lies between the start and the time; a pending timed drop is this model's
+    ///   own `drop.time` (and none once dropped);
+    /// - the integrator's internal state: RK4's step equals `solver.step` and its grid origin lies
+    ///   between the start and the time (the origin is where the first step after the start or
+    ///   a restore began); the adaptive method's carried step is in (0, solver.step];
+    /// - the severity metrics ([`Severity::restore`]).
+    ///
+    /// So `step_elapsed_to` from a restored state does the same bounded work as from a live one.
     pub fn restore_state(&mut self, s: &[f64]) -> Result<(), SimError> {
         if s.len() != self.saved_state_len() {
             return Err(SimError::Usage(format!(
@@ -372,32 +433,71 @@ impl Simulation {
                 self.saved_state_len()
             )));
         }
+        let bad = |m: String| Err(SimError::Usage(m));
         let n = self.y.len();
-        let finite_or_nan = |x: &f64| x.is_finite() || x.is_nan();
-        if !s[..=n].iter().all(|x| x.is_finite())
-            || !s[n + 1..n + 3].iter().all(finite_or_nan)
+        let tau = s[0];
+        if !(tau.is_finite() && tau >= 0.0) {
+            return bad(format!(
+                "time since the start {tau:?} s must be finite and not negative"
+            ));
+        }
+        if !s[1..=n].iter().all(|x| x.is_finite())
             || !s[n + 3..n + 11].iter().all(|x| x.is_finite())
         {
-            return Err(SimError::Usage("state holds non-finite values".into()));
+            return bad("state holds non-finite values".into());
+        }
+        // Round-off allowance on time comparisons [s].
+        let eps = 1e-9 * (1.0 + tau);
+        let opt = |x: f64| if x.is_nan() { None } else { Some(x) };
+        let (drop_time, timed_drop) = (opt(s[n + 1]), opt(s[n + 2]));
+        if let Some(td) = drop_time {
+            if !(td >= 0.0 && td <= tau + eps) {
+                return bad(format!(
+                    "drop time {td:?} s is not between the start and the time {tau:?} s"
+                ));
+            }
+        }
+        if let Some(tt) = timed_drop {
+            if drop_time.is_some() || Some(tt.to_bits()) != self.scheduled_drop.map(f64::to_bits) {
+                return bad(format!(
+                    "pending timed drop at {tt:?} s is not this model's drop.time (or the rotor has already dropped)"
+                ));
+            }
         }
         let k = n + 11 + INTERNAL_STATE_LEN;
-        let saved_drop = if s[n + 1].is_nan() {
-            None
-        } else {
-            Some(s[n + 1])
-        };
-        let metrics = Severity::restore(&s[k..], s[0], saved_drop)
-            .map_err(|e| SimError::Usage(format!("severity metrics: {e}")))?;
         let mut internal = [0.0; INTERNAL_STATE_LEN];
         internal.copy_from_slice(&s[n + 11..k]);
-        self.integrator
+        match &self.integrator {
+            Integrator::Rk4(rk4) => {
+                let origin = internal[0];
+                let tol = 1e-9 * rk4.step_size() + eps;
+                if !origin.is_nan() && !(origin >= -tol && origin <= tau + tol) {
+                    return bad(format!(
+                        "RK4 grid origin {origin:?} s is not between the start and the time {tau:?} s"
+                    ));
+                }
+            }
+            Integrator::DormandPrince(_) => {
+                let h = internal[0];
+                let h_max = self.params.real("solver.step");
+                if !h.is_nan() && !(h > 0.0 && h <= h_max) {
+                    return bad(format!(
+                        "adaptive step {h:?} s is not in (0, solver.step = {h_max:?} s]"
+                    ));
+                }
+            }
+        }
+        let metrics = Severity::restore(&s[k..], tau, drop_time)
+            .map_err(|e| SimError::Usage(format!("severity metrics: {e}")))?;
+        let mut integrator = self.integrator.clone();
+        integrator
             .set_internal_state(internal)
             .map_err(|e| SimError::Usage(format!("integrator state: {e}")))?;
-        self.time = s[0];
+        self.integrator = integrator;
+        self.time = tau;
         self.y.copy_from_slice(&s[1..=n]);
-        let opt = |x: f64| if x.is_nan() { None } else { Some(x) };
-        self.model.drop_time = opt(s[n + 1]);
-        self.timed_drop = opt(s[n + 2]);
+        self.model.drop_time = drop_time;
+        self.timed_drop = timed_drop;
         self.model.amb_inputs.copy_from_slice(&s[n + 3..n + 7]);
         self.model.drop_forces.copy_from_slice(&s[n + 7..n + 11]);
         self.model.metrics = metrics;

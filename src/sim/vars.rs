@@ -224,6 +224,18 @@ pub static STRICTLY_POSITIVE: &[&str] = &[
     "solver.tolerance",
 ];
 
+/// Smallest `solver.step` [s]: a thousandth of the shortest step any part of the model needs
+/// (the inner ring on its balls, ~4e-5 s, and the stiffest contact settings, ~1e-6 s). Below it a
+/// millisecond of simulated time costs a million steps or more.
+pub const MIN_SOLVER_STEP: f64 = 1e-9;
+
+/// Default of `solver.maxStepsPerCall`: 15 s of the paper's 1.5e-5 s steps, a few seconds of
+/// wall time on one core.
+pub const DEFAULT_MAX_STEPS_PER_CALL: i32 = 1_000_000;
+
+/// Largest `solver.maxStepsPerCall`: about a minute of wall time for one call of the full model.
+pub const MAX_STEPS_PER_CALL_LIMIT: i32 = 10_000_000;
+
 /// Integer parameters that must be even (bending modes come in pairs, one per plane).
 pub static EVEN: &[&str] = &["modes.flexible"];
 
@@ -371,10 +383,21 @@ pub static PARAMETERS: &[ParamSpec] = &[
     real(113, "metrics.whirlRevolutions", crate::sim::metrics::DEFAULT_WHIRL_REVOLUTIONS, "", "", Some(0.01), Some(1000.0),
         "backward run of the journal's precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward without crossing the centre region)"),
     enumeration(36, "solver.method", &SOLVER_METHOD, "rk4", "time integration method"),
-    real(37, "solver.step", 1.5e-5, "s", "us", Some(0.0), None,
+    real(37, "solver.step", 1.5e-5, "s", "us", Some(MIN_SOLVER_STEP), Some(1.0),
         "fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method"),
     real(38, "solver.tolerance", 1e-6, "", "", Some(0.0), Some(1.0),
         "relative tolerance of the adaptive method"),
+    ParamSpec {
+        name: "solver.maxStepsPerCall",
+        vr: 165,
+        kind: Kind::Integer,
+        default: Default::Integer(DEFAULT_MAX_STEPS_PER_CALL),
+        unit: "",
+        display_unit: "",
+        min: Some(1.0),
+        max: Some(MAX_STEPS_PER_CALL_LIMIT as f64),
+        description: "most integration steps one fmi2DoStep may take: RK4 refuses a longer communication step before any work (fmi2Error, the instance unchanged); the adaptive method stops where the budget runs out (fmi2Discard, consistent at the last successful time)",
+    },
 ];
 
 /// A model input (continuous Real unless `boolean`).
@@ -754,28 +777,42 @@ impl ParamValues {
             .get(index)
             .ok_or_else(|| ParamError(format!("no parameter with index {index}")))?;
         let name = spec.name;
+        // Shortest form (an integer parameter as an integer): 1e-300 prints in 6 characters.
+        let integer = matches!(spec.kind, Kind::Integer);
+        let show = |x: f64| {
+            if integer {
+                format!("{}", x as i64)
+            } else {
+                format!("{x:?}")
+            }
+        };
         let check_range = |x: f64| -> Result<(), ParamError> {
             if !x.is_finite() {
                 return Err(ParamError(format!(
-                    "parameter '{name}' must be finite, got {x}"
+                    "parameter '{name}' must be finite, got {x:?}"
                 )));
             }
             if x <= 0.0 && STRICTLY_POSITIVE.contains(&name) {
                 return Err(ParamError(format!(
-                    "parameter '{name}' = {x} must be positive"
+                    "parameter '{name}' = {} must be positive",
+                    show(x)
                 )));
             }
             if let Some(min) = spec.min {
                 if x < min {
                     return Err(ParamError(format!(
-                        "parameter '{name}' = {x} is below its minimum {min}"
+                        "parameter '{name}' = {} is below its minimum {}",
+                        show(x),
+                        show(min)
                     )));
                 }
             }
             if let Some(max) = spec.max {
                 if x > max {
                     return Err(ParamError(format!(
-                        "parameter '{name}' = {x} is above its maximum {max}"
+                        "parameter '{name}' = {} is above its maximum {}",
+                        show(x),
+                        show(max)
                     )));
                 }
             }
