@@ -9,6 +9,9 @@
 #   the user's site-packages.
 # - a C compiler and nm (build-essential, binutils): as root with apt-get; without root they must
 #   be there.
+# - valgrind, for the memcheck test of the C harness (tests/python/test_native_harness.py): as
+#   root with apt-get, with the compiler; without root (or with ROTORDROP_NO_APT=1) only a notice,
+#   since the memcheck tests then skip, except under CI (CI set), where they fail.
 #
 # Functions only; nothing runs at source time but the definitions.
 
@@ -78,6 +81,10 @@ rotordrop_ensure_build_deps() {
     local need=()
     command -v cc >/dev/null 2>&1 || need+=(build-essential)
     command -v nm >/dev/null 2>&1 || need+=(binutils)
+    if ! command -v valgrind >/dev/null 2>&1; then
+        if rotordrop_can_apt; then need+=(valgrind)
+        else echo "ensure_deps: valgrind is missing (installed only as root with apt-get): the memcheck tests will be skipped outside CI" >&2; fi
+    fi
     if [[ ${#need[@]} -gt 0 ]]; then
         if rotordrop_can_apt; then rotordrop_apt_install "${need[@]}" || return 1
         else echo "ensure_deps: ${need[*]} missing (a C compiler and nm are needed); install them" >&2; return 1; fi

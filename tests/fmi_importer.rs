@@ -94,7 +94,7 @@ fn model_exchange_is_refused_with_a_logged_reason() {
 }
 
 #[test]
-fn empty_name_or_bad_resource_uri_returns_null_with_a_logged_reason() {
+fn empty_name_returns_null_and_an_unusable_resource_location_is_a_warning() {
     let (c, log) = instantiate_raw(
         "",
         fmi2Type_fmi2CoSimulation,
@@ -103,15 +103,31 @@ fn empty_name_or_bad_resource_uri_returns_null_with_a_logged_reason() {
         false,
     );
     assert!(c.is_null() && log.has("instanceName"), "{:?}", log.lines());
+    // An unusable resource location instantiates with a warning naming it (issue 12): the
+    // built-in rotors still work, a rotor file only in the resources is then not found.
+    let dir = root().join("resources/rotors");
+    let double_encoded = file_uri(&dir).replace("resources", "res%2575rces");
     for bad in [
         "http://example.org/r",
         "file://server/share/r",
         "file:///tmp/%zz",
         "relative/path",
+        "file:///nonexistent/",
+        double_encoded.as_str(),
     ] {
         let (c, log) = instantiate_raw("u", fmi2Type_fmi2CoSimulation, &guid(), Some(bad), false);
-        assert!(c.is_null(), "{bad} accepted");
-        assert!(log.has("resource location"), "{bad}: {:?}", log.lines());
+        assert!(!c.is_null(), "{bad} refused: {:?}", log.lines());
+        assert!(
+            log.lines()
+                .iter()
+                .any(|l| l.message.contains("resource location")
+                    && l.message.contains("no resources folder")
+                    && l.category == "logStatusWarning"
+                    && l.status == fmi2Status_fmi2Warning),
+            "{bad}: {:?}",
+            log.lines()
+        );
+        unsafe { lib().fmi2FreeInstance(c) };
     }
 }
 

@@ -9,6 +9,7 @@ use fmi_sys::fmi2::*;
 
 use super::fmu_state::FmuState;
 use super::guard::{self, guard, out, put, slice, slice_mut, utf8_arg, FmiError, FmiResult};
+use super::registry;
 use super::state::Func;
 
 type Vr = fmi2ValueReference;
@@ -217,23 +218,21 @@ pub unsafe extern "C" fn fmi2SetString(
     })
 }
 
-/// The live state behind an importer's `fmi2FMUstate`.
-unsafe fn state_ref<'a>(s: fmi2FMUstate) -> FmiResult<&'a mut FmuState> {
-    match unsafe { (s as *mut FmuState).as_mut() } {
-        Some(st) if st.is_valid() => Ok(st),
-        Some(_) => Err(FmiError::usage(
-            "FMUstate is not a live state of this FMU (freed or foreign)",
-        )),
-        None => Err(FmiError::usage("FMUstate is NULL")),
-    }
+/// The live state `s` of instance `c` (looked up in the registry, never read through blindly).
+unsafe fn state_ref<'a>(c: fmi2Component, s: fmi2FMUstate) -> FmiResult<&'a mut FmuState> {
+    unsafe { registry::state(c, s) }.map_err(|e| FmiError::usage(e.message()))
 }
 
-/// Stores `new` at `*slot`, reusing the state already there if it is one of ours.
-unsafe fn store_state(slot: *mut fmi2FMUstate, new: FmuState) -> FmiResult {
+/// Stores `new` at `*slot`: into the state already there if it is a live one of this instance
+/// (FMI 2.0 §2.1.8: a non-NULL `*FMUstate` is a state to reuse), else as a new state.
+unsafe fn store_state(c: fmi2Component, slot: *mut fmi2FMUstate, new: FmuState) -> FmiResult {
     let slot = unsafe { out(slot, "FMUstate")? };
-    match unsafe { (*slot as *mut FmuState).as_mut() } {
-        Some(old) if old.is_valid() => *old = new,
-        _ => *slot = Box::into_raw(Box::new(new)) as fmi2FMUstate,
+    match unsafe { registry::state(c, *slot) } {
+        Ok(old) => *old = new,
+        Err(_) => {
+            *slot = registry::add_state(c, new)
+                .ok_or_else(|| FmiError::usage("out of FMU state handles"))?
+        }
     }
     Ok(())
 }
@@ -241,29 +240,29 @@ unsafe fn store_state(slot: *mut fmi2FMUstate, new: FmuState) -> FmiResult {
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
     guard(c, Func::GetFMUstate, |i| unsafe {
-        store_state(s, i.snapshot())
+        store_state(c, s, i.snapshot())
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
     guard(c, Func::SetFMUstate, |i| {
-        i.restore(unsafe { state_ref(s)? })
+        i.restore(unsafe { state_ref(c, s)? })
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    guard(c, Func::FreeFMUstate, |_| unsafe { free_state(s) })
+    guard(c, Func::FreeFMUstate, |_| unsafe { free_state(c, s) })
 }
 
-unsafe fn free_state(s: *mut fmi2FMUstate) -> FmiResult {
+/// Frees `*s` (NULL: nothing to do) and sets it to NULL.
+unsafe fn free_state(c: fmi2Component, s: *mut fmi2FMUstate) -> FmiResult {
     let slot = unsafe { out(s, "FMUstate")? };
     if slot.is_null() {
         return Ok(());
     }
-    unsafe { state_ref(*slot)? }.invalidate();
-    drop(unsafe { Box::from_raw(*slot as *mut FmuState) });
+    drop(registry::remove_state(c, *slot).map_err(|e| FmiError::usage(e.message()))?);
     *slot = std::ptr::null_mut();
     Ok(())
 }
@@ -275,7 +274,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     guard(c, Func::SerializedFMUstateSize, |_| unsafe {
-        put(size, "size", state_ref(s)?.serialize().len())
+        put(size, "size", state_ref(c, s)?.serialize().len())
     })
 }
 
@@ -287,7 +286,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     guard(c, Func::SerializeFMUstate, |_| {
-        write_serialized(unsafe { state_ref(s)? }.serialize(), unsafe {
+        write_serialized(unsafe { state_ref(c, s)? }.serialize(), unsafe {
             slice_mut(bytes as *mut u8, size, "serializedState")?
         })
     })
@@ -319,7 +318,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         // copy, never a read of what the pointer held on entry.
         let state = FmuState::deserialize(slice(bytes as *const u8, size, "serializedState")?)?;
         let slot = out(s, "FMUstate")?;
-        *slot = Box::into_raw(Box::new(state)) as fmi2FMUstate;
+        *slot = registry::add_state(c, state)
+            .ok_or_else(|| FmiError::usage("out of FMU state handles"))?;
         Ok(())
     })
 }

@@ -20,8 +20,6 @@ use super::model_description::guid;
 use super::state::Mode;
 use crate::sim::vars::{ParamValues, Value, CALCULATED, INPUTS, PARAMETERS};
 
-/// Marks a live FmuState (checked before a pointer from the importer is used).
-const STATE_MAGIC: u64 = 0x5244_4653_5441_5445; // "RDFSTATE"
 const HEADER_MAGIC: &[u8; 8] = b"RDFMUST\0";
 /// Version of the serialized format; bump on any layout change. 2: the simulation state ends
 /// with the drop-severity metrics (`Severity::save`).
@@ -31,7 +29,6 @@ const HEADER_LEN: usize = 8 + 4 + 8;
 /// A copy of an instance's values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FmuState {
-    magic: u64,
     pub mode: Mode,
     pub values: Values,
     /// `Simulation::save_state`, if the model was built.
@@ -40,22 +37,7 @@ pub struct FmuState {
 
 impl FmuState {
     pub fn new(mode: Mode, values: Values, sim: Option<Vec<f64>>) -> Self {
-        Self {
-            magic: STATE_MAGIC,
-            mode,
-            values,
-            sim,
-        }
-    }
-
-    /// Does this look like a live state of ours?
-    pub fn is_valid(&self) -> bool {
-        self.magic == STATE_MAGIC
-    }
-
-    /// Marks the state as freed (a later use of the dangling pointer is more likely caught).
-    pub fn invalidate(&mut self) {
-        self.magic = 0;
+        Self { mode, values, sim }
     }
 
     /// The serialized bytes.

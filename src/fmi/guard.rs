@@ -12,6 +12,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use fmi_sys::fmi2::*;
 
 use super::instance::Instance;
+use super::registry;
 use super::state::{Func, Mode};
 use super::Category;
 
@@ -92,9 +93,9 @@ pub fn guard(
     func: Func,
     f: impl FnOnce(&mut Instance) -> FmiResult,
 ) -> fmi2Status {
-    // SAFETY: `c` is NULL or a pointer returned by fmi2Instantiate and not yet freed (the
-    // importer's obligation); from_ptr also checks a magic number.
-    let Some(inst) = (unsafe { Instance::from_ptr(c) }) else {
+    // SAFETY: looked up in the registry of live instances before any use: a NULL, freed or
+    // foreign `c` is refused without reading through it (no instance, so no logger to tell).
+    let Some(inst) = (unsafe { registry::instance(c) }) else {
         return fmi2Status_fmi2Error;
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
@@ -144,7 +145,13 @@ pub unsafe fn instantiate(
         Instance::instantiate(name, fmu_type, guid, resource, &functions, logging_on != 0)
     }));
     match outcome {
-        Ok(Ok(inst)) => Box::into_raw(inst) as fmi2Component,
+        Ok(Ok(inst)) => match registry::add_instance(inst) {
+            Some(c) => c,
+            None => {
+                Instance::log_without_instance(&functions, name, "fmi2Instantiate: out of handles");
+                std::ptr::null_mut()
+            }
+        },
         Ok(Err(reason)) => {
             Instance::log_without_instance(&functions, name, &format!("fmi2Instantiate: {reason}"));
             std::ptr::null_mut()
@@ -163,15 +170,24 @@ pub unsafe fn instantiate(
     }
 }
 
-/// `fmi2FreeInstance`: NULL does nothing.
+/// `fmi2FreeInstance`: frees the instance and every FMU state it made. NULL, a freed (stale)
+/// or a foreign pointer does nothing: it is not in the registry.
 pub fn free_instance(c: fmi2Component) {
-    // SAFETY: as in `guard`.
-    if let Some(inst) = unsafe { Instance::from_ptr(c) } {
+    if let Some((inst, states)) = registry::remove_instance(c) {
         let _ = catch_unwind(AssertUnwindSafe(|| {
             inst.log(fmi2Status_fmi2OK, Category::Calls, "fmi2FreeInstance");
-            inst.magic = 0;
-            // SAFETY: `c` came from Box::into_raw in `instantiate` and is freed once.
-            drop(unsafe { Box::from_raw(c as *mut Instance) });
+            if !states.is_empty() {
+                inst.log(
+                    fmi2Status_fmi2OK,
+                    Category::Events,
+                    &format!(
+                        "fmi2FreeInstance: also freed {} FMU state(s) not freed with fmi2FreeFMUstate",
+                        states.len()
+                    ),
+                );
+            }
+            drop(states);
+            drop(inst);
         }));
     }
 }

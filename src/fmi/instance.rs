@@ -20,8 +20,6 @@ use super::{time_tolerance, uri, Category, LOG_CATEGORIES, N_CATEGORIES};
 use crate::sim::vars::{self, ParamValues, Value, CALCULATED, INPUTS, OUTPUTS};
 use crate::sim::{calculated_parameters, SimError, Simulation};
 
-const MAGIC: u64 = 0x524f_544f_5244_524f; // "ROTORDRO"
-
 /// The FMI layer hands the instance pointer from thread to thread (one thread at a time, the
 /// importer's obligation), so everything in it must be `Send`.
 const _: fn() = || {
@@ -116,7 +114,6 @@ impl Default for Values {
 
 /// One FMU instance.
 pub struct Instance {
-    pub(crate) magic: u64,
     logger: Logger,
     resource_dir: Option<PathBuf>,
     pub(crate) mode: Mode,
@@ -131,16 +128,6 @@ pub struct Instance {
 }
 
 impl Instance {
-    /// The instance behind an `fmi2Component`, if it looks like one of ours.
-    ///
-    /// # Safety
-    /// `c` is NULL or a pointer from `fmi2Instantiate` not yet freed.
-    pub unsafe fn from_ptr<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-        // SAFETY: see above.
-        let inst = unsafe { (c as *mut Instance).as_mut() }?;
-        (inst.magic == MAGIC).then_some(inst)
-    }
-
     /// Logs through the importer's logger if the category is enabled.
     pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
         self.logger.log(status, category, message);
@@ -191,15 +178,23 @@ impl Instance {
             }
             None => return Err("fmuGUID is NULL".into()),
         }
-        let resource_dir = match resource_location {
-            None | Some("") => None,
+        // An unusable resource location is a warning, not a failure: the instance runs with
+        // the built-in rotor files (and an absolute rotor.file), and the log says so.
+        let (resource_dir, resource_warning) = match resource_location {
+            None | Some("") => (None, None),
             Some(u) => match uri::file_uri_to_path(u) {
-                Ok(p) => Some(p),
-                Err(e) => return Err(e),
+                Ok(p) if p.is_dir() => (Some(p), None),
+                Ok(p) => (
+                    None,
+                    Some(format!(
+                        "resource location '{u}' is not a folder ({} does not exist or is not a directory)",
+                        p.display()
+                    )),
+                ),
+                Err(e) => (None, Some(e)),
             },
         };
         let inst = Box::new(Instance {
-            magic: MAGIC,
             logger: Logger::new(functions, name, logging_on),
             resource_dir,
             mode: Mode::Instantiated,
@@ -216,6 +211,15 @@ impl Instance {
                 .map(|p| p.display().to_string())
                 .unwrap_or_else(|| "(none given)".into())
         ));
+        if let Some(w) = resource_warning {
+            inst.log(
+                fmi2Status_fmi2Warning,
+                Category::StatusWarning,
+                &format!(
+                    "fmi2Instantiate: {w}: no resources folder; rotor.file must be a built-in rotor name or an absolute path"
+                ),
+            );
+        }
         Ok(inst)
     }
 

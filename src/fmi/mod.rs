@@ -11,14 +11,20 @@
 //! - [`variables`]: the variable table derived from `sim::vars`; [`model_description`]: the XML
 //!   and the GUID generated from it; [`uri`]: the resource-location URI.
 //!
-//! No global mutable state: every instance owns everything it uses; the only statics are the
-//! variable table and the GUID, computed once and immutable.
+//! - [`registry`]: the live instances and FMU states by handle, so that an importer's pointer is
+//!   checked before anything is read through it.
+//!
+//! Every instance owns everything it uses. The only global mutable state is the registry (a
+//! table of handles behind a mutex, empty when nothing is live); the other statics, the variable
+//! table and the GUID, are computed once, immutable, and kept in static storage (not on the
+//! heap), so that unloading the library leaves nothing behind.
 
 mod export;
 pub mod fmu_state;
 mod guard;
 pub mod instance;
 pub mod model_description;
+pub mod registry;
 pub mod state;
 pub mod uri;
 pub mod variables;

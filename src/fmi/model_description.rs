@@ -279,21 +279,30 @@ fn fnv1a_128(bytes: &[u8]) -> u128 {
 
 /// The GUID: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from the hash of the description
 /// generated with an empty GUID.
+/// Kept in static storage (a fixed-size array, not a `String`), so that unloading the library
+/// leaves nothing on the heap.
 pub fn guid() -> &'static str {
-    static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| {
+    static GUID: OnceLock<[u8; GUID_LEN]> = OnceLock::new();
+    let bytes = GUID.get_or_init(|| {
         let h = fnv1a_128(generate_with_guid("").as_bytes());
         let x = format!("{h:032x}");
-        format!(
+        let text = format!(
             "{{{}-{}-{}-{}-{}}}",
             &x[0..8],
             &x[8..12],
             &x[12..16],
             &x[16..20],
             &x[20..32]
-        )
-    })
+        );
+        let mut b = [0; GUID_LEN];
+        b.copy_from_slice(text.as_bytes());
+        b
+    });
+    std::str::from_utf8(bytes).unwrap_or_default()
 }
+
+/// `{` + 32 hex digits + 4 hyphens + `}`.
+const GUID_LEN: usize = 38;
 
 /// The modelDescription.xml text (what `fmu-build` writes and the committed file must equal).
 pub fn model_description() -> String {

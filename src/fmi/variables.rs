@@ -271,35 +271,72 @@ fn build() -> Vec<Variable> {
     v
 }
 
-/// The variable table (built once per process from the immutable `sim::vars` tables).
+/// Number of variables: every parameter, calculated parameter, input and output.
+pub const N_VARIABLES: usize = PARAMETERS.len() + CALCULATED.len() + INPUTS.len() + OUTPUTS.len();
+
+/// One more than the largest value reference (the length of the lookup table).
+const VR_TABLE_LEN: usize = {
+    let mut max = 0;
+    let mut i = 0;
+    while i < PARAMETERS.len() {
+        if PARAMETERS[i].vr > max {
+            max = PARAMETERS[i].vr;
+        }
+        i += 1;
+    }
+    i = 0;
+    while i < CALCULATED.len() {
+        if CALCULATED[i].vr > max {
+            max = CALCULATED[i].vr;
+        }
+        i += 1;
+    }
+    i = 0;
+    while i < INPUTS.len() {
+        if INPUTS[i].vr > max {
+            max = INPUTS[i].vr;
+        }
+        i += 1;
+    }
+    i = 0;
+    while i < OUTPUTS.len() {
+        if OUTPUTS[i].vr > max {
+            max = OUTPUTS[i].vr;
+        }
+        i += 1;
+    }
+    max as usize + 1
+};
+
+/// The variable table (built once per process from the immutable `sim::vars` tables). It lives in
+/// static storage, not on the heap, so that unloading the library leaves nothing behind.
 pub fn variables() -> &'static [Variable] {
-    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-    TABLE.get_or_init(build)
+    static TABLE: OnceLock<[Variable; N_VARIABLES]> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        build().try_into().unwrap_or_else(|v: Vec<Variable>| {
+            unreachable!("{} variables, N_VARIABLES = {N_VARIABLES}", v.len())
+        })
+    })
 }
 
 /// The variable with value reference `vr`.
 pub fn by_value_reference(vr: u32) -> Option<&'static Variable> {
     // Value references are small and dense (new ones take the next number): a table indexed by
-    // them, built once.
-    static BY_VR: OnceLock<Vec<Option<usize>>> = OnceLock::new();
+    // them, built once, in static storage like the variable table.
+    static BY_VR: OnceLock<[u16; VR_TABLE_LEN]> = OnceLock::new();
+    const NONE: u16 = u16::MAX;
+    const _: () = assert!(N_VARIABLES < NONE as usize);
     let table = BY_VR.get_or_init(|| {
-        let vars = variables();
-        let len = vars
-            .iter()
-            .map(|v| v.value_reference as usize + 1)
-            .max()
-            .unwrap_or(0);
-        let mut t = vec![None; len];
-        for (i, v) in vars.iter().enumerate() {
-            t[v.value_reference as usize] = Some(i);
+        let mut t = [NONE; VR_TABLE_LEN];
+        for (i, v) in variables().iter().enumerate() {
+            t[v.value_reference as usize] = i as u16;
         }
         t
     });
-    table
-        .get(vr as usize)
-        .copied()
-        .flatten()
-        .map(|i| &variables()[i])
+    match table.get(vr as usize) {
+        Some(&i) if i != NONE => Some(&variables()[i as usize]),
+        _ => None,
+    }
 }
 
 /// The variable called `name`.

@@ -44,9 +44,9 @@ pub struct FixedPow {
     /// Per mantissa interval [1 + i h, 1 + (i+1) h], h = 1/256, the Hermite cubic of m^p in the
     /// local t ∈ [0, 1) as `[c0, c1, c2, c3]`, `m^p ≈ c0 + t(c1 + t(c2 + t c3))`, from the exact
     /// values and slopes (pre-scaled by h) at both ends.
-    cubics: Box<[[f64; 4]; MANTISSA_INTERVALS]>,
+    cubics: [[f64; 4]; MANTISSA_INTERVALS],
     /// `2^{ep}` for e = EXP_MIN..=EXP_MAX.
-    scale: Box<[f64; EXP_COUNT]>,
+    scale: [f64; EXP_COUNT],
 }
 
 impl FixedPow {
@@ -59,11 +59,11 @@ impl FixedPow {
             let m = 1.0 + i as f64 * h;
             (m.powf(p), h * p * m.powf(p - 1.0))
         };
-        let mut cubics = Box::new([[0.0; 4]; MANTISSA_INTERVALS]);
+        let mut cubics = [[0.0; 4]; MANTISSA_INTERVALS];
         for (i, c) in cubics.iter_mut().enumerate() {
             *c = hermite_cubic(node(i), node(i + 1));
         }
-        let mut scale = Box::new([0.0; EXP_COUNT]);
+        let mut scale = [0.0; EXP_COUNT];
         for (k, s) in scale.iter_mut().enumerate() {
             *s = ((EXP_MIN + k as i32) as f64 * p).exp2();
         }

@@ -22,10 +22,40 @@
 //! Shaft sections follow each other from z = 0. Every key is checked: an unknown key, a missing
 //! key, a wrong type or an unphysical value is an error that names the key with its path
 //! (`shaft[2].inner_diameter`); a syntax error names line and column.
+//!
+//! **Limits**, checked before anything is allocated for them, each an error naming the key and
+//! the limit (so that no file can exhaust memory or time; README "Limits"):
+//! - the file: a regular file of at most [`MAX_FILE_BYTES`];
+//! - at most [`MAX_NODES`] shaft sections, layers and disks each; the mesh at most [`MAX_NODES`]
+//!   nodes (checked in [`super::RotorModel::new`] from `mesh.max_element_length`);
+//! - lengths, positions and diameters within [[`MIN_LENGTH`], [`MAX_LENGTH`]] (a section's
+//!   length, the shaft's total length, diameters; an inner diameter may be 0);
+//! - densities up to [`MAX_DENSITY`], Young's moduli up to [`MAX_MODULUS`], disk masses up to
+//!   [`MAX_DISK_MASS`] and inertias up to [`MAX_DISK_INERTIA`].
 
 use serde_json::{Map, Value};
 
 use super::RotorError;
+
+/// Largest rotor file [bytes]: the built-in rotors are 5 KB; 1 MiB holds thousands of sections.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+/// Most mesh nodes, and most shaft sections, layers and disks each. The free–free eigenproblem
+/// is dense and O(n³): 256 nodes (1024 degrees of freedom) take about 1 s to solve, 500 take
+/// 10 s; the drop model keeps at most a few tens of modes, which 256 nodes resolve many times
+/// over.
+pub const MAX_NODES: usize = 256;
+/// Shortest section, element, diameter [m] (0.1 mm: below it the beam element is meaningless).
+pub const MIN_LENGTH: f64 = 1e-4;
+/// Longest shaft, section, largest diameter [m].
+pub const MAX_LENGTH: f64 = 100.0;
+/// Largest density [kg/m³] (osmium is 22 590).
+pub const MAX_DENSITY: f64 = 1e5;
+/// Largest Young's modulus [Pa] (diamond is 1.2e12).
+pub const MAX_MODULUS: f64 = 1e13;
+/// Largest disk mass [kg].
+pub const MAX_DISK_MASS: f64 = 1e7;
+/// Largest disk moment of inertia [kg m²].
+pub const MAX_DISK_INERTIA: f64 = 1e8;
 
 /// A material.
 #[derive(Debug, Clone, PartialEq)]
@@ -171,10 +201,38 @@ impl RotorDescription {
     }
 
     /// Reads and validates a rotor file.
+    /// Only a regular file of at most [`MAX_FILE_BYTES`] is read (not a device, FIFO or
+    /// directory), and never more than that however the file changes while it is read.
     pub fn from_file(path: &std::path::Path) -> Result<Self, RotorError> {
-        let text = std::fs::read_to_string(path).map_err(|e| {
+        use std::io::Read;
+        let io = |e: std::io::Error| {
             RotorError::Io(format!("cannot read rotor file '{}': {e}", path.display()))
-        })?;
+        };
+        let meta = std::fs::metadata(path).map_err(io)?;
+        if !meta.is_file() {
+            return Err(RotorError::Io(format!(
+                "rotor file '{}' is not a regular file",
+                path.display()
+            )));
+        }
+        let too_large = |n: u64| {
+            RotorError::Io(format!(
+                "rotor file '{}' has {n} bytes or more, above the limit of {MAX_FILE_BYTES} bytes",
+                path.display()
+            ))
+        };
+        if meta.len() > MAX_FILE_BYTES {
+            return Err(too_large(meta.len()));
+        }
+        let mut text = String::new();
+        std::fs::File::open(path)
+            .map_err(io)?
+            .take(MAX_FILE_BYTES + 1)
+            .read_to_string(&mut text)
+            .map_err(io)?;
+        if text.len() as u64 > MAX_FILE_BYTES {
+            return Err(too_large(text.len() as u64));
+        }
         Self::from_json_str(&text)
     }
 
@@ -196,14 +254,17 @@ impl RotorDescription {
         let mats = root.object("materials")?;
         for (mname, mval) in mats.map {
             let mut m = Obj::new(mval, &format!("materials.{mname}"))?;
-            let density = m.positive("density")?;
+            let density = m.bounded("density", f64::MIN_POSITIVE, MAX_DENSITY)?;
             let youngs_modulus = m.opt_number("youngs_modulus")?;
             let poisson_ratio = m.opt_number("poisson_ratio")?;
             m.finish()?;
             let poisson_ratio = match (youngs_modulus, poisson_ratio) {
                 (Some(e), Some(nu)) => {
-                    if e <= 0.0 {
-                        return Err(m.invalid("youngs_modulus", "must be positive"));
+                    if !(e > 0.0 && e <= MAX_MODULUS) {
+                        return Err(m.invalid(
+                            "youngs_modulus",
+                            &format!("must be positive and at most {MAX_MODULUS:?} Pa, got {e:?}"),
+                        ));
                     }
                     if !(0.0..0.5).contains(&nu) {
                         return Err(m.invalid("poisson_ratio", "must be in [0, 0.5)"));
@@ -231,17 +292,17 @@ impl RotorDescription {
         };
 
         let mut shaft = Vec::new();
-        for (i, v) in root.array("shaft")?.iter().enumerate() {
+        for (i, v) in root.counted_array("shaft")?.iter().enumerate() {
             let mut s = Obj::new(v, &format!("shaft[{i}]"))?;
-            let length = s.positive("length")?;
-            let outer_diameter = s.positive("outer_diameter")?;
-            let inner_diameter = s.non_negative("inner_diameter")?;
+            let length = s.bounded("length", MIN_LENGTH, MAX_LENGTH)?;
+            let outer_diameter = s.bounded("outer_diameter", MIN_LENGTH, MAX_LENGTH)?;
+            let inner_diameter = s.bounded("inner_diameter", 0.0, MAX_LENGTH)?;
             let outer_diameter_end = match s.opt_number("outer_diameter_end")? {
-                Some(_) => s.positive("outer_diameter_end")?,
+                Some(_) => s.bounded("outer_diameter_end", MIN_LENGTH, MAX_LENGTH)?,
                 None => outer_diameter,
             };
             let inner_diameter_end = match s.opt_number("inner_diameter_end")? {
-                Some(_) => s.non_negative("inner_diameter_end")?,
+                Some(_) => s.bounded("inner_diameter_end", 0.0, MAX_LENGTH)?,
                 None => inner_diameter,
             };
             let mname = s.string("material")?;
@@ -278,6 +339,14 @@ impl RotorDescription {
             });
         }
         let length: f64 = shaft.iter().map(|s| s.length).sum();
+        if length > MAX_LENGTH {
+            return Err(RotorError::Invalid {
+                key: "shaft".into(),
+                reason: format!(
+                    "the sections add up to {length:?} m, above the limit of {MAX_LENGTH:?} m"
+                ),
+            });
+        }
         let inside = |o: &Obj, key: &str, z: f64| -> Result<(), RotorError> {
             if z < 0.0 || z > length * (1.0 + 1e-12) {
                 Err(o.invalid(key, &format!("{z} m is outside the shaft [0, {length}] m")))
@@ -288,7 +357,7 @@ impl RotorDescription {
 
         let mut warnings = Vec::new();
         let mut layers: Vec<Layer> = Vec::new();
-        if let Some(arr) = root.opt_array("layers")? {
+        if let Some(arr) = root.opt_counted_array("layers")? {
             for (i, v) in arr.iter().enumerate() {
                 let mut l = Obj::new(v, &format!("layers[{i}]"))?;
                 let lname = l
@@ -296,8 +365,8 @@ impl RotorDescription {
                     .unwrap_or_else(|| format!("layer {i}"));
                 let start = l.non_negative("start")?;
                 let end = l.positive("end")?;
-                let outer_diameter = l.positive("outer_diameter")?;
-                let inner_diameter = l.non_negative("inner_diameter")?;
+                let outer_diameter = l.bounded("outer_diameter", MIN_LENGTH, MAX_LENGTH)?;
+                let inner_diameter = l.bounded("inner_diameter", 0.0, MAX_LENGTH)?;
                 let mname = l.string("material")?;
                 l.finish()?;
                 inside(&l, "start", start)?;
@@ -360,14 +429,14 @@ impl RotorDescription {
         }
 
         let mut disks = Vec::new();
-        if let Some(arr) = root.opt_array("disks")? {
+        if let Some(arr) = root.opt_counted_array("disks")? {
             for (i, v) in arr.iter().enumerate() {
                 let mut d = Obj::new(v, &format!("disks[{i}]"))?;
                 let dname = d.opt_string("name")?.unwrap_or_else(|| format!("disk {i}"));
                 let position = d.non_negative("position")?;
-                let mass = d.non_negative("mass")?;
-                let polar_inertia = d.non_negative("polar_inertia")?;
-                let diametral_inertia = d.non_negative("diametral_inertia")?;
+                let mass = d.bounded("mass", 0.0, MAX_DISK_MASS)?;
+                let polar_inertia = d.bounded("polar_inertia", 0.0, MAX_DISK_INERTIA)?;
+                let diametral_inertia = d.bounded("diametral_inertia", 0.0, MAX_DISK_INERTIA)?;
                 d.finish()?;
                 inside(&d, "position", position)?;
                 // Principal moments of a rigid body obey the triangle inequality: with I_x =
@@ -428,7 +497,7 @@ impl RotorDescription {
 
         let max_element_length = match root.opt_object("mesh")? {
             Some(mut m) => {
-                let v = m.positive("max_element_length")?;
+                let v = m.bounded("max_element_length", f64::MIN_POSITIVE, MAX_LENGTH)?;
                 m.finish()?;
                 v
             }
@@ -529,8 +598,41 @@ impl<'a> Obj<'a> {
         if x > 0.0 {
             Ok(x)
         } else {
-            Err(self.invalid(key, &format!("must be positive, got {x}")))
+            Err(self.invalid(key, &format!("must be positive, got {x:?}")))
         }
+    }
+
+    /// A number in `[min, max]`; the error names both bounds.
+    fn bounded(&mut self, key: &str, min: f64, max: f64) -> Result<f64, RotorError> {
+        let x = self.number(key)?;
+        if (min..=max).contains(&x) {
+            Ok(x)
+        } else {
+            Err(self.invalid(key, &format!("must be in [{min:?}, {max:?}], got {x:?}")))
+        }
+    }
+
+    /// An array of at most [`MAX_NODES`] elements (each adds at least one mesh node).
+    fn counted_array(&mut self, key: &str) -> Result<&'a Vec<Value>, RotorError> {
+        self.required(key)?;
+        self.opt_counted_array(key)?
+            .ok_or_else(|| RotorError::missing(&self.key(key)))
+    }
+
+    fn opt_counted_array(&mut self, key: &str) -> Result<Option<&'a Vec<Value>>, RotorError> {
+        let arr = self.opt_array(key)?;
+        if let Some(a) = arr {
+            if a.len() > MAX_NODES {
+                return Err(self.invalid(
+                    key,
+                    &format!(
+                        "has {} entries, above the limit of {MAX_NODES} (the mesh's node limit)",
+                        a.len()
+                    ),
+                ));
+            }
+        }
+        Ok(arr)
     }
 
     fn non_negative(&mut self, key: &str) -> Result<f64, RotorError> {
@@ -538,7 +640,7 @@ impl<'a> Obj<'a> {
         if x >= 0.0 {
             Ok(x)
         } else {
-            Err(self.invalid(key, &format!("must not be negative, got {x}")))
+            Err(self.invalid(key, &format!("must not be negative, got {x:?}")))
         }
     }
 
@@ -562,12 +664,6 @@ impl<'a> Obj<'a> {
             Some(Value::Array(a)) => Ok(Some(a)),
             Some(_) => Err(self.invalid(key, "must be an array")),
         }
-    }
-
-    fn array(&mut self, key: &str) -> Result<&'a Vec<Value>, RotorError> {
-        self.required(key)?;
-        self.opt_array(key)?
-            .ok_or_else(|| RotorError::missing(&self.key(key)))
     }
 
     fn opt_object(&mut self, key: &str) -> Result<Option<Obj<'a>>, RotorError> {
@@ -739,7 +835,7 @@ mod tests {
         v["shaft"][1]["length"] = json!(-0.5);
         let e = err_of(v);
         assert!(
-            e.contains("shaft[1].length") && e.contains("positive"),
+            e.contains("shaft[1].length") && e.contains("[0.0001, 100.0]") && e.contains("-0.5"),
             "{e}"
         );
     }

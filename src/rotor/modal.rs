@@ -41,6 +41,13 @@ pub fn generalized_eigen(
     m: &DMatrix<f64>,
 ) -> Result<(Vec<f64>, DMatrix<f64>), RotorError> {
     let n = m.nrows();
+    // A non-finite matrix (an overflowing file value) would send the eigen-solver's iteration
+    // round for ever: refuse it first, and bound the iteration anyway.
+    if !k.iter().chain(m.iter()).all(|x| x.is_finite()) {
+        return Err(RotorError::Modes(
+            "the mass or stiffness matrix is not finite (check the rotor file's magnitudes)".into(),
+        ));
+    }
     let not_pd = RotorError::NotPositiveDefinite {
         what: "mass matrix",
     };
@@ -51,7 +58,12 @@ pub fn generalized_eigen(
         .solve_lower_triangular(&li_k.transpose())
         .ok_or(not_pd.clone())?;
     let a = (&a_t + a_t.transpose()) * 0.5;
-    let eig = SymmetricEigen::new(a);
+    // The implicit QR sweeps need a few per eigenvalue; 100 n is far more than converging takes.
+    let eig = SymmetricEigen::try_new(a, f64::EPSILON, 100 * n.max(10)).ok_or_else(|| {
+        RotorError::Modes(format!(
+            "the eigen-solver did not converge on the {n}-degree-of-freedom problem"
+        ))
+    })?;
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
     let values = order.iter().map(|&i| eig.eigenvalues[i]).collect();

@@ -90,12 +90,30 @@ impl RotorModel {
         }
         hard.sort_by(|a, b| a.total_cmp(b));
         hard.dedup_by(|a, b| (*a - *b).abs() < POS_TOL * length.max(1.0));
-        let mut nodes = vec![hard[0]];
-        for w in hard.windows(2) {
-            let n = ((w[1] - w[0]) / d.max_element_length - 1e-9)
+        // Elements per interval, counted in f64 and checked against the node limit before
+        // anything is allocated for them (a tiny max_element_length asks for astronomically many).
+        let per_interval = |w: &[f64]| {
+            ((w[1] - w[0]) / d.max_element_length - 1e-9)
                 .ceil()
-                .max(1.0) as usize
-                * refine.max(1);
+                .max(1.0)
+                * refine.max(1) as f64
+        };
+        let elements: f64 = hard.windows(2).map(per_interval).sum();
+        if !(elements < super::description::MAX_NODES as f64) {
+            return Err(RotorError::Invalid {
+                key: "mesh.max_element_length".into(),
+                reason: format!(
+                    "{:?} m gives a mesh of {:.3e} nodes, above the limit of {} (raise max_element_length)",
+                    d.max_element_length,
+                    elements + 1.0,
+                    super::description::MAX_NODES
+                ),
+            });
+        }
+        let mut nodes = Vec::with_capacity(elements as usize + 1);
+        nodes.push(hard[0]);
+        for w in hard.windows(2) {
+            let n = per_interval(w) as usize;
             for k in 1..=n {
                 nodes.push(w[0] + (w[1] - w[0]) * k as f64 / n as f64);
             }

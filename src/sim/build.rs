@@ -40,9 +40,31 @@ pub fn load_rotor(
     if path.is_absolute() {
         return RotorDescription::from_file(&path).map_err(rotor_err);
     }
+    // A relative name stays inside the resources folder: no `..`, and (through symlinks) not
+    // resolving to a file outside it.
+    if path.components().any(|c| {
+        !matches!(
+            c,
+            std::path::Component::Normal(_) | std::path::Component::CurDir
+        )
+    }) {
+        return Err(SimError::Rotor(format!(
+            "rotor.file '{name}' leaves the resources folder: a relative name may not contain '..' (give an absolute path for a file elsewhere)"
+        )));
+    }
     if let Some(dir) = resource_dir {
         let p = dir.join(&path);
         if p.exists() {
+            let inside = match (p.canonicalize(), dir.canonicalize()) {
+                (Ok(f), Ok(d)) => f.starts_with(d),
+                _ => false,
+            };
+            if !inside {
+                return Err(SimError::Rotor(format!(
+                    "rotor.file '{name}' resolves to a file outside the resources folder '{}'",
+                    dir.display()
+                )));
+            }
             return RotorDescription::from_file(&p).map_err(rotor_err);
         }
     }

@@ -471,7 +471,7 @@ impl Simulation {
             Integrator::Rk4(rk4) => {
                 let origin = internal[0];
                 let tol = 1e-9 * rk4.step_size() + eps;
-                if !origin.is_nan() && !(origin >= -tol && origin <= tau + tol) {
+                if !(origin.is_nan() || (-tol..=tau + tol).contains(&origin)) {
                     return bad(format!(
                         "RK4 grid origin {origin:?} s is not between the start and the time {tau:?} s"
                     ));
@@ -480,7 +480,7 @@ impl Simulation {
             Integrator::DormandPrince(_) => {
                 let h = internal[0];
                 let h_max = self.params.real("solver.step");
-                if !h.is_nan() && !(h > 0.0 && h <= h_max) {
+                if !(h.is_nan() || (h > 0.0 && h <= h_max)) {
                     return bad(format!(
                         "adaptive step {h:?} s is not in (0, solver.step = {h_max:?} s]"
                     ));

@@ -15,16 +15,19 @@
  *   GUID          the guid of modelDescription.xml
  *   real=         Real value references of every output and calculated parameter (read in
  *                 initialization mode and after steps; also set to check that this is refused)
- *   integer=, boolean=, string=   value references of every variable of that type (read after
- *                 initialization)
+ *   integer=, boolean=, string=   value references of every variable of that type (Integer
+ *                 and Enumeration for integer=; read after initialization)
  *   unknown=      a value reference that the model does not have
  *   steps=, h=    communication steps per run and their size [s]
- *   stale=1       also calls the API with a freed FMU state and a freed instance (issue 12 item
- *                 5: must be refused without reading freed memory)
+ *   stale=1       also calls the API with a freed FMU state and a freed instance, and frees a
+ *                 freed instance again after a new instance got its address, if the allocator
+ *                 hands it out again (issue 12 item 5: refused without reading freed memory, and
+ *                 the new instance stays alive)
  *
  * The test reads the value references from modelDescription.xml, so nothing here depends on the
- * variable table. Each check prints a line on failure; at the end the harness prints how many
- * checks ran and exits 0 if all of them passed, 1 if some failed, 2 on a usage or load error.
+ * variable table. All 34 functions must be exported. Each check prints a line on failure; at the
+ * end the harness prints how many checks ran and exits 0 if all of them passed, 1 if some failed,
+ * 2 on a usage or load error.
  * Log lines of the FMU with a status other than fmi2OK are printed to stderr (the wrong calls
  * below produce some: expected); HARNESS_VERBOSE=1 prints every log line.
  *
@@ -376,7 +379,8 @@ int main(int argc, char **argv) {
         t = t1;
         run(a, &t, steps / 2 + 1);
         read_all(a, again);
-        SAME(again, ref, "after restoring the deserialized state the same steps give the same values");
+        SAME(again, ref, "after restoring the deserialized state the same steps give the same "
+                         "values");
         /* fmi2GetFMUstate into an existing state (the reuse path) */
         EXPECT(fmi2OK, fmi.GetFMUstate(a, &s2));
 
@@ -402,7 +406,8 @@ int main(int argc, char **argv) {
     EXPECT(fmi2Error, fmi.SetReal(a, reals.vr, 1, r)); /* an output or calculated parameter */
     EXPECT(fmi2Error, fmi.DoStep(a, t, 0.0, fmi2True));
     EXPECT(fmi2Error, fmi.DoStep(a, t, -h, fmi2True));
-    EXPECT(fmi2Error, fmi.DoStep(a, t + 1.0, h, fmi2True)); /* not the current communication point */
+    /* not the current communication point */
+    EXPECT(fmi2Error, fmi.DoStep(a, t + 1.0, h, fmi2True));
     EXPECT(fmi2Error, fmi.DoStep(a, t, NAN, fmi2True));
     EXPECT(fmi2Error, fmi.GetDirectionalDerivative(a, reals.vr, 1, reals.vr, 1, r, again));
     {
@@ -455,20 +460,33 @@ int main(int argc, char **argv) {
 
     fmi.FreeInstance(b);
     if (stale) {
-        fmi2Component c;
+        fmi2Component others[8];
+        int n_others = 0, reused = 0, j;
         EXPECT_NOLOG(fmi2Error, fmi.DoStep(b, tb, h, fmi2True));
         fmi.FreeInstance(b); /* a second free: must be ignored */
-        /* A new instance may reuse B's address (natively it usually does; under valgrind, whose
-         * allocator holds freed blocks back, it does not): a stale free of B must not destroy C. */
-        c = instantiate("C", guid, uri, &cb_b);
-        CHECK(c != NULL, "fmi2Instantiate C");
-        if (c) {
-            printf("memcheck_harness: instance C %s B's freed address\n",
-                   c == b ? "reuses" : "does not reuse");
-            if (c == b) fmi.FreeInstance(b);
-            EXPECT(fmi2OK, fmi.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0));
-            fmi.FreeInstance(c);
+        /* A new instance may get B's freed address: a stale free of B must not destroy it. Up to
+         * 8 instances are made until one does (natively glibc's malloc hands the block back soon;
+         * under valgrind, whose allocator holds freed blocks back, none does: then only the
+         * reads above are checked). */
+        for (j = 0; j < 8 && !reused; j++) {
+            fmi2Component c = instantiate("C", guid, uri, &cb_b);
+            CHECK(c != NULL, "fmi2Instantiate C");
+            if (!c) break;
+            others[n_others++] = c;
+            reused = c == b;
         }
+        printf("memcheck_harness: %s (%d new instances)\n",
+               reused ? "a new instance got B's freed address"
+                      : "no new instance got B's freed address",
+               n_others);
+        if (verbose)
+            for (j = 0; j < n_others; j++) printf("  B %p, new %p\n", (void *)b, (void *)others[j]);
+        if (reused) {
+            fmi.FreeInstance(b); /* stale: must leave the new instance alone */
+            EXPECT(fmi2OK, fmi.SetupExperiment(others[n_others - 1], fmi2False, 0.0, 0.0, fmi2False,
+                                               0.0));
+        }
+        for (j = 0; j < n_others; j++) fmi.FreeInstance(others[j]);
     }
 free_a:
     fmi.FreeInstance(a);

@@ -12,7 +12,8 @@
 The harnesses are compiled with the system C compiler (`cc`) against the FMI 2 headers that ship
 in fmi-sys's crate source (found through `cargo metadata`), into a pytest temporary folder.
 valgrind is installed by scripts/ensure_deps.sh as root; when it is missing the memcheck tests
-skip, except under CI (environment variable CI set), where a missing valgrind is a failure.
+skip, except under CI (environment variable CI set, and not to 0/false/no), where a missing
+valgrind is a failure.
 """
 import json
 import os
@@ -45,8 +46,9 @@ FMI2_CS_FUNCTIONS = {
 }
 assert len(FMI2_CS_FUNCTIONS) == 34
 
-# Memcheck run: 100 communication steps of 1 ms per run (the drop at t = 0 and 0.1 s of contact),
-# three runs plus the state checks; about 5 s under valgrind on the 2-core CI machine.
+# Memcheck run: runs of 100 communication steps of 1 ms (the drop at t = 0 and 0.1 s of contact):
+# the first run, three half runs for the state checks, A after fmi2Reset and B beside it; about
+# 650 steps: 6 s under valgrind on the 2-core CI machine (0.03 s natively).
 MEMCHECK_STEPS = 100
 MEMCHECK_H = 1e-3
 VALGRIND = [
@@ -64,7 +66,8 @@ VALGRIND = [
 # stdio buffers, ld.so's bookkeeping, malloc arenas reaching their working size); after that a
 # library that cleans up after itself leaves RSS flat to within a few pages, since each dlclose
 # unmaps the library's own pages. 1 MiB over 900 loads is 1.2 kB per load: any leak of one more
-# table than the GUID string shows (the FMU at issue 12 leaks about 73 kB per load, 64 MB here).
+# table than the GUID string shows. (The FMU of issue 12's commit grows by about 73 kB per load
+# here, 66 MB over the 900 cycles; valgrind counts 82 kB of one-time statics lost per load.)
 RELOAD_CYCLES = 1000
 RELOAD_STEPS = 3
 RELOAD_MAX_GROWTH = 1 << 20
@@ -149,11 +152,15 @@ def compile_c(fmi2_headers, tmp_path_factory):
     return build
 
 
+def under_ci() -> bool:
+    return os.environ.get("CI", "").strip().lower() not in ("", "0", "false", "no")
+
+
 def valgrind_or_skip() -> str:
     v = shutil.which("valgrind")
     if v:
         return v
-    if os.environ.get("CI"):
+    if under_ci():
         pytest.fail("valgrind is missing under CI (scripts/ensure_deps.sh installs it as root)")
     pytest.skip("valgrind is not installed (scripts/ensure_deps.sh installs it as root); outside CI this skips")
 
@@ -188,19 +195,24 @@ def valgrind_findings(log: str, frames: int = 8) -> str:
         head = b[0]
         if re.search(r"Invalid|uninitialised|Uninitialised|Mismatched|overlap|definitely lost in loss"
                      r"|Syscall param|Jump to|Process terminating|Argument", head):
-            body = [re.sub(r"0x[0-9A-F]+: ", "", l.strip()) for l in b[1:1 + frames]]
+            body = [re.sub(r" \(in /[^)]*\)$", "", re.sub(r"0x[0-9A-F]+: ", "", l.strip()))
+                    for l in b[1:1 + frames]]
             keep.append(head + "\n    " + "\n    ".join(body))
     return "\n".join(keep)
 
 
-def run_memcheck(compile_c, so, model, extra=()):
-    valgrind = valgrind_or_skip()
-    exe = compile_c("memcheck_harness")
+def harness_args(so, model, steps, extra=()):
     args = [str(so), model["uri"], model["guid"]]
     for kind, vrs in model["vrs"].items():
         if vrs:
             args.append(f"{kind}={','.join(map(str, vrs))}")
-    args += [f"unknown={model['unknown']}", f"steps={MEMCHECK_STEPS}", f"h={MEMCHECK_H}", *extra]
+    return args + [f"unknown={model['unknown']}", f"steps={steps}", f"h={MEMCHECK_H}", *extra]
+
+
+def run_memcheck(compile_c, so, model, steps=MEMCHECK_STEPS, extra=()):
+    valgrind = valgrind_or_skip()
+    exe = compile_c("memcheck_harness")
+    args = harness_args(so, model, steps, extra)
     t0 = time.monotonic()
     r = subprocess.run([valgrind, *VALGRIND, str(exe), *args], capture_output=True, text=True, timeout=600)
     elapsed = time.monotonic() - t0
@@ -210,25 +222,31 @@ def run_memcheck(compile_c, so, model, extra=()):
     return r, fig, elapsed
 
 
-def assert_clean(r, fig):
-    harness_failures = [l for l in r.stdout.splitlines() if l.startswith("FAIL")]
+def memcheck_problems(r, fig) -> list:
     problems = []
+    harness_failures = [l for l in r.stdout.splitlines() if l.startswith("FAIL")]
     if fig["errors"] is None:
         problems.append("no valgrind ERROR SUMMARY (did the harness crash?)")
     elif fig["errors"]:
         problems.append(f"valgrind: {fig['errors']} errors")
-    if fig["definitely_lost"]:
-        problems.append(f"valgrind: {fig['definitely_lost']} bytes definitely lost")
     if fig["definitely_lost"] is None:
         problems.append("no valgrind leak summary")
+    elif fig["definitely_lost"]:
+        problems.append(f"valgrind: {fig['definitely_lost']} bytes definitely lost")
     if harness_failures:
         problems.append(f"{len(harness_failures)} harness checks failed")
     if r.returncode != 0 and not problems:
         problems.append(f"exit status {r.returncode}")
-    assert not problems, (
-        "; ".join(problems) + "\n--- harness\n" + r.stdout
-        + "\n--- valgrind findings\n" + valgrind_findings(r.stderr)
-    )
+    return problems
+
+
+def memcheck_report(r) -> str:
+    return "--- harness\n" + r.stdout + "\n--- valgrind findings\n" + valgrind_findings(r.stderr)
+
+
+def assert_clean(r, fig):
+    problems = memcheck_problems(r, fig)
+    assert not problems, "; ".join(problems) + "\n" + memcheck_report(r)
 
 
 # ---------------------------------------------------------------- tests
@@ -248,17 +266,21 @@ def test_memcheck_freed_states_and_instances_are_refused_without_reading_them(co
     the freed memory; a stale free of an address a new instance reuses leaves the new one alive.
     Natively first (the allocator reuses the address there), then under valgrind."""
     exe = compile_c("memcheck_harness")
-    args = [str(so), model["uri"], model["guid"]]
-    for kind, vrs in model["vrs"].items():
-        if vrs:
-            args.append(f"{kind}={','.join(map(str, vrs))}")
-    args += [f"unknown={model['unknown']}", "steps=10", f"h={MEMCHECK_H}", "stale=1"]
-    native = subprocess.run([str(exe), *args], capture_output=True, text=True, timeout=120)
-    assert native.returncode == 0, (
-        f"native run with stale pointers: exit {native.returncode}\n{native.stdout}{native.stderr[-3000:]}"
-    )
-    r, fig, _ = run_memcheck(compile_c, so, model, extra=("stale=1",))
-    assert_clean(r, fig)
+    native = subprocess.run([str(exe), *harness_args(so, model, 10, ("stale=1",))],
+                            capture_output=True, text=True, timeout=120)
+    print(f"native, stale pointers: exit {native.returncode}; {native.stdout.strip()}")
+    problems, report = [], ""
+    if native.returncode != 0:
+        problems.append(f"native run: exit {native.returncode}")
+        report += f"--- native run\n{native.stdout}{native.stderr[-2000:]}\n"
+    if not shutil.which("valgrind") and not under_ci():
+        assert not problems, "; ".join(problems) + "\n" + report
+    r, fig, _ = run_memcheck(compile_c, so, model, steps=10, extra=("stale=1",))
+    valgrind_problems = memcheck_problems(r, fig)
+    if valgrind_problems:
+        problems += valgrind_problems
+        report += memcheck_report(r)
+    assert not problems, "; ".join(problems) + "\n" + report
 
 
 def test_reload_1000_times_keeps_resident_memory_flat(compile_c, so, model):
