@@ -666,6 +666,8 @@ impl Instance {
     /// The model is integrated in time since the start (`Simulation::step_elapsed_to`): it
     /// advances by `h` itself, so that a start time of 1e12 s gives the same trajectory as 0.
     pub fn do_step(&mut self, t: f64, h: f64) -> FmiResult {
+        #[cfg(test)]
+        super::fault_tests::inject_panic();
         if !(h > 0.0 && h.is_finite()) {
             return Err(FmiError::usage(format!(
                 "communicationStepSize must be > 0 and finite, got {h:?}"

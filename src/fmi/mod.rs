@@ -20,6 +20,8 @@
 //! heap), so that unloading the library leaves nothing behind.
 
 mod export;
+#[cfg(test)]
+mod fault_tests;
 pub mod fmu_state;
 mod guard;
 pub mod instance;

@@ -99,7 +99,7 @@ impl RotorModel {
                 * refine.max(1) as f64
         };
         let elements: f64 = hard.windows(2).map(per_interval).sum();
-        if !(elements < super::description::MAX_NODES as f64) {
+        if elements.is_nan() || elements >= super::description::MAX_NODES as f64 {
             return Err(RotorError::Invalid {
                 key: "mesh.max_element_length".into(),
                 reason: format!(
