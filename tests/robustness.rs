@@ -266,6 +266,13 @@ fn a_corrupt_grid_origin_is_refused_and_every_restorable_mutation_steps_in_bound
             "{}",
             f.last_error()
         );
+        // Refused with nothing lost: the instance steps on from where it was, as a twin does.
+        let twin = small("twin");
+        twin.init(None);
+        assert_eq!(twin.step(0.0, 2e-3), OK);
+        assert_eq!(f.step(2e-3, 1e-3), OK);
+        assert_eq!(twin.step(2e-3, 1e-3), OK);
+        assert_eq!(f.real_outputs(), twin.real_outputs());
         // Every 8-byte field of the simulation state overwritten with hostile values: each is
         // refused, or restores a state from which a step returns (any status) in bounded time.
         let fields = (good.len() - 20) / 8;

@@ -11,8 +11,11 @@
 //!          inputs [f64] | parameters [tagged value] | calculated opt [f64] | model opt [f64]
 //! ```
 //! with strings and arrays prefixed by their u32 length, all little-endian. Deserialization
-//! checks the magic, the version, the length against the buffer size, the GUID, and each
-//! parameter through `ParamValues::set_index`.
+//! checks the magic, the version, the length against the buffer size, the GUID, each parameter
+//! through `ParamValues::set_index`, the times (finite, stop after start, last successful time
+//! not before the start), and that a stepped mode carries a model state. What needs the model
+//! (the state vector's length, its times against the grid origin and the drop) is checked by
+//! `Simulation::restore_state` when the state is set.
 
 use super::guard::{FmiError, FmiResult};
 use super::instance::Values;
@@ -137,6 +140,20 @@ impl FmuState {
             if !v.start_time.is_finite() || !v.last_successful_time.is_finite() {
                 return Err("non-finite times".into());
             }
+            if let Some(stop) = v.stop_time {
+                if !(stop.is_finite() && stop >= v.start_time) {
+                    return Err(format!(
+                        "stop time {stop:?} s is not finite and after the start {:?} s",
+                        v.start_time
+                    ));
+                }
+            }
+            if v.tolerance.is_some_and(|t| !(t.is_finite() && t > 0.0)) {
+                return Err("tolerance is not finite and positive".into());
+            }
+            if v.last_successful_time < v.start_time {
+                return Err("last successful time before the start time".into());
+            }
             if v.last_step_status > fmi_sys::fmi2::fmi2Status_fmi2Pending {
                 return Err(format!("unknown step status {}", v.last_step_status));
             }
@@ -180,6 +197,15 @@ impl FmuState {
             let sim = r.opt_f64s()?;
             if r.pos != r.b.len() {
                 return Err(format!("{} trailing bytes", r.b.len() - r.pos));
+            }
+            // After initialization the model exists: a state that says it stepped but carries
+            // no model is not one this FMU wrote.
+            let stepped = matches!(
+                mode,
+                Mode::StepComplete | Mode::StepFailed | Mode::StepCanceled | Mode::Terminated
+            );
+            if stepped && sim.is_none() {
+                return Err(format!("state {mode:?} without a model state"));
             }
             Ok(FmuState::new(mode, v, sim))
         };

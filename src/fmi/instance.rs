@@ -772,22 +772,33 @@ impl Instance {
 
     /// Restores a snapshot (rebuilding the model if it was built with other parameters).
     pub fn restore(&mut self, s: &super::fmu_state::FmuState) -> FmiResult {
+        // All or nothing: a state that does not fit is refused with the instance unchanged
+        // (a rebuilt model only replaces the current one once the state is in it).
         match &s.sim {
             None => self.sim = None,
             Some(state) => {
                 let params = model_params(&s.values)?;
-                let reuse = self.sim.as_ref().is_some_and(|sim| *sim.params() == params);
-                if !reuse {
-                    let sim = Simulation::new(&params, self.resource_dir(), s.values.start_time)
-                        .map_err(|e| {
-                            FmiError::failed(format!("FMU state: the model cannot be rebuilt: {e}"))
-                        })?;
-                    self.sim = Some(sim);
-                }
-                if let Some(sim) = &mut self.sim {
-                    sim.restore_state(state).map_err(|e| {
-                        FmiError::failed(format!("FMU state does not fit the model: {e}"))
-                    })?;
+                // The model integrates in time since its start: reuse it only if it was built
+                // with the same parameters and the same start time.
+                let reuse = self.sim.as_ref().is_some_and(|sim| {
+                    *sim.params() == params
+                        && sim.start_time().to_bits() == s.values.start_time.to_bits()
+                });
+                let misfit =
+                    |e: SimError| FmiError::usage(format!("FMU state does not fit the model: {e}"));
+                match (&mut self.sim, reuse) {
+                    (Some(sim), true) => sim.restore_state(state).map_err(misfit)?,
+                    _ => {
+                        let mut sim =
+                            Simulation::new(&params, self.resource_dir(), s.values.start_time)
+                                .map_err(|e| {
+                                    FmiError::usage(format!(
+                                        "FMU state: the model cannot be rebuilt: {e}"
+                                    ))
+                                })?;
+                        sim.restore_state(state).map_err(misfit)?;
+                        self.sim = Some(sim);
+                    }
                 }
             }
         }
