@@ -274,34 +274,34 @@ fn build() -> Vec<Variable> {
 /// Number of variables: every parameter, calculated parameter, input and output.
 pub const N_VARIABLES: usize = PARAMETERS.len() + CALCULATED.len() + INPUTS.len() + OUTPUTS.len();
 
+/// The largest `vr` of a vocabulary table (`const`: a loop, as `Iterator` is not const).
+macro_rules! max_vr {
+    ($table:expr) => {{
+        let mut max = 0;
+        let mut i = 0;
+        while i < $table.len() {
+            if $table[i].vr > max {
+                max = $table[i].vr;
+            }
+            i += 1;
+        }
+        max
+    }};
+}
+
 /// One more than the largest value reference (the length of the lookup table).
 const VR_TABLE_LEN: usize = {
+    let m = [
+        max_vr!(PARAMETERS),
+        max_vr!(CALCULATED),
+        max_vr!(INPUTS),
+        max_vr!(OUTPUTS),
+    ];
     let mut max = 0;
     let mut i = 0;
-    while i < PARAMETERS.len() {
-        if PARAMETERS[i].vr > max {
-            max = PARAMETERS[i].vr;
-        }
-        i += 1;
-    }
-    i = 0;
-    while i < CALCULATED.len() {
-        if CALCULATED[i].vr > max {
-            max = CALCULATED[i].vr;
-        }
-        i += 1;
-    }
-    i = 0;
-    while i < INPUTS.len() {
-        if INPUTS[i].vr > max {
-            max = INPUTS[i].vr;
-        }
-        i += 1;
-    }
-    i = 0;
-    while i < OUTPUTS.len() {
-        if OUTPUTS[i].vr > max {
-            max = OUTPUTS[i].vr;
+    while i < m.len() {
+        if m[i] > max {
+            max = m[i];
         }
         i += 1;
     }

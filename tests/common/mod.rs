@@ -4,11 +4,14 @@
 //! call per instance.
 #![allow(dead_code)]
 
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::CString;
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, OnceLock};
+use std::sync::OnceLock;
 
 use fmi_sys::fmi2::*;
+
+mod log;
+pub use log::*;
 
 pub const OK: fmi2Status = fmi2Status_fmi2OK;
 pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
@@ -148,87 +151,6 @@ pub fn file_uri(p: &Path) -> String {
 
 pub fn resources_uri() -> String {
     file_uri(&root().join("resources/rotors"))
-}
-
-/// One logger call: status, category, the format string, the message argument.
-#[derive(Debug, Clone)]
-pub struct LogLine {
-    pub status: fmi2Status,
-    pub category: String,
-    pub format: String,
-    pub message: String,
-}
-
-/// Logger calls of one instance (the `componentEnvironment`).
-#[derive(Default)]
-pub struct Log(pub Mutex<Vec<LogLine>>);
-
-impl Log {
-    pub fn lines(&self) -> Vec<LogLine> {
-        self.0.lock().unwrap().clone()
-    }
-    pub fn has(&self, needle: &str) -> bool {
-        self.lines().iter().any(|l| l.message.contains(needle))
-    }
-    pub fn clear(&self) {
-        self.0.lock().unwrap().clear();
-    }
-}
-
-/// The FMU calls the logger as `logger(env, name, status, category, "%s", message)`. On the
-/// x86-64 and AArch64 Linux ABIs a variadic call with six pointer-sized arguments passes them
-/// exactly like this non-variadic function receives them, so the test sees the format string
-/// and its one argument separately (and can check that the format is "%s").
-unsafe extern "C" fn record_log(
-    env: fmi2ComponentEnvironment,
-    _name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    message: *const c_char,
-) {
-    let s = |p: *const c_char| {
-        if p.is_null() {
-            "<NULL>".to_string()
-        } else {
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        }
-    };
-    let log = unsafe { &*(env as *const Log) };
-    let format = s(format);
-    let message = if format == "%s" {
-        s(message)
-    } else {
-        format.clone()
-    };
-    log.0.lock().unwrap().push(LogLine {
-        status,
-        category: s(category),
-        format,
-        message,
-    });
-}
-
-pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
-    type Variadic = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    );
-    let f: unsafe extern "C" fn(_, _, _, _, _, _) = record_log;
-    fmi2CallbackFunctions {
-        // SAFETY: see record_log.
-        logger: Some(unsafe {
-            std::mem::transmute::<unsafe extern "C" fn(_, _, _, _, _, _), Variadic>(f)
-        }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: log as *const Log as *mut c_void,
-    }
 }
 
 /// An instance with its log; freed on drop.
