@@ -31,24 +31,10 @@
  * Log lines of the FMU with a status other than fmi2OK are printed to stderr (the wrong calls
  * below produce some: expected); HARNESS_VERBOSE=1 prints every log line.
  *
- * The FMI headers are fmi-sys's copy of the standard's; FMI2_FUNCTION_PREFIX must be unset so
- * that the names looked up with dlsym are the plain fmi2... ones a shared-library FMU exports.
+ * What this harness shares with reload_harness.c (headers, the function table's loading, the
+ * callbacks) is in harness.h.
  */
-#define _GNU_SOURCE
-#include <dlfcn.h>
-#include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
-#ifdef FMI2_FUNCTION_PREFIX
-#error "compile without FMI2_FUNCTION_PREFIX: the FMU exports unprefixed fmi2... names"
-#endif
-#include "fmi2Functions.h"
-
-#define STR_(x) #x
-#define STR(x) STR_(x)
+#include "harness.h"
 
 /* All 25 common and 9 co-simulation functions (FMI 2.0 standard, chapters 2.1 and 4.2). */
 #define FMI2_CS_FUNCTIONS(X)                                                                      \
@@ -61,11 +47,7 @@
     X(DoStep) X(CancelStep) X(GetStatus) X(GetRealStatus) X(GetIntegerStatus)                    \
     X(GetBooleanStatus) X(GetStringStatus)
 
-typedef struct {
-#define FIELD(name) fmi2##name##TYPE *name;
-    FMI2_CS_FUNCTIONS(FIELD)
-#undef FIELD
-} Api;
+HARNESS_API(FMI2_CS_FUNCTIONS) /* Api, load_api */
 
 static Api fmi;
 static int checks, failures;
@@ -79,10 +61,7 @@ static int verbose;
 static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
                    fmi2String category, fmi2String message, ...) {
     char buf[4096];
-    va_list ap;
-    va_start(ap, message);
-    vsnprintf(buf, sizeof buf, message ? message : "(null message)", ap);
-    va_end(ap);
+    HARNESS_FORMAT_LOG(buf, message, "(null message)");
     logged_lines++;
     if (status == fmi2Error || status == fmi2Fatal) logged_errors++;
     if (category == NULL) {
@@ -233,13 +212,22 @@ static void same_reals(const fmi2Real *a, const fmi2Real *b, const char *what, i
 }
 #define SAME(a, b, what) same_reals((a), (b), (what), __LINE__)
 
+/* Restores `s`, a state taken at `t0`, runs the `n` steps after it again into `out` and checks
+ * that the values are `ref`, those of the first time (bit for bit). */
+static void rerun_from(fmi2Component c, fmi2FMUstate s, double t0, double *t, int n, fmi2Real *out,
+                       const fmi2Real *ref, const char *what, int line) {
+    EXPECT(fmi2OK, fmi.SetFMUstate(c, s));
+    *t = t0;
+    run(c, t, n);
+    read_all(c, out);
+    same_reals(out, ref, what, line);
+}
+#define RERUN_FROM(c, s, t0, t, n, out, ref, what)                                                \
+    rerun_from((c), (s), (t0), (t), (n), (out), (ref), (what), __LINE__)
+
 static fmi2Component instantiate(const char *name, const char *guid, const char *uri,
                                  fmi2CallbackFunctions *cb) {
-    cb->logger = logger;
-    cb->allocateMemory = calloc;
-    cb->freeMemory = free;
-    cb->stepFinished = NULL;
-    cb->componentEnvironment = (fmi2ComponentEnvironment)name;
+    harness_callbacks(cb, logger, (fmi2ComponentEnvironment)name);
     return fmi.Instantiate(name, fmi2CoSimulation, guid, uri, cb, fmi2False, fmi2False);
 }
 
@@ -299,22 +287,8 @@ int main(int argc, char **argv) {
         return 2;
     }
 
-    lib = dlopen(so, RTLD_NOW | RTLD_LOCAL);
-    if (!lib) {
-        fprintf(stderr, "memcheck_harness: dlopen %s: %s\n", so, dlerror());
-        return 2;
-    }
-#define RESOLVE(name)                                                                             \
-    {                                                                                             \
-        void *p_ = dlsym(lib, STR(fmi2##name));                                                   \
-        if (!p_) {                                                                                \
-            fprintf(stderr, "memcheck_harness: %s is not exported\n", STR(fmi2##name));          \
-            return 2;                                                                             \
-        }                                                                                         \
-        memcpy(&fmi.name, &p_, sizeof p_);                                                        \
-    }
-    FMI2_CS_FUNCTIONS(RESOLVE)
-#undef RESOLVE
+    lib = harness_dlopen(so, "memcheck_harness: dlopen %s", so);
+    if (!lib || !load_api(lib, "memcheck_harness", &fmi)) return 2;
 
     r = calloc(reals.n, sizeof *r);
     first = calloc(reals.n, sizeof *r);
@@ -360,11 +334,8 @@ int main(int argc, char **argv) {
     {
         run(a, &t, steps / 2 + 1);
         read_all(a, ref);
-        EXPECT(fmi2OK, fmi.SetFMUstate(a, s1));
-        t = t1;
-        run(a, &t, steps / 2 + 1);
-        read_all(a, again);
-        SAME(again, ref, "after fmi2SetFMUstate the same steps give the same values");
+        RERUN_FROM(a, s1, t1, &t, steps / 2 + 1, again, ref,
+                   "after fmi2SetFMUstate the same steps give the same values");
 
         /* Serialize s1, deserialize into a new state, restore it: the same values again. */
         EXPECT(fmi2OK, fmi.SerializedFMUstateSize(a, s1, &size));
@@ -375,12 +346,8 @@ int main(int argc, char **argv) {
         EXPECT(fmi2Error, fmi.SerializeFMUstate(a, s1, corrupt, size - 1)); /* buffer too small */
         EXPECT(fmi2OK, fmi.DeSerializeFMUstate(a, buf, size, &s2));
         CHECK(s2 != NULL && s2 != s1, "fmi2DeSerializeFMUstate gives a new state");
-        EXPECT(fmi2OK, fmi.SetFMUstate(a, s2));
-        t = t1;
-        run(a, &t, steps / 2 + 1);
-        read_all(a, again);
-        SAME(again, ref, "after restoring the deserialized state the same steps give the same "
-                         "values");
+        RERUN_FROM(a, s2, t1, &t, steps / 2 + 1, again, ref,
+                   "after restoring the deserialized state the same steps give the same values");
         /* fmi2GetFMUstate into an existing state (the reuse path) */
         EXPECT(fmi2OK, fmi.GetFMUstate(a, &s2));
 

@@ -28,41 +28,23 @@
  * (still_loaded/still_mapped: after this cycle's dlclose; U: cycles after which the library was
  * neither loaded nor mapped). Exit 0 if every call returned fmi2OK (whatever the memory does:
  * the test judges the figures), 1 otherwise, 2 on a usage or load error.
+ *
+ * What this harness shares with memcheck_harness.c (headers, the function table's loading, the
+ * callbacks) is in harness.h.
  */
-#define _GNU_SOURCE
-#include <dlfcn.h>
-#include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-#include <unistd.h>
-
-#ifdef FMI2_FUNCTION_PREFIX
-#error "compile without FMI2_FUNCTION_PREFIX: the FMU exports unprefixed fmi2... names"
-#endif
-#include "fmi2Functions.h"
-
-#define STR_(x) #x
-#define STR(x) STR_(x)
+#include "harness.h"
 
 #define USED_FUNCTIONS(X)                                                                         \
     X(Instantiate) X(SetupExperiment) X(EnterInitializationMode) X(ExitInitializationMode)       \
     X(DoStep) X(GetReal) X(Terminate) X(FreeInstance)
 
-typedef struct {
-#define FIELD(name) fmi2##name##TYPE *name;
-    USED_FUNCTIONS(FIELD)
-#undef FIELD
-} Api;
+HARNESS_API(USED_FUNCTIONS) /* Api, load_api */
 
 static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
                    fmi2String category, fmi2String message, ...) {
     char buf[2048];
-    va_list ap;
     (void)env;
-    va_start(ap, message);
-    vsnprintf(buf, sizeof buf, message ? message : "(null)", ap);
-    va_end(ap);
+    HARNESS_FORMAT_LOG(buf, message, "(null)");
     if (status != fmi2OK)
         fprintf(stderr, "  log %s %s status=%d: %s\n", instance ? instance : "(null)",
                 category ? category : "(null)", (int)status, buf);
@@ -129,27 +111,9 @@ int main(int argc, char **argv) {
         fmi2Component c;
         fmi2Real x, t = 0.0;
         int s, loaded, in_maps;
-        void *lib = dlopen(real_so, RTLD_NOW | RTLD_LOCAL);
-        if (!lib) {
-            fprintf(stderr, "reload_harness: cycle %ld: dlopen: %s\n", k, dlerror());
-            return 2;
-        }
-#define RESOLVE(name)                                                                             \
-        {                                                                                         \
-            void *p_ = dlsym(lib, STR(fmi2##name));                                               \
-            if (!p_) {                                                                            \
-                fprintf(stderr, "reload_harness: %s is not exported\n", STR(fmi2##name));        \
-                return 2;                                                                         \
-            }                                                                                     \
-            memcpy(&fmi.name, &p_, sizeof p_);                                                    \
-        }
-        USED_FUNCTIONS(RESOLVE)
-#undef RESOLVE
-        cb.logger = logger;
-        cb.allocateMemory = calloc;
-        cb.freeMemory = free;
-        cb.stepFinished = NULL;
-        cb.componentEnvironment = NULL;
+        void *lib = harness_dlopen(real_so, "reload_harness: cycle %ld: dlopen", k);
+        if (!lib || !load_api(lib, "reload_harness", &fmi)) return 2;
+        harness_callbacks(&cb, logger, NULL);
         c = fmi.Instantiate("reload", fmi2CoSimulation, guid, uri, &cb, fmi2False, fmi2False);
         if (!c) {
             fprintf(stderr, "reload_harness: cycle %ld: fmi2Instantiate returned NULL\n", k);
