@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{a563d274-132d-ff2a-687a-0196db5dbf3e}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{44ceffbd-848a-be69-d3f4-f4b4f411f818}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -338,7 +338,7 @@
       <Real min="0" max="1" start="1e-6"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="solver.maxStepsPerCall" valueReference="165" description="most integration steps one fmi2DoStep may take: RK4 refuses a longer communication step before any work (fmi2Error, the instance unchanged); the adaptive method stops where the budget runs out (fmi2Discard, consistent at the last successful time)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.maxStepsPerCall" valueReference="165" description="most integration steps one fmi2DoStep may take: a communication step that needs more steps of solver.step is refused before any work (fmi2Error, the instance unchanged); the adaptive method also stops where the budget runs out (fmi2Discard, consistent at the last successful time)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="10000000" start="1000000"/>
     </ScalarVariable>
     <!-- index 55 -->

@@ -2,67 +2,78 @@
 """Hostile-input fuzzers for RotorDrop.fmu's raw FMI 2.0 C API (issue 12, item 7).
 
 The FMU is unzipped into a temporary folder and its ``binaries/linux64/RotorDrop.so`` is driven
-through ctypes, not through fmpy's wrappers (which hide raw statuses). Every fuzz case runs in a
-child process (this script re-executed with a hidden ``--child`` option) under an address-space
-limit, so that a crash (a signal, e.g. SIGABRT from a failed allocation), a hang or a memory bomb
-of the library is caught, and reported with what is needed to reproduce it.
+through ctypes, not through fmpy's wrappers (which hide raw statuses). The work runs in child
+processes (this script re-executed with a hidden ``--child`` option, ``--jobs`` at a time) under
+an address-space limit, so that a crash of the library (a signal, e.g. SIGABRT from a failed
+allocation), a hang or a memory bomb is caught and reported with what reproduces it. After a
+crash or a hang the rest of that child's work continues in a new child ("K.1", "K.2", ...).
 
 Modes (``--mode``):
 
 ``calls`` (default)
-    A seeded random FMI call-sequence fuzzer: ``--calls`` calls in all, in children of
-    ``--calls-per-instance`` calls each. A child instantiates (and frees, and instantiates again)
-    and draws calls from all 34 fmi2 functions, mostly following the FMI state machine but also
-    in the wrong state, with valid and hostile arguments: unknown value references and wrong
-    types, NaN/inf/huge/denormal reals, huge and negative integers, NULL arrays with n > 0,
-    strings with odd bytes, communication steps of 0, < 0, 1e-12, 1e300 (with and without a stop
-    time), communication points that do not match, ``solver.step`` of 1e-12, ``rotor.file`` of
-    /dev/zero, ../../../etc/passwd, a missing file or a directory, FMU state get/set/free/
-    serialize/deserialize round trips and garbage, reset, terminate, free.
+    A seeded random FMI call-sequence fuzzer: ``--calls`` calls in all (a little more: some
+    actions are two or three calls), in children of ``--calls-per-instance`` calls. A child
+    instantiates (up to three instances at a time, freeing and instantiating again) and draws
+    calls from all 34 fmi2 functions, mostly along the FMI state machine but also in the wrong
+    state, with valid and hostile arguments: unknown value references and wrong types,
+    NaN/inf/huge/denormal reals, huge and negative integers, NULL arrays with n > 0, NULL and
+    foreign instance and state pointers, strings with odd bytes, communication steps of 0, < 0,
+    1e-12, 1e10, 1e300 (with and without a stop time), communication points that do not match,
+    parameters such as ``solver.step`` = 1e-12, ``rotor.file`` = /dev/zero,
+    ../../../etc/passwd, a missing file or a directory, FMU state get/set/free/serialize/
+    deserialize round trips, mutated and garbage states, reset, terminate, free. Steps of valid
+    size are at most 1e-2 s (mostly 1e-5 to 1e-3 s), so that a correct FMU is fast.
 ``mutate-state``
-    ``--cases`` serialized FMU states (RK4, adaptive or modal RK4; before and after the drop),
+    ``--cases`` serialized FMU states (RK4, adaptive or modal RK4; before or after the drop),
     each mutated (bit flips, byte overwrites, f64 fields set to 1e300/NaN/-0/huge, length fields
-    changed, truncation, extension), then fmi2DeSerializeFMUstate, fmi2SetFMUstate and a few
-    fmi2DoStep(t, 1e-3). Any status is fine; a crash, a hang or a violated invariant is not.
+    changed, truncation, extension), then fmi2DeSerializeFMUstate, fmi2SetFMUstate (into the
+    same or a fresh instance) and a few fmi2DoStep(t, 1e-3). Any status is fine; a crash, a hang
+    or a violated invariant is not.
 ``mutate-rotor``
     ``--cases`` rotor files from the FMU's resources folder, mutated JSON-aware (numbers to 0,
     negative, 1e-300, 1e300, NaN; keys deleted or added; sections duplicated; huge arrays; wrong
     types; deep nesting) or byte-wise, set as ``rotor.file`` (absolute path), then initialization
-    (reading the calculated parameters in initialization mode) and a few steps.
+    (the calculated parameters read in initialization mode) and a few steps.
 
-Invariants checked in every child, for every call: the status is one of 0..5; a call returns
-within ``--timeout`` seconds; an fmi2GetReal (and fmi2GetRealStatus) that returns fmi2OK returns
-only finite numbers, an fmi2GetBoolean only 0 or 1, an fmi2GetString no NULL; no call writes past
-the n elements (or bytes) it was given; every non-OK status of a call on a live instance comes
-with at least one log message (unless the fuzzer itself switched that status category off with
-fmi2SetDebugLogging), and so does a failed fmi2Instantiate that was given a logger; every log
-message has a declared category, status 0..5, format "%s" and the componentEnvironment that was
-given; a state serialized a moment ago deserializes with fmi2OK; fmi2GetVersion is "2.0" and
-fmi2GetTypesPlatform "default".
+A mutation case is seeded by its number and runs ``--cases-per-child`` to a child.
+
+Invariants checked for every call: the status is one of 0..5; the call returns within
+``--timeout`` seconds; an fmi2GetReal or fmi2GetRealStatus that returns fmi2OK gives only finite
+numbers, an fmi2GetBoolean only 0 or 1, an fmi2GetString no NULL, an fmi2GetInteger of an
+enumeration one of its items; no call writes past the n elements (or bytes) it was given; every
+non-OK status of a call on a live instance comes with at least one log message (unless the
+fuzzer itself may have switched that status category off with fmi2SetDebugLogging), and so
+does a failed fmi2Instantiate that was given a logger; every log message has a declared
+category, a status of 0..5, the format "%s" and the componentEnvironment that was given; a
+state serialized a moment ago deserializes with fmi2OK, and a too small buffer is refused;
+fmi2GetVersion is "2.0" and fmi2GetTypesPlatform "default".
 
 Usage::
 
     .venv/bin/python scripts/fuzz_fmu.py                          # 3000 calls, seed 1
-    .venv/bin/python scripts/fuzz_fmu.py --calls 100000 --seed 7  # release soak
-    .venv/bin/python scripts/fuzz_fmu.py --mode mutate-state --cases 200
-    .venv/bin/python scripts/fuzz_fmu.py --mode mutate-rotor --cases 200 --json
-    .venv/bin/python scripts/fuzz_fmu.py --seed 1 --replay 4      # one child again, full call log
+    .venv/bin/python scripts/fuzz_fmu.py --calls 100000 --seed 7  # the release soak
+    .venv/bin/python scripts/fuzz_fmu.py --mode mutate-state --cases 2000
+    .venv/bin/python scripts/fuzz_fmu.py --mode mutate-rotor --cases 1000 --json
+    .venv/bin/python scripts/fuzz_fmu.py --seed 1 --replay 4      # child 4 again, its call log
+    .venv/bin/python scripts/fuzz_fmu.py --mode mutate-state --replay 240   # case 240 alone
 
 The report gives the calls made, the status counts per function, the slowest call of each
-function and every finding (crash, hang, invariant violation) with its child, the last calls
-before it, the child's stderr (e.g. Rust's "memory allocation of … bytes failed") and the command
-that replays it (``--replay K`` re-runs child K of the same seed and mode; the sequence depends
-only on the seed and the FMU's answers). The inputs of failed mutation cases (state bytes, rotor
-files) are kept in ``--artifacts`` (default: a new folder under /tmp). ``--json`` prints the
-report as JSON. The exit status is 0 when nothing was found, 1 on any crash, hang or violation,
-2 on a usage error (such as a missing FMU).
+function, the calls slower than ``--slow`` (listed, not a failure) and every finding (crash,
+hang, invariant violation) with its child, the last calls before it, the child's stderr (e.g.
+Rust's "memory allocation of ... bytes failed") and the command that replays it: ``--replay K``
+runs child K (or continuation K.P) of the same seed alone in mode calls, case K in the mutate
+modes; a call sequence depends only on the seed and the FMU's answers. The inputs of failed
+mutation cases (state bytes, rotor files) are kept in ``--artifacts`` (default: a new folder
+under /tmp). ``--json`` prints the report as JSON. The exit status is 0 when nothing was found,
+1 on any crash, hang or violation, 2 on a usage error such as a missing FMU.
 
-Cost: with a correct FMU the default run (3000 calls) takes about 10 s on 2 cores, each mutation
-mode about 0.1 s per case. For release checks run the soak ``--calls 100000`` (about 5 minutes on
-2 cores, ``--jobs`` children at a time) and 1000 cases of each mutation mode (about 2 minutes
-each). ``--timeout`` (default 10 s) bounds one FMI call: a child whose call takes longer is killed
-and reported as hung, and each hang costs that long. ``--memory-limit`` (default 4096 MiB) is the
-children's RLIMIT_AS.
+Cost, measured on 2 cores with an FMU that has no findings (commit 354aff8): the default run
+(3000 calls) takes about 1.5 s; the release soak ``--calls 100000`` about 45 s; ``--mode
+mutate-state --cases 1000`` about 30 s and ``--mode mutate-rotor --cases 1000`` about 20 s. For
+a release, run all three (about 2 minutes). Each hang adds ``--timeout`` (default 10 s: one call
+may take that long before its child is killed and the call reported as hung); a slow call that
+returns adds its own time. ``--memory-limit`` (default 4096 MiB) is the children's RLIMIT_AS,
+so that an allocation bomb fails fast instead of swapping.
 """
 
 from __future__ import annotations
@@ -70,6 +81,7 @@ from __future__ import annotations
 import argparse
 import concurrent.futures
 import ctypes
+import itertools
 import json
 import math
 import os
@@ -213,7 +225,6 @@ class Model:
     """What the fuzzers need from an unpacked FMU: the model description and the library."""
 
     def __init__(self, fmu_dir: Path):
-        self.dir = fmu_dir
         root = ET.parse(fmu_dir / "modelDescription.xml").getroot()
         self.guid = root.get("guid").encode()
         cs = root.find("CoSimulation")
@@ -285,9 +296,10 @@ HOT = {
     "contact.stiffness": (0.0, 1e300, 1e20),
     "modes.flexible": (0, 1, 3, -2, 56, 58, 1000, 2**31 - 1),
     "solver.method": (0, 4, -1, 2**31 - 1),
+    "solver.maxStepsPerCall": (0, -1, 1, 10, 10**7 + 1, 2**31 - 1),
 }
 HOT_REAL = ("solver.step", "solver.tolerance", "drop.time", "speed.initial", "contact.stiffness")
-HOT_INTEGER = ("modes.flexible", "solver.method")
+HOT_INTEGER = ("modes.flexible", "solver.method", "solver.maxStepsPerCall")
 STEPS_HOSTILE = (0.0, -0.0, -1e-3, 1e-12, 5e-324, 1e300, 1e30, 1e10, INF, -INF, NAN)
 ODD_BYTES = b"\xff\xfe\x01\x7f\x80%s%n\\'\""
 
@@ -311,45 +323,77 @@ def odd_paths(model: Model, work: Path) -> list[bytes]:
     ]
 
 
+@dataclass(frozen=True)
+class Shown:
+    """A C argument together with how the call log shows it."""
+
+    value: object
+    text: str
+
+
 def fmt(x) -> str:
     """An argument as it appears in a call log."""
+    if isinstance(x, Shown):
+        return x.text
     if x is None:
         return "NULL"
     if isinstance(x, float):
         return repr(x)
     if isinstance(x, bytes):
-        return repr(x if len(x) <= 60 else x[:40] + b"..." + b"(%d bytes)" % len(x))
+        return repr(x if len(x) <= 60 else x[:40] + b"...(%d bytes)" % len(x))
+    if isinstance(x, ctypes.Array):
+        return fmt(list(x))
     if isinstance(x, (list, tuple)):
         inner = ", ".join(fmt(e) for e in x[:8])
-        return f"[{inner}{', …' if len(x) > 8 else ''}]"
+        return f"[{inner}{', ...' if len(x) > 8 else ''}]"
     return str(x)
+
+
+GUARD = 4  # extra elements after every output array, checked for writes past n
+SENTINELS = {
+    c_double: -7.77e-77,
+    c_int: -123456789,
+    c_char_p: b"<sentinel>",
+    ctypes.c_ubyte: 0xA5,
+    c_size_t: 0x5A5A,
+}
+
+
+def array(ctype, values):
+    return (ctype * len(values))(*values)
+
+
+def out_array(ctype, n: int, text: str) -> Shown:
+    """An output array of n elements and GUARD more, all set to the sentinel of `ctype`."""
+    return Shown(array(ctype, [SENTINELS[ctype]] * (n + GUARD)), f"{text}[{n}]")
 
 
 # --------------------------------------------------------------------------------------------
 # Child side: one fuzz case in its own process
 # --------------------------------------------------------------------------------------------
 
-GUARD = 4  # extra elements after every output array, checked for writes past n
-SENTINEL_REAL = -7.77e-77
-SENTINEL_INT = -123456789
-SENTINEL_STR = b"<sentinel>"
-SENTINEL_BYTE = 0xA5
 ENV_TOKEN = 0x5EED  # componentEnvironment: the logger must get it back unchanged
+CTYPES = {"Real": c_double, "Integer": c_int, "Boolean": c_int, "String": c_char_p}
 
 
 class Instance:
     """The fuzzer's belief about one live instance."""
 
-    def __init__(self, ptr: int, label: str):
+    def __init__(self, ptr: int, label: str, logger: bool):
         self.ptr = ptr
         self.label = label
-        self.mode = "instantiated"  # instantiated init step failed terminated ?
+        self.logger = logger  # was given a logger callback
+        self.mode = "instantiated"  # instantiated init step failed terminated fatal ?
         self.t = 0.0
         self.start = 0.0
         self.stop: float | None = None
-        # Statuses whose log category is known to be on (cleared by the fuzzer's own
-        # fmi2SetDebugLogging calls that may switch them off).
-        self.trusted = set(STATUS_CATEGORY)
+        # Statuses whose log category is known to be on; the fuzzer's own fmi2SetDebugLogging
+        # calls that may switch one off remove it.
+        self.trusted = set(STATUS_CATEGORY) if logger else set()
+
+    @property
+    def c(self) -> Shown:
+        return Shown(self.ptr, self.label)
 
     def reset(self):
         self.mode, self.t, self.start, self.stop = "instantiated", 0.0, 0.0, None
@@ -364,29 +408,37 @@ class FmuState:
     mode: str
     t: float
 
+    @property
+    def s(self) -> Shown:
+        return Shown(self.ptr, self.label)
+
 
 @dataclass
 class Blob:
+    """A serialized state and the mode and time of the state it came from."""
+
     data: bytes
     mode: str
     t: float
 
 
 class Child:
-    """Runs FMI calls, logs each one to stdout (JSON lines) before and after it, and checks the
-    invariants. The parent reads the lines: a call without an answer is the one that hung or
-    crashed."""
+    """Runs FMI calls, writes each one to stdout (a JSON line) before and after it, and checks
+    the invariants. The parent reads the lines: a call without an answer is the one that hung
+    or crashed."""
 
     def __init__(self, spec: dict):
         self.spec = spec
-        self.rng = random.Random(f"{spec['seed']}:{spec['mode']}:{spec['index']}")
+        self.rng = random.Random(f"{spec['seed']}:{spec['mode']}:{spec['child']}")
         self.work = Path(spec["work"])
         self.model = Model(Path(spec["fmu_dir"]))
         self.lib = self.model.load()
         self.messages: list[str] = []
         self.log_problems: list[str] = []
         self.n = 0
-        self.labels: dict[int, str] = {}
+        self.violations = 0
+        self.labels: dict[int, str] = {}  # live handles as the call log shows them
+        self.serial = itertools.count(1)
         self.instances: list[Instance] = []
         self.states: list[FmuState] = []
         self.blobs: list[Blob] = []
@@ -404,9 +456,10 @@ class Child:
         sys.stdout.flush()
 
     def violation(self, fn: str, what: str):
+        self.violations += 1
         self.emit(ev="violation", i=self.n, fn=fn, what=what)
 
-    def _log(self, env, name, status, category, fmt_, message):
+    def _log(self, env, name, status, category, format_, message):
         cat = category.decode(errors="replace") if category is not None else None
         text = message.decode(errors="replace") if message is not None else None
         self.messages.append(f"[{cat}] {text}")
@@ -416,152 +469,142 @@ class Child:
             self.log_problems.append(f"logger got status {status}")
         if cat not in self.model.categories:
             self.log_problems.append(f"logger got undeclared category {cat!r}")
-        if fmt_ != b"%s":
-            self.log_problems.append(f"logger got format {fmt_!r}, not '%s'")
+        if format_ != b"%s":
+            self.log_problems.append(f"logger got format {format_!r}, not '%s'")
         if text is None:
             self.log_problems.append("logger got a NULL message")
 
     def callbacks(self, logger=True) -> CallbackFunctions:
         return CallbackFunctions(
-            self.logger if logger else LOGGER(),
-            self.calloc,
-            self.free,
-            STEP_FINISHED(),
-            ENV_TOKEN,
+            self.logger if logger else LOGGER(), self.calloc, self.free, STEP_FINISHED(), ENV_TOKEN
         )
 
-    def label(self, ptr) -> str:
-        if not ptr:
-            return "NULL"
-        if ptr == ctypes.addressof(self.foreign):
-            return "foreign"
-        return self.labels.get(ptr, hex(ptr))
+    @property
+    def foreign_ptr(self) -> Shown:
+        return Shown(ctypes.addressof(self.foreign), "foreign")
 
-    def call(self, fn: str, args: list, *cargs, inst: Instance | None = None, logs=True):
-        """Calls `fn` with the ctypes arguments `cargs`; `args` is how the log shows them.
-        `inst`: the live instance the call is on (None: NULL, foreign or none), whose non-OK
-        statuses must be logged. Returns the raw result."""
+    def call(self, fn: str, *args, inst: Instance | None = None):
+        """Calls `fn` with `args` (raw ctypes values or `Shown`). `inst`: the live instance
+        the call is on (None: NULL, foreign or no instance), whose non-OK statuses must come
+        with a log line. Returns the raw result."""
         self.n += 1
         self.messages, self.log_problems = [], []
-        text = ", ".join(a if isinstance(a, str) else fmt(a) for a in args)
-        self.emit(ev="call", i=self.n, fn=fn, args=text)
+        self.emit(ev="call", i=self.n, fn=fn, args=", ".join(fmt(a) for a in args))
         t0 = time.perf_counter()
-        result = getattr(self.lib, fn)(*cargs)
+        result = getattr(self.lib, fn)(*[a.value if isinstance(a, Shown) else a for a in args])
         dt = time.perf_counter() - t0
         restype = SIGNATURES[fn][0]
         if restype is STATUS:
             status = STATUS_NAMES[result] if 0 <= result <= 5 else f"invalid {result}"
-        elif restype is P:
-            status = "instance" if result else "NULL"
-        elif restype is c_char_p:
-            status = "string"
         else:
-            status = "void"
+            status = {P: "instance" if result else "NULL", c_char_p: "string"}.get(restype, "void")
+        # The message that says why (a status category's), for the call log.
+        why = [m for m in self.messages if m.startswith("[logStatus")] or self.messages[-1:]
         quiet = status in ("OK", "instance", "string", "void")
-        first = self.messages[0][:300] if self.messages and not quiet else None
-        self.emit(ev="ret", i=self.n, fn=fn, status=status, dt=round(dt, 6), log=first)
+        log = why[0][:300] if why and not quiet else None
+        self.emit(ev="ret", i=self.n, fn=fn, status=status, dt=round(dt, 6), log=log)
         for p in self.log_problems:
             self.violation(fn, p)
         if restype is STATUS:
             if not 0 <= result <= 5:
                 self.violation(fn, f"returned {result}, not an fmi2Status")
-            elif result != OK and inst is not None and result in inst.trusted and logs:
+            elif result != OK and inst is not None and result in inst.trusted:
                 if not self.messages:
                     self.violation(fn, f"returned fmi2{STATUS_NAMES[result]} without a log line")
         return result
 
+    def check_guard(self, fn: str, out: Shown, n: int):
+        """An output array of `out_array` must be untouched after its first n elements."""
+        if any(x != SENTINELS[out.value._type_] for x in out.value[n:]):
+            self.violation(fn, f"wrote past the {n} elements it was given")
+
+    def label(self, ptr: int, prefix: str) -> str:
+        """The call log's name of a live handle ("c3": an instance, "s4": a state)."""
+        if ptr not in self.labels:
+            self.labels[ptr] = f"{prefix}{next(self.serial)}"
+        return self.labels[ptr]
+
+    def new_state(self, ptr: int, mode: str, t: float) -> FmuState:
+        label = self.label(ptr, "s")
+        state = FmuState(ptr, label, mode, t)
+        self.states = [s for s in self.states if s.ptr != ptr] + [state]
+        return state
+
     # ---- building blocks shared by the modes
 
     def instantiate(
-        self,
-        name=b"fuzz",
-        kind=CO_SIMULATION,
-        guid=None,
-        resources=None,
-        callbacks=None,
-        visible=0,
-        logging_on=0,
-        args=None,
+        self, name=b"fuzz", kind=CO_SIMULATION, guid=None, uri=None, callbacks=None, logging_on=0
     ) -> Instance | None:
+        """fmi2Instantiate (`callbacks` "NULL": no struct at all)."""
         guid = self.model.guid if guid is None else guid
-        resources = self.model.resources.as_uri().encode() if resources is None else resources
+        uri = self.model.resources.as_uri().encode() if uri is None else uri
         cb = self.callbacks() if callbacks is None else callbacks
-        cb_ptr = None if cb == "NULL" else ctypes.pointer(cb)
-        shown = args or [name, kind, guid, resources, "functions", visible, logging_on]
-        ptr = self.call(
-            "fmi2Instantiate",
-            shown,
-            name,
-            kind,
-            guid,
-            resources,
-            cb_ptr,
-            visible,
-            logging_on,
-            logs=False,
-        )
-        gave_logger = cb != "NULL" and bool(cb.logger)
+        if cb == "NULL":
+            functions, gave_logger = Shown(None, "NULL"), False
+        else:
+            gave_logger = bool(cb.logger)
+            text = f"functions(logger={'yes' if gave_logger else 'NULL'})"
+            functions = Shown(ctypes.pointer(cb), text)
+        ptr = self.call("fmi2Instantiate", name, kind, guid, uri, functions, 0, logging_on)
         if not ptr:
             if gave_logger and not self.messages:
                 self.violation("fmi2Instantiate", "returned NULL without a log line")
             return None
-        inst = Instance(ptr, f"c{len(self.labels) + 1}")
-        if not gave_logger:
-            inst.trusted = set()
-        self.labels[ptr] = inst.label
+        inst = Instance(ptr, self.label(ptr, "c"), gave_logger)
         self.instances.append(inst)
         return inst
 
     def free_instance(self, inst: Instance):
-        self.call("fmi2FreeInstance", [inst.label], inst.ptr)
+        self.call("fmi2FreeInstance", inst.c)
         self.instances.remove(inst)
+        del self.labels[inst.ptr]  # the address may come back for a new instance
 
     def set_values(self, inst: Instance, access: str, pairs: list[tuple[int, object]]) -> int:
-        ctype = {"Real": c_double, "Integer": c_int, "Boolean": c_int, "String": c_char_p}[access]
-        vrs = (c_uint * len(pairs))(*[vr for vr, _ in pairs])
-        vals = (ctype * len(pairs))(*[x for _, x in pairs])
-        shown = [inst.label, [vr for vr, _ in pairs], len(pairs), [x for _, x in pairs]]
-        return self.call(f"fmi2Set{access}", shown, inst.ptr, vrs, len(pairs), vals, inst=inst)
-
-    def get_reals(
-        self, inst: Instance | None, ptr, vrs: list[int] | None, n: int, null_values=False
-    ) -> tuple[int, list[float]]:
-        """fmi2GetReal with guard elements; checks finiteness on OK and writes past n."""
-        vr_arr = None if vrs is None else (c_uint * len(vrs))(*vrs)
-        out = None if null_values else (c_double * (n + GUARD))(*[SENTINEL_REAL] * (n + GUARD))
-        shown = [self.label(ptr), vrs, n, "NULL" if null_values else f"double[{n}]"]
-        status = self.call("fmi2GetReal", shown, ptr, vr_arr, n, out, inst=inst)
-        if out is None:
-            return status, []
-        self.check_guard("fmi2GetReal", out, n, SENTINEL_REAL)
-        values = list(out[:n])
-        if status == OK:
-            bad = [(vr, x) for vr, x in zip(vrs or [], values) if not math.isfinite(x)]
-            if bad:
-                self.violation("fmi2GetReal", f"returned fmi2OK with non-finite values {bad[:4]}")
-        return status, values
-
-    def check_guard(self, fn: str, arr, n: int, sentinel):
-        if any(arr[k] != sentinel for k in range(n, n + GUARD)):
-            self.violation(fn, f"wrote past the {n} elements it was given")
-
-    def last_successful_time(self, inst: Instance) -> float | None:
-        out = (c_double * (1 + GUARD))(*[SENTINEL_REAL] * (1 + GUARD))
-        status = self.call(
-            "fmi2GetRealStatus",
-            [inst.label, "fmi2LastSuccessfulTime", "&t"],
-            inst.ptr,
-            LAST_SUCCESSFUL_TIME,
-            out,
+        vrs, values = [vr for vr, _ in pairs], [x for _, x in pairs]
+        return self.call(
+            f"fmi2Set{access}",
+            inst.c,
+            array(c_uint, vrs),
+            len(pairs),
+            array(CTYPES[access], values),
             inst=inst,
         )
-        self.check_guard("fmi2GetRealStatus", out, 1, SENTINEL_REAL)
+
+    def get_values(self, access: str, c: Shown | None, inst, vrs, n: int, null_values=False):
+        """fmi2Get<access> of `vrs` (None: NULL) with n passed; checks the output guard, and
+        on fmi2OK the values (finite Reals, Booleans 0 or 1, no NULL string). Returns (status,
+        values)."""
+        ctype = CTYPES[access]
+        fn = f"fmi2Get{access}"
+        out = None if null_values else out_array(ctype, n, access)
+        vr_arr = None if vrs is None else array(c_uint, vrs)
+        status = self.call(fn, c, vr_arr, n, out, inst=inst)
+        if out is None:
+            return status, []
+        self.check_guard(fn, out, n)
+        values = list(out.value[:n])
+        if status == OK:
+            if access == "Real" and not all(map(math.isfinite, values)):
+                bad = [(vr, x) for vr, x in zip(vrs or [], values) if not math.isfinite(x)]
+                self.violation(fn, f"returned fmi2OK with non-finite values {bad[:4]}")
+            if access == "Boolean" and any(x not in (0, 1) for x in values):
+                self.violation(fn, f"returned fmi2OK with Booleans {values[:8]}")
+            if access == "String" and None in values:
+                self.violation(fn, "returned fmi2OK with a NULL string")
+        return status, values
+
+    def last_successful_time(self, inst: Instance) -> float | None:
+        out = out_array(c_double, 1, "&t")
+        kind = Shown(LAST_SUCCESSFUL_TIME, "fmi2LastSuccessfulTime")
+        status = self.call("fmi2GetRealStatus", inst.c, kind, out, inst=inst)
+        self.check_guard("fmi2GetRealStatus", out, 1)
         if status != OK:
             return None
-        if not math.isfinite(out[0]):
-            self.violation("fmi2GetRealStatus", f"returned fmi2OK with time {out[0]}")
+        t = out.value[0]
+        if not math.isfinite(t):
+            self.violation("fmi2GetRealStatus", f"returned fmi2OK with time {t}")
             return None
-        return out[0]
+        return t
 
     def sync_time(self, inst: Instance):
         """Asks the FMU for its time after a call that may have moved it."""
@@ -570,89 +613,63 @@ class Child:
             if t is not None:
                 inst.t = t
 
-    def get_state(self, inst: Instance, slot: c_void_p | None = None) -> FmuState | None:
-        slot = c_void_p(None) if slot is None else slot
-        old = slot.value
-        status = self.call(
-            "fmi2GetFMUstate",
-            [inst.label, f"&{self.label(old)}"],
-            inst.ptr,
-            ctypes.byref(slot),
-            inst=inst,
-        )
+    def get_state(self, inst: Instance, reuse: FmuState | None = None) -> FmuState | None:
+        """fmi2GetFMUstate into a new slot, or into `reuse` (which the FMU may overwrite)."""
+        slot = c_void_p(reuse.ptr if reuse else None)
+        text = f"&{reuse.label}" if reuse else "&(NULL)"
+        status = self.call("fmi2GetFMUstate", inst.c, Shown(ctypes.byref(slot), text), inst=inst)
+        if reuse is not None and slot.value != reuse.ptr:
+            self.states.remove(reuse)  # replaced: the old pointer is no longer known to live
         if status != OK or not slot.value:
             return None
-        for s in [s for s in self.states if s.ptr in (old, slot.value)]:
-            self.states.remove(s)
-        label = self.labels.get(slot.value) if slot.value == old else None
-        label = label or f"s{len(self.labels) + 1}"
-        self.labels[slot.value] = label
-        state = FmuState(slot.value, label, inst.mode, inst.t)
-        self.states.append(state)
-        return state
+        return self.new_state(slot.value, inst.mode, inst.t)
 
     def serialize(self, inst: Instance, state: FmuState, short=0) -> bytes | None:
-        size = (c_size_t * (1 + GUARD))(*[0x5A5A] * (1 + GUARD))
-        st = self.call(
-            "fmi2SerializedFMUstateSize",
-            [inst.label, state.label, "&size"],
-            inst.ptr,
-            state.ptr,
-            size,
-            inst=inst,
-        )
-        self.check_guard("fmi2SerializedFMUstateSize", size, 1, 0x5A5A)
+        """fmi2SerializedFMUstateSize, then fmi2SerializeFMUstate into a buffer `short` bytes
+        smaller than that size (which must be refused)."""
+        size = out_array(c_size_t, 1, "&size")
+        st = self.call("fmi2SerializedFMUstateSize", inst.c, state.s, size, inst=inst)
+        self.check_guard("fmi2SerializedFMUstateSize", size, 1)
         if st != OK:
             return None
-        need = size[0]
+        need = size.value[0]
         if not 0 < need < 1 << 30:
             self.violation("fmi2SerializedFMUstateSize", f"returned fmi2OK with size {need}")
             return None
         n = need - short
-        buf = (ctypes.c_ubyte * (n + GUARD))(*[SENTINEL_BYTE] * (n + GUARD))
-        st = self.call(
-            "fmi2SerializeFMUstate",
-            [inst.label, state.label, f"byte[{n}]", n],
-            inst.ptr,
-            state.ptr,
-            buf,
-            n,
-            inst=inst,
-        )
-        self.check_guard("fmi2SerializeFMUstate", buf, n, SENTINEL_BYTE)
+        buf = out_array(ctypes.c_ubyte, n, "byte")
+        st = self.call("fmi2SerializeFMUstate", inst.c, state.s, buf, n, inst=inst)
+        self.check_guard("fmi2SerializeFMUstate", buf, n)
         if st != OK:
             return None
         if short:
             self.violation("fmi2SerializeFMUstate", f"returned fmi2OK for {n} < {need} bytes")
             return None
-        data = bytes(buf[:n])
+        data = bytes(buf.value[:n])
         self.blobs.append(Blob(data, state.mode, state.t))
         return data
 
     def deserialize(
-        self, inst: Instance, data: bytes | None, size: int, mode="?", t=NAN, shown="bytes"
+        self, inst, data: bytes | None, size: int, text: str, mode="?", t=NAN, c=None
     ) -> FmuState | None:
+        """fmi2DeSerializeFMUstate of `data` (None: NULL) with `size` passed (≤ len(data))."""
         slot = c_void_p(None)
         buf = None if data is None else ctypes.create_string_buffer(data, len(data))
+        c = inst.c if c is None else c
         st = self.call(
             "fmi2DeSerializeFMUstate",
-            [inst.label, shown, size, "&s"],
-            inst.ptr,
-            buf,
+            c,
+            Shown(buf, text),
             size,
-            ctypes.byref(slot),
+            Shown(ctypes.byref(slot), "&s"),
             inst=inst,
         )
         if st != OK or not slot.value:
             return None
-        label = f"s{len(self.labels) + 1}"
-        self.labels[slot.value] = label
-        state = FmuState(slot.value, label, mode, t)
-        self.states.append(state)
-        return state
+        return self.new_state(slot.value, mode, t)
 
     def set_state(self, inst: Instance, state: FmuState) -> int:
-        st = self.call("fmi2SetFMUstate", [inst.label, state.label], inst.ptr, state.ptr, inst=inst)
+        st = self.call("fmi2SetFMUstate", inst.c, state.s, inst=inst)
         if st == OK:
             inst.mode, inst.t = state.mode, state.t
             self.sync_time(inst)
@@ -661,50 +678,32 @@ class Child:
     def free_state(self, inst: Instance, state: FmuState) -> int:
         slot = c_void_p(state.ptr)
         st = self.call(
-            "fmi2FreeFMUstate",
-            [inst.label, f"&{state.label}"],
-            inst.ptr,
-            ctypes.byref(slot),
-            inst=inst,
+            "fmi2FreeFMUstate", inst.c, Shown(ctypes.byref(slot), f"&{state.label}"), inst=inst
         )
         if st == OK:
             self.states.remove(state)
+            del self.labels[state.ptr]  # the address may come back
         return st
 
     def do_step(self, inst: Instance, t: float, h: float, no_prior=0) -> int:
-        st = self.call(
-            "fmi2DoStep", [inst.label, t, h, no_prior], inst.ptr, t, h, no_prior, inst=inst
-        )
+        st = self.call("fmi2DoStep", inst.c, t, h, no_prior, inst=inst)
         if st == OK:
             inst.mode = "step"
             inst.t = t + h if inst.stop is None else min(t + h, inst.stop)
-        elif st == DISCARD:
-            inst.mode = "failed"
-            self.sync_time(inst)
         elif st == FATAL:
             inst.mode = "fatal"
         else:
-            inst.mode = "?"
+            inst.mode = "failed" if st == DISCARD else "?"
             self.sync_time(inst)
         return st
 
     def simple(self, fn: str, inst: Instance) -> int:
-        return self.call(fn, [inst.label], inst.ptr, inst=inst)
+        return self.call(fn, inst.c, inst=inst)
 
-    def initialize(self, inst: Instance, start=0.0, stop: float | None = None) -> bool:
-        """Setup, enter and exit initialization; True if the instance is at step complete."""
-        self.call(
-            "fmi2SetupExperiment",
-            [inst.label, 0, 0.0, start, int(stop is not None), stop or 0.0],
-            inst.ptr,
-            0,
-            0.0,
-            start,
-            int(stop is not None),
-            stop or 0.0,
-            inst=inst,
-        )
-        inst.start, inst.stop, inst.t = start, stop, start
+    def initialize(self, inst: Instance) -> bool:
+        """Setup (start 0, no stop time), enter and exit initialization; True if the instance
+        is then at step complete."""
+        self.call("fmi2SetupExperiment", inst.c, 0, 0.0, 0.0, 0, 0.0, inst=inst)
         if self.simple("fmi2EnterInitializationMode", inst) != OK:
             return False
         inst.mode = "init"
@@ -719,14 +718,14 @@ class Child:
 
     def step_a_few(self, inst: Instance, n: int, h=1e-3):
         """n steps from the FMU's own time (any status is fine), reading every Real output."""
-        t = self.last_successful_time(inst)
         for _ in range(n):
-            if t is None or inst.mode == "fatal":
-                return
-            self.do_step(inst, t, h)
-            outs = self.outputs()
-            self.get_reals(inst, inst.ptr, outs, len(outs))
             t = self.last_successful_time(inst)
+            if t is None:
+                return
+            if self.do_step(inst, t, h) == FATAL:
+                return
+            outs = self.outputs()
+            self.get_values("Real", inst.c, inst, outs, len(outs))
 
     def self_test(self, what: str):
         """Deliberate failures that the parent must report (tests of the fuzzer itself)."""
@@ -791,10 +790,13 @@ MAX_INSTANCES = 3
 
 
 class CallFuzzer(Child):
-    def run(self, budget: int):
+    """Mode calls: `spec["calls"]` random calls; each function has an f_<name> method that
+    draws its arguments and calls it."""
+
+    def run(self):
         rng = self.rng
-        while self.n < budget:
-            if self.spec.get("self_test") and self.n >= 3:
+        while self.n < self.spec["calls"]:
+            if self.spec["self_test"] and self.n >= 3:
                 self.self_test(self.spec["self_test"])
                 self.spec["self_test"] = None
             inst = self.instances[-1] if self.instances else None
@@ -809,19 +811,27 @@ class CallFuzzer(Child):
                 fn = "fmi2FreeInstance"
             getattr(self, "f_" + fn[4:])()
             if len(self.instances) > 1 and rng.random() < 0.05:
-                self.instances.append(self.instances.pop(0))  # switch the current instance
+                self.instances.append(self.instances.pop(0))  # another current instance
 
     # ---- argument pickers
 
-    def component(self) -> tuple[int | None, Instance | None]:
+    def component(self) -> tuple[Shown, Instance | None]:
         """The instance to call: mostly the current one, sometimes NULL or a foreign pointer."""
         r = self.rng.random()
         if r < 0.04 or not self.instances:
-            return None, None
+            return Shown(None, "NULL"), None
         if r < 0.08:
-            return ctypes.addressof(self.foreign), None
+            return self.foreign_ptr, None
         inst = self.instances[-1]
-        return inst.ptr, inst
+        return inst.c, inst
+
+    def pick_state(self) -> tuple[Shown, FmuState | None]:
+        """A live state, mostly; sometimes NULL or a foreign pointer."""
+        r = self.rng.random()
+        if self.states and r < 0.85:
+            s = self.rng.choice(self.states)
+            return s.s, s
+        return (Shown(None, "NULL"), None) if r < 0.93 else (self.foreign_ptr, None)
 
     def real_value(self, v: Variable | None) -> float:
         rng = self.rng
@@ -850,15 +860,12 @@ class CallFuzzer(Child):
             return rng.choice(v.items)
         if v.name == "modes.flexible":
             return rng.choice((2, 4, 8, 16, 32))
-        lo, hi = v.min if v.min is not None else 0, v.max if v.max is not None else 10
-        return rng.randint(lo, hi)
-
-    def boolean_value(self) -> int:
-        return (
-            self.rng.choice((0, 1))
-            if self.rng.random() < 0.8
-            else self.rng.choice(HOSTILE_BOOLEANS)
-        )
+        # In range, and not above the start value: a larger budget or count is valid, but may
+        # make a correct FMU slow, which is not what this fuzzer looks for.
+        hi = v.max if v.max is not None else 10
+        if isinstance(v.start, int):
+            hi = min(hi, max(v.start, 10))
+        return rng.randint(v.min or 0, hi)
 
     def string_value(self, v: Variable | None) -> bytes | None:
         rng = self.rng
@@ -873,33 +880,33 @@ class CallFuzzer(Child):
         return rng.choice(odd_paths(self.model, self.work))
 
     def value(self, access: str, v: Variable | None):
+        """A value for a set call of `access` (v: the variable if it is of that type)."""
         if access == "Real":
             return self.real_value(v)
         if access == "Integer":
             return self.integer_value(v)
         if access == "Boolean":
-            return self.boolean_value()
+            return self.rng.choice((0, 1) if self.rng.random() < 0.8 else HOSTILE_BOOLEANS)
         return self.string_value(v)
 
     def pick_variables(self, access: str, setting: bool) -> list[Variable | int]:
         """Variables for a get/set call of `access`: mostly of that type (settable ones when
-        setting), sometimes of another type or unknown value references (returned as ints)."""
+        setting, often the HOT ones), sometimes of another type, or unknown value references
+        (ints)."""
         rng = self.rng
         own = self.model.by_access[access]
+        settable = [v for v in own if v.settable]
+        hot = {"Real": HOT_REAL, "Integer": HOT_INTEGER}.get(access, ()) if setting else ()
+        hot = [h for h in hot if h in self.model.by_name]  # variables of this FMU version
         n = rng.choices((0, 1, 2, 4, len(own)), (0.08, 0.6, 0.17, 0.1, 0.05))[0]
         picked = []
         for _ in range(n):
             r = rng.random()
             if r < 0.8:
-                pool = [v for v in own if v.settable] if setting and rng.random() < 0.85 else own
-                hot = [
-                    self.model.by_name[h]
-                    for h in (
-                        HOT_REAL if access == "Real" else HOT_INTEGER if access == "Integer" else ()
-                    )
-                    if setting
-                ]
-                picked.append(rng.choice(hot) if hot and rng.random() < 0.25 else rng.choice(pool))
+                if hot and rng.random() < 0.25:
+                    picked.append(self.model.by_name[rng.choice(hot)])
+                else:
+                    picked.append(rng.choice(settable if setting and r < 0.7 else own))
             elif r < 0.9:
                 picked.append(rng.choice(self.model.variables))
             else:
@@ -924,47 +931,38 @@ class CallFuzzer(Child):
     # ---- the 34 functions
 
     def f_GetTypesPlatform(self):
-        s = self.call("fmi2GetTypesPlatform", [])
+        s = self.call("fmi2GetTypesPlatform")
         if s != b"default":
             self.violation("fmi2GetTypesPlatform", f"returned {s!r}")
 
     def f_GetVersion(self):
-        s = self.call("fmi2GetVersion", [])
+        s = self.call("fmi2GetVersion")
         if s != b"2.0":
             self.violation("fmi2GetVersion", f"returned {s!r}")
 
     def f_SetDebugLogging(self):
         rng = self.rng
-        ptr, inst = self.component()
+        c, inst = self.component()
         on = rng.choice((0, 1, 1, 2, -1))
-        names = sorted(self.model.categories)
-        cats = [rng.choice(names + ["logAll"]) for _ in range(rng.choice((0, 0, 1, 2, 3)))]
+        names = sorted(self.model.categories) + ["logAll"]
+        cats = [rng.choice(names).encode() for _ in range(rng.choice((0, 0, 1, 2, 3)))]
         if rng.random() < 0.2:
             cats.append(rng.choice([None, b"", b"logBogus", ODD_BYTES]))
-        cats = [c.encode() if isinstance(c, str) else c for c in cats]
-        null_array = rng.random() < 0.05
-        arr = None if null_array else (c_char_p * max(len(cats), 1))(*cats)
-        n = max(len(cats), 1) if null_array else len(cats)
-        if inst is not None:
-            # Conservative belief: every status category this call may switch off is no
-            # longer trusted; one it switches on is trusted again only if the call succeeds.
-            hits = {
-                s
-                for s, c in STATUS_CATEGORY.items()
-                if not cats or c.encode() in cats or b"logAll" in cats
-            }
-            if not on:
-                inst.trusted -= hits
-        st = self.call(
-            "fmi2SetDebugLogging",
-            [self.label(ptr), on, n, "NULL" if null_array else cats],
-            ptr,
-            on,
-            n,
-            arr,
-            inst=inst,
-        )
-        if inst is not None and on and st == OK and not null_array:
+        if rng.random() < 0.05:
+            arr, n = Shown(None, "NULL"), max(len(cats), 1)
+        else:
+            arr, n = array(c_char_p, cats or [None]), len(cats)
+        # Conservative belief: a status category this call may switch off is no longer
+        # trusted; one it switches on is trusted again only if the call succeeds.
+        hits = {
+            s
+            for s, name in STATUS_CATEGORY.items()
+            if not cats or name.encode() in cats or b"logAll" in cats
+        }
+        if inst is not None and not on:
+            inst.trusted -= hits
+        st = self.call("fmi2SetDebugLogging", c, on, n, arr, inst=inst)
+        if inst is not None and inst.logger and on and st == OK and not isinstance(arr, Shown):
             inst.trusted |= hits
 
     def f_Instantiate(self):
@@ -975,45 +973,36 @@ class CallFuzzer(Child):
             return rng.choice(odd) if hostile and rng.random() < 0.4 else valid
 
         res = self.model.resources
-        name = pick(b"fuzz", (None, b"", ODD_BYTES, b"n" * 10000))
-        kind = pick(CO_SIMULATION, (0, 2, -1))
-        guid = pick(self.model.guid, (None, b"", b"{wrong}", self.model.guid + b" "))
-        uri = pick(
-            rng.choice((res.as_uri(), f"file:{res}", f"file://localhost{res}")).encode(),
-            (
-                None,
-                b"",
-                b"file:///nonexistent/",
-                res.as_uri().encode().replace(b"/", b"%252F"),
-                b"http://example.com/",
-                b"file://\xff",
-                b"resources",
-            ),
+        uris = (res.as_uri(), f"file:{res}", f"file://localhost{res}")
+        odd_uris = (
+            None,
+            b"",
+            b"file:///nonexistent/",
+            res.as_uri().encode().replace(b"/", b"%252F"),
+            b"http://example.com/",
+            b"file://\xff",
+            b"resources",
         )
-        logger = not (hostile and rng.random() < 0.1)
-        cb = "NULL" if hostile and rng.random() < 0.1 else self.callbacks(logger)
-        logging_on = rng.choice((0, 1, 2))
-        shown = [
-            name,
-            kind,
-            guid,
-            uri,
-            "NULL" if cb == "NULL" else f"functions(logger={'yes' if logger else 'NULL'})",
-            0,
-            logging_on,
-        ]
-        self.instantiate(name, kind, guid, uri, cb, 0, logging_on, args=shown)
+        no_struct = hostile and rng.random() < 0.1
+        self.instantiate(
+            name=pick(b"fuzz", (None, b"", ODD_BYTES, b"n" * 10000)),
+            kind=pick(CO_SIMULATION, (0, 2, -1)),
+            guid=pick(self.model.guid, (None, b"", b"{wrong}", self.model.guid + b" ")),
+            uri=pick(rng.choice(uris).encode(), odd_uris),
+            callbacks="NULL" if no_struct else self.callbacks(not (hostile and rng.random() < 0.1)),
+            logging_on=rng.choice((0, 1, 2)),
+        )
 
     def f_FreeInstance(self):
-        ptr, inst = self.component()
+        c, inst = self.component()
         if inst is None:
-            self.call("fmi2FreeInstance", [self.label(ptr)], ptr)
+            self.call("fmi2FreeInstance", c)
         else:
             self.free_instance(inst)
 
     def f_SetupExperiment(self):
         rng = self.rng
-        ptr, inst = self.component()
+        c, inst = self.component()
         hostile = rng.random() < 0.3
         tol_defined = rng.choice((0, 1))
         tol = rng.choice((1e-6, 1e-4, 0.0, -1.0, NAN, INF, 1e-300)) if hostile else 1e-6
@@ -1023,20 +1012,21 @@ class CallFuzzer(Child):
             stop = rng.choice((start, start - 1.0, NAN, INF, 1e300, start + 1e-3))
         else:
             stop = start + rng.uniform(0.002, 0.05)
-        args = [tol_defined, tol, start, stop_defined, stop]
-        st = self.call("fmi2SetupExperiment", [self.label(ptr), *args], ptr, *args, inst=inst)
+        st = self.call(
+            "fmi2SetupExperiment", c, tol_defined, tol, start, stop_defined, stop, inst=inst
+        )
         if inst is not None and st == OK:
             inst.start, inst.t = start, start
             inst.stop = stop if stop_defined else None
 
     def f_EnterInitializationMode(self):
-        ptr, inst = self.component()
-        if self.call("fmi2EnterInitializationMode", [self.label(ptr)], ptr, inst=inst) == OK:
+        c, inst = self.component()
+        if self.call("fmi2EnterInitializationMode", c, inst=inst) == OK and inst:
             inst.mode = "init"
 
     def f_ExitInitializationMode(self):
-        ptr, inst = self.component()
-        st = self.call("fmi2ExitInitializationMode", [self.label(ptr)], ptr, inst=inst)
+        c, inst = self.component()
+        st = self.call("fmi2ExitInitializationMode", c, inst=inst)
         if inst is not None:
             if st == OK:
                 inst.mode, inst.t = "step", inst.start
@@ -1044,43 +1034,24 @@ class CallFuzzer(Child):
                 inst.mode = "?"
 
     def f_Terminate(self):
-        ptr, inst = self.component()
-        if self.call("fmi2Terminate", [self.label(ptr)], ptr, inst=inst) == OK:
+        c, inst = self.component()
+        if self.call("fmi2Terminate", c, inst=inst) == OK and inst:
             inst.mode = "terminated"
 
     def f_Reset(self):
-        ptr, inst = self.component()
-        if self.call("fmi2Reset", [self.label(ptr)], ptr, inst=inst) == OK:
+        c, inst = self.component()
+        if self.call("fmi2Reset", c, inst=inst) == OK and inst:
             inst.reset()
 
     def _get(self, access: str):
-        ptr, inst = self.component()
+        c, inst = self.component()
         picked, null_vr, null_val, n = self.operands(access, setting=False)
         vrs = [v.vr if isinstance(v, Variable) else v for v in picked]
-        vrs_arg = None if null_vr else vrs
-        if access == "Real":
-            self.get_reals(inst, ptr, vrs_arg, n, null_values=null_val)
-            return
-        ctype, sentinel = (c_char_p, SENTINEL_STR) if access == "String" else (c_int, SENTINEL_INT)
-        out = None if null_val else (ctype * (n + GUARD))(*[sentinel] * (n + GUARD))
-        vr_arr = None if null_vr else (c_uint * len(vrs))(*vrs)
-        fn = f"fmi2Get{access}"
-        shown = [self.label(ptr), vrs_arg, n, "NULL" if null_val else f"{access}[{n}]"]
-        st = self.call(fn, shown, ptr, vr_arr, n, out, inst=inst)
-        if out is None:
-            return
-        self.check_guard(fn, out, n, sentinel)
-        if st != OK:
-            return
-        values = list(out[:n])
-        if access == "String" and None in values:
-            self.violation(fn, "returned fmi2OK with a NULL string")
-        if access == "Boolean" and any(x not in (0, 1) for x in values):
-            self.violation(fn, f"returned fmi2OK with Booleans {values}")
-        if access == "Integer":
+        st, values = self.get_values(access, c, inst, None if null_vr else vrs, n, null_val)
+        if st == OK and access == "Integer":
             for v, x in zip(picked, values):
                 if isinstance(v, Variable) and v.items and x not in v.items:
-                    self.violation(fn, f"'{v.name}' = {x} is not one of its items {v.items}")
+                    self.violation("fmi2GetInteger", f"'{v.name}' = {x}, not one of {v.items}")
 
     def f_GetReal(self):
         self._get("Real")
@@ -1095,15 +1066,16 @@ class CallFuzzer(Child):
         self._get("String")
 
     def _set(self, access: str):
-        ptr, inst = self.component()
+        c, inst = self.component()
         picked, null_vr, null_val, n = self.operands(access, setting=True)
         vrs = [v.vr if isinstance(v, Variable) else v for v in picked]
-        values = [self.value(access, v if isinstance(v, Variable) else None) for v in picked]
-        ctype = {"Real": c_double, "Integer": c_int, "Boolean": c_int, "String": c_char_p}[access]
-        vr_arr = None if null_vr else (c_uint * len(vrs))(*vrs)
-        val_arr = None if null_val else (ctype * len(values))(*values)
-        shown = [self.label(ptr), None if null_vr else vrs, n, None if null_val else values]
-        self.call(f"fmi2Set{access}", shown, ptr, vr_arr, n, val_arr, inst=inst)
+        values = [
+            self.value(access, v if isinstance(v, Variable) and v.access == access else None)
+            for v in picked
+        ]
+        vr_arr = None if null_vr else array(c_uint, vrs)
+        val_arr = None if null_val else array(CTYPES[access], values)
+        self.call(f"fmi2Set{access}", c, vr_arr, n, val_arr, inst=inst)
 
     def f_SetReal(self):
         self._set("Real")
@@ -1119,180 +1091,116 @@ class CallFuzzer(Child):
 
     def f_GetFMUstate(self):
         rng = self.rng
-        ptr, inst = self.component()
+        c, inst = self.component()
         r = rng.random()
         if inst is not None and r < 0.85:
-            reuse = self.states and r < 0.2
-            self.get_state(inst, c_void_p(rng.choice(self.states).ptr) if reuse else None)
+            reuse = rng.choice(self.states) if self.states and r < 0.2 else None
+            self.get_state(inst, reuse)
         elif r < 0.93:
-            self.call("fmi2GetFMUstate", [self.label(ptr), "NULL"], ptr, None, inst=inst)
+            self.call("fmi2GetFMUstate", c, None, inst=inst)
         else:
             slot = c_void_p(ctypes.addressof(self.foreign))
-            st = self.call(
-                "fmi2GetFMUstate", [self.label(ptr), "&foreign"], ptr, ctypes.byref(slot), inst=inst
-            )
-            if st == OK and slot.value and slot.value != ctypes.addressof(self.foreign):
-                label = f"s{len(self.labels) + 1}"
-                self.labels[slot.value] = label
-                self.states.append(FmuState(slot.value, label, inst.mode if inst else "?", NAN))
-
-    def pick_state(self) -> tuple[int | None, FmuState | None]:
-        r = self.rng.random()
-        if self.states and r < 0.85:
-            s = self.rng.choice(self.states)
-            return s.ptr, s
-        return (None, None) if r < 0.93 else (ctypes.addressof(self.foreign), None)
+            st = self.call("fmi2GetFMUstate", c, Shown(ctypes.byref(slot), "&foreign"), inst=inst)
+            if st == OK and slot.value not in (None, ctypes.addressof(self.foreign)):
+                self.new_state(slot.value, inst.mode if inst else "?", NAN)
 
     def f_SetFMUstate(self):
-        ptr, inst = self.component()
-        sptr, state = self.pick_state()
+        c, inst = self.component()
+        s, state = self.pick_state()
         if inst is not None and state is not None:
             self.set_state(inst, state)
         else:
-            self.call("fmi2SetFMUstate", [self.label(ptr), self.label(sptr)], ptr, sptr, inst=inst)
+            self.call("fmi2SetFMUstate", c, s, inst=inst)
 
     def f_FreeFMUstate(self):
-        ptr, inst = self.component()
-        sptr, state = self.pick_state()
+        c, inst = self.component()
+        s, state = self.pick_state()
         if inst is not None and state is not None:
             self.free_state(inst, state)
         elif self.rng.random() < 0.5:
-            self.call("fmi2FreeFMUstate", [self.label(ptr), "NULL"], ptr, None, inst=inst)
+            self.call("fmi2FreeFMUstate", c, None, inst=inst)
         else:
-            slot = c_void_p(sptr)
-            self.call(
-                "fmi2FreeFMUstate",
-                [self.label(ptr), f"&{self.label(sptr)}"],
-                ptr,
-                ctypes.byref(slot),
-                inst=inst,
-            )
+            slot = c_void_p(s.value)
+            self.call("fmi2FreeFMUstate", c, Shown(ctypes.byref(slot), f"&{s.text}"), inst=inst)
 
     def f_SerializedFMUstateSize(self):
-        ptr, inst = self.component()
-        sptr, _ = self.pick_state()
-        size = None if self.rng.random() < 0.1 else (c_size_t * 1)()
-        self.call(
-            "fmi2SerializedFMUstateSize",
-            [self.label(ptr), self.label(sptr), "NULL" if size is None else "&size"],
-            ptr,
-            sptr,
-            size,
-            inst=inst,
-        )
+        c, inst = self.component()
+        s, _ = self.pick_state()
+        size = None if self.rng.random() < 0.1 else out_array(c_size_t, 1, "&size")
+        self.call("fmi2SerializedFMUstateSize", c, s, size, inst=inst)
+        if size is not None:
+            self.check_guard("fmi2SerializedFMUstateSize", size, 1)
 
     def f_SerializeFMUstate(self):
         rng = self.rng
-        ptr, inst = self.component()
-        sptr, state = self.pick_state()
+        c, inst = self.component()
+        s, state = self.pick_state()
         if inst is not None and state is not None and rng.random() < 0.85:
-            short = rng.choice((0, 0, 0, 0, 1, 8))
-            data = self.serialize(inst, state, short=short)
+            data = self.serialize(inst, state, short=rng.choice((0, 0, 0, 0, 1, 8)))
             if data is not None and rng.random() < 0.5:
-                back = self.deserialize(
-                    inst,
-                    data,
-                    len(data),
-                    state.mode,
-                    state.t,
-                    shown=f"bytes[{len(data)}] (just serialized)",
-                )
-                if back is None:
+                text = f"bytes[{len(data)}] (just serialized)"
+                if self.deserialize(inst, data, len(data), text, state.mode, state.t) is None:
                     self.violation("fmi2DeSerializeFMUstate", "rejected a state just serialized")
         else:
             n = rng.choice((0, 16, 1 << 20))
-            buf = None if rng.random() < 0.5 else (ctypes.c_ubyte * max(n, 1))()
-            self.call(
-                "fmi2SerializeFMUstate",
-                [self.label(ptr), self.label(sptr), "NULL" if buf is None else f"byte[{n}]", n],
-                ptr,
-                sptr,
-                buf,
-                n,
-                inst=inst,
-            )
+            buf = None if rng.random() < 0.5 else out_array(ctypes.c_ubyte, n, "byte")
+            self.call("fmi2SerializeFMUstate", c, s, buf, n, inst=inst)
+            if buf is not None:
+                self.check_guard("fmi2SerializeFMUstate", buf, n)
 
     def f_DeSerializeFMUstate(self):
         rng = self.rng
-        ptr, inst = self.component()
+        c, inst = self.component()
         r = rng.random()
         if inst is None or r < 0.1:
-            slot = None if rng.random() < 0.3 else c_void_p(None)
             data = rng.randbytes(64)
-            self.call(
-                "fmi2DeSerializeFMUstate",
-                [self.label(ptr), "bytes[64]", 64, "NULL" if slot is None else "&s"],
-                ptr,
-                data,
-                64,
-                None if slot is None else ctypes.byref(slot),
-                inst=inst,
-            )
-            if slot is not None and slot.value:
-                self.labels[slot.value] = f"s{len(self.labels) + 1}"
-                self.states.append(FmuState(slot.value, self.labels[slot.value], "?", NAN))
-            return
-        if self.blobs and r < 0.75:
+            if rng.random() < 0.3:
+                self.call("fmi2DeSerializeFMUstate", c, data, 64, None, inst=inst)
+            else:
+                self.deserialize(inst, data, 64, "garbage[64]", c=c)
+        elif self.blobs and r < 0.75:
             blob = rng.choice(self.blobs)
             if rng.random() < 0.5:
                 data, desc = mutate_state(rng, blob.data)
-                self.deserialize(inst, data, len(data), shown=f"mutated({'; '.join(desc)})")
+                self.deserialize(inst, data, len(data), f"mutated({'; '.join(desc)})")
             else:
                 n = rng.choice((len(blob.data), len(blob.data) - 1, 0, len(blob.data) // 2))
-                self.deserialize(
-                    inst,
-                    blob.data,
-                    n,
-                    blob.mode if n == len(blob.data) else "?",
-                    blob.t,
-                    shown=f"bytes[{len(blob.data)}]",
-                )
+                whole = n == len(blob.data)
+                text = f"bytes[{len(blob.data)}]"
+                self.deserialize(inst, blob.data, n, text, blob.mode if whole else "?", blob.t)
         elif r < 0.85:
-            self.deserialize(inst, None, rng.choice((1, 2**40)), shown="NULL")
+            self.deserialize(inst, None, rng.choice((1, 2**40)), "NULL")
         else:
             data = rng.randbytes(rng.choice((0, 7, 20, 100, 2000)))
             data = data if rng.random() < 0.5 else b"RDFMUST\0" + data
-            self.deserialize(inst, data, len(data), shown=f"garbage[{len(data)}]")
+            self.deserialize(inst, data, len(data), f"garbage[{len(data)}]")
 
     def f_GetDirectionalDerivative(self):
-        ptr, inst = self.component()
-        reals = self.model.by_access["Real"]
-        u = [self.rng.choice(reals).vr for _ in range(2)]
-        z = [self.rng.choice(reals).vr for _ in range(2)]
-        dv = (c_double * 2)(1.0, NAN)
-        dz = (c_double * (2 + GUARD))(*[SENTINEL_REAL] * (2 + GUARD))
+        c, inst = self.component()
+        reals = [v.vr for v in self.model.by_access["Real"]]
+        u, z = self.rng.sample(reals, 2), self.rng.sample(reals, 2)
+        dz = out_array(c_double, 2, "double")
         self.call(
             "fmi2GetDirectionalDerivative",
-            [self.label(ptr), z, 2, u, 2, [1.0, NAN], "double[2]"],
-            ptr,
-            (c_uint * 2)(*z),
+            c,
+            array(c_uint, z),
             2,
-            (c_uint * 2)(*u),
+            array(c_uint, u),
             2,
-            dv,
+            array(c_double, [1.0, NAN]),
             dz,
             inst=inst,
         )
-        self.check_guard("fmi2GetDirectionalDerivative", dz, 2, SENTINEL_REAL)
+        self.check_guard("fmi2GetDirectionalDerivative", dz, 2)
 
     def _derivatives(self, fn: str):
-        ptr, inst = self.component()
+        c, inst = self.component()
         inputs = [v.vr for v in self.model.by_access["Real"] if v.causality == "input"]
         vrs = [self.rng.choice(inputs + self.model.unknown_vrs) for _ in range(2)]
-        order = (c_int * 2)(*[self.rng.choice((1, 0, -1, 2**31 - 1)) for _ in range(2)])
-        values = (c_double * (2 + GUARD))(*[SENTINEL_REAL] * (2 + GUARD))
-        self.call(
-            fn,
-            [self.label(ptr), vrs, 2, list(order), "double[2]"],
-            ptr,
-            (c_uint * 2)(*vrs),
-            2,
-            order,
-            values,
-            inst=inst,
-        )
-        if fn == "fmi2GetRealOutputDerivatives":
-            self.check_guard(fn, values, 2, SENTINEL_REAL)
+        order = array(c_int, [self.rng.choice((1, 0, -1, 2**31 - 1)) for _ in range(2)])
+        values = out_array(c_double, 2, "double")
+        self.call(fn, c, array(c_uint, vrs), 2, order, values, inst=inst)
+        self.check_guard(fn, values, 2)
 
     def f_SetRealInputDerivatives(self):
         self._derivatives("fmi2SetRealInputDerivatives")
@@ -1302,13 +1210,10 @@ class CallFuzzer(Child):
 
     def f_DoStep(self):
         rng = self.rng
-        ptr, inst = self.component()
-        t0 = inst.t if inst is not None else 0.0
-        r = rng.random()
-        if r < 0.85:
-            t = t0
-        else:
-            t = rng.choice((t0 + 1e-3, t0 - 1e-3, t0 * (1 + 4e-16), t0 + 1e-9, NAN, INF, -1.0))
+        c, inst = self.component()
+        t = inst.t if inst is not None else 0.0
+        if rng.random() > 0.85:
+            t = rng.choice((t + 1e-3, t - 1e-3, t * (1 + 4e-16), t + 1e-9, NAN, INF, -1.0))
         r = rng.random()
         if r < 0.8:
             h = 10 ** rng.uniform(-5, -3)
@@ -1318,43 +1223,31 @@ class CallFuzzer(Child):
             h = rng.choice(STEPS_HOSTILE)
         no_prior = rng.choice((0, 1))
         if inst is None:
-            self.call("fmi2DoStep", [self.label(ptr), t, h, no_prior], ptr, t, h, no_prior)
+            self.call("fmi2DoStep", c, t, h, no_prior)
         else:
             self.do_step(inst, t, h, no_prior)
 
     def f_CancelStep(self):
-        ptr, inst = self.component()
-        self.call("fmi2CancelStep", [self.label(ptr)], ptr, inst=inst)
+        c, inst = self.component()
+        self.call("fmi2CancelStep", c, inst=inst)
 
     def _status(self, access: str):
-        ptr, inst = self.component()
+        c, inst = self.component()
         kind = self.rng.choice((0, 1, 2, 3, 3, -1, 99))
-        fn = "fmi2GetStatus" if access == "" else f"fmi2Get{access}Status"
-        ctype, sentinel = {
-            "": (c_int, SENTINEL_INT),
-            "Real": (c_double, SENTINEL_REAL),
-            "Integer": (c_int, SENTINEL_INT),
-            "Boolean": (c_int, SENTINEL_INT),
-            "String": (c_char_p, SENTINEL_STR),
-        }[access]
-        out = None if self.rng.random() < 0.1 else (ctype * (1 + GUARD))(*[sentinel] * (1 + GUARD))
-        st = self.call(
-            fn,
-            [self.label(ptr), kind, "NULL" if out is None else "&value"],
-            ptr,
-            kind,
-            out,
-            inst=inst,
-        )
+        fn = f"fmi2Get{access}Status"
+        ctype = {"": c_int, "Real": c_double, "String": c_char_p}.get(access, c_int)
+        out = None if self.rng.random() < 0.1 else out_array(ctype, 1, "&value")
+        st = self.call(fn, c, kind, out, inst=inst)
         if out is None:
             return
-        self.check_guard(fn, out, 1, sentinel)
-        if st == OK and access == "Real" and not math.isfinite(out[0]):
-            self.violation(fn, f"returned fmi2OK with {out[0]}")
-        if st == OK and access == "" and not 0 <= out[0] <= 5:
-            self.violation(fn, f"returned fmi2OK with status value {out[0]}")
-        if st == OK and access == "Boolean" and out[0] not in (0, 1):
-            self.violation(fn, f"returned fmi2OK with Boolean {out[0]}")
+        self.check_guard(fn, out, 1)
+        x = out.value[0]
+        if st == OK and access == "Real" and not math.isfinite(x):
+            self.violation(fn, f"returned fmi2OK with {x}")
+        if st == OK and access == "" and not 0 <= x <= 5:
+            self.violation(fn, f"returned fmi2OK with status value {x}")
+        if st == OK and access == "Boolean" and x not in (0, 1):
+            self.violation(fn, f"returned fmi2OK with Boolean {x}")
 
     def f_GetStatus(self):
         self._status("")
@@ -1386,83 +1279,84 @@ LENGTH_BOMBS = (0, 1, 2**16, 2**31, 2**32 - 1)
 
 def state_layout(blob: bytes) -> tuple[list[tuple[int, str]], list[tuple[int, str]]]:
     """(f64 fields, u32 length fields) of a serialized state as (offset, name), read after the
-    layout documented in src/fmi/fmu_state.rs; what cannot be read is left out (a mutation
-    then falls back on raw offsets)."""
+    layout documented in src/fmi/fmu_state.rs. Reading stops where the layout does not fit."""
     f64s: list[tuple[int, str]] = []
     lengths: list[tuple[int, str]] = []
     pos = HEADER_LEN
 
     def u32(name):
         nonlocal pos
-        lengths.append((pos, name))
         (v,) = struct.unpack_from("<I", blob, pos)
+        lengths.append((pos, name))
         pos += 4
         return v
 
     def f64(name):
         nonlocal pos
-        if pos + 8 > len(blob):
-            raise struct.error("truncated")
+        struct.unpack_from("<d", blob, pos)
         f64s.append((pos, name))
         pos += 8
 
-    def array(name):
+    def f64_array(name):
         for k in range(u32(name + ".len")):
             f64(f"{name}[{k}]")
 
     try:
-        pos += u32("guid.len")
-        pos += 1  # mode
+        n = u32("guid.len")
+        pos += n + 1  # the GUID, the mode
         f64("startTime")
         for name in ("stopTime", "tolerance"):
             pos += 1
             f64(name)
         f64("lastSuccessfulTime")
         pos += 1 + 4  # terminated, last step status
-        array("inputs")
+        f64_array("inputs")
         for k in range(u32("parameters.len")):
             tag = blob[pos]
             pos += 1
             if tag == 0:
                 f64(f"parameter[{k}]")
-            elif tag in (1, 2):
-                pos += 4 if tag == 1 else 1
+            elif tag == 3:
+                n = u32(f"parameter[{k}].len")
+                pos += n
             else:
-                pos += u32(f"parameter[{k}].len")
+                pos += 4 if tag == 1 else 1
         pos += 1
-        array("calculated")
+        f64_array("calculated")
         pos += 1
-        array("sim")
+        f64_array("sim")
     except (struct.error, IndexError):
         pass
     return f64s, lengths
 
 
 def mutate_state(rng: random.Random, blob: bytes) -> tuple[bytes, list[str]]:
-    """1 to 3 random mutations of a serialized state; returns the bytes and what was done."""
+    """1 to 3 random mutations of a serialized state; returns the bytes and what was done.
+    f64 overwrites go mostly to the simulation state, a quarter of them to fields that hold the
+    state's time or 0 (time-like: the time, grid origins, drop times)."""
     data = bytearray(blob)
     f64s, lengths = state_layout(blob)
     sim = [f for f in f64s if f[1].startswith("sim[")]
-    header = [f for f in f64s if not f[1].startswith("sim[")]
-    time_value = struct.unpack_from("<d", blob, sim[0][0])[0] if sim else None
-    timelike = [f for f in sim if struct.unpack_from("<d", blob, f[0])[0] in (time_value, 0.0)]
+    header = [f for f in f64s if not f[1].startswith("sim[")] or f64s
+    t_state = struct.unpack_from("<d", blob, sim[0][0])[0] if sim else 0.0
+    time_like = [f for f in sim if struct.unpack_from("<d", blob, f[0])[0] in (0.0, t_state)]
+    time_like = time_like or f64s
     desc = []
     for _ in range(rng.choice((1, 1, 2, 3))):
         op = rng.choices(
-            ("f64", "bitflip", "byte", "length", "truncate", "extend"),
-            (50, 15, 10, 10, 7, 8),
+            ("f64", "bitflip", "byte", "length", "truncate", "extend"), (50, 15, 10, 10, 7, 8)
         )[0]
-        if op == "f64" and f64s and len(data) >= len(blob):
-            pool = rng.choices((sim or f64s, timelike or f64s, header or f64s), (50, 25, 25))[0]
-            off, name = rng.choice(pool)
+        intact = len(data) >= len(blob)  # the parsed offsets are still inside
+        if op == "f64" and f64s and intact:
+            off, name = rng.choice(rng.choices((sim or f64s, time_like, header), (50, 25, 25))[0])
             old = struct.unpack_from("<d", data, off)[0]
             new = rng.choice(F64_BOMBS + (old * 1e6, old + 1.0, old - 1e-3))
             struct.pack_into("<d", data, off, new)
             desc.append(f"f64 {name} @{off}: {old!r} -> {new!r}")
-        elif op == "length" and lengths and len(data) >= len(blob):
+        elif op == "length" and lengths and intact:
             off, name = rng.choice(lengths)
             old = struct.unpack_from("<I", data, off)[0]
-            new = rng.choice(LENGTH_BOMBS + (old + 1, max(old - 1, 0)))
+            new = rng.choice(LENGTH_BOMBS + ((old + 1) % 2**32, max(old - 1, 0)))
             struct.pack_into("<I", data, off, new)
             desc.append(f"u32 {name} @{off}: {old} -> {new}")
         elif op == "truncate" and len(data) > 1:
@@ -1472,11 +1366,10 @@ def mutate_state(rng: random.Random, blob: bytes) -> tuple[bytes, list[str]]:
         elif op == "extend":
             extra = rng.randbytes(rng.choice((1, 8, 64)))
             data += extra
-            if len(data) >= HEADER_LEN and rng.random() < 0.5:
+            patch = len(data) >= HEADER_LEN and rng.random() < 0.5
+            if patch:
                 struct.pack_into("<Q", data, 12, len(data) - HEADER_LEN)
-                desc.append(f"extended by {len(extra)} bytes, header length patched")
-            else:
-                desc.append(f"extended by {len(extra)} bytes")
+            desc.append(f"extended by {len(extra)} bytes{', length patched' if patch else ''}")
         elif data:
             off = rng.randrange(len(data))
             old = data[off]
@@ -1485,11 +1378,42 @@ def mutate_state(rng: random.Random, blob: bytes) -> tuple[bytes, list[str]]:
     return bytes(data), desc
 
 
-class StateMutator(Child):
-    """A valid state (after a few steps, before or after the drop), mutated, restored and
-    stepped from."""
+class Mutator(Child):
+    """Runs the cases `spec["cases"]` one after the other, each seeded by its own number (so
+    that `--replay CASE` repeats one alone). A case's input files are deleted unless it
+    violated an invariant; the parent keeps those of a crash or hang."""
 
     def run(self):
+        for case in self.spec["cases"]:
+            self.emit(ev="case", case=case, what="(making the input)", files=[])
+            self.rng = random.Random(f"{self.spec['seed']}:{self.spec['mode']}:{case}")
+            violations = self.violations
+            self.files: list[Path] = []
+            self.case(case)
+            for inst in list(self.instances):
+                for s in list(self.states):
+                    self.free_state(inst, s)
+                self.free_instance(inst)
+            if self.violations == violations:
+                for f in self.files:
+                    f.unlink()
+
+    def start_case(self, case: int, what: str, files: dict[str, bytes]):
+        """Writes the case's input files and tells the parent what the case is."""
+        for name, data in files.items():
+            (self.work / name).write_bytes(data)
+            self.files.append(self.work / name)
+        self.emit(ev="case", case=case, what=what, files=list(files))
+
+    def case(self, case: int):
+        raise NotImplementedError
+
+
+class StateMutator(Mutator):
+    """A valid state (after a few steps, before or after the drop), mutated, restored into the
+    same or a fresh instance, and stepped from."""
+
+    def case(self, case: int):
         rng = self.rng
         method = rng.choice((1, 1, 2, 3))
         before_drop = rng.random() < 0.5
@@ -1508,24 +1432,15 @@ class StateMutator(Child):
         if blob is None:
             return
         mutated, desc = mutate_state(rng, blob)
-        (self.work / f"state_{self.spec['index']}.orig.bin").write_bytes(blob)
-        (self.work / f"state_{self.spec['index']}.bin").write_bytes(mutated)
-        self.emit(
-            ev="case",
-            what=f"solver.method={method}, {'before' if before_drop else 'after'} the drop, "
-            f"t={inst.t:.3g}; " + "; ".join(desc),
-            files=[f"state_{self.spec['index']}.bin", f"state_{self.spec['index']}.orig.bin"],
-        )
+        drop = "before" if before_drop else "after"
+        what = f"solver.method={method}, {drop} the drop, t={inst.t:.3g}: " + "; ".join(desc)
+        self.start_case(case, what, {f"state_{case}.bin": mutated, f"state_{case}.orig.bin": blob})
         target = inst if rng.random() < 0.6 else self.instantiate()
         if target is None:
             return
-        restored = self.deserialize(target, mutated, len(mutated), shown="mutated state")
+        restored = self.deserialize(target, mutated, len(mutated), f"mutated bytes[{len(mutated)}]")
         if restored is not None and self.set_state(target, restored) == OK:
             self.step_a_few(target, 3)
-        for s in list(self.states):
-            self.free_state(target, s)
-        for i in list(self.instances):
-            self.free_instance(i)
 
 
 # --------------------------------------------------------------------------------------------
@@ -1534,10 +1449,11 @@ class StateMutator(Child):
 
 SIZE_KEYS = ("max_element_length", "length", "start", "end", "position", "outer_diameter")
 NUMBER_BOMBS = (0, -1.0, 1e-300, 1e300, -1e300, 1e-5, 1e9, 10**30, "NaN", "Infinity", NAN, INF)
+NEST = "@NEST@"  # replaced by 100000 nested arrays in the written file
 
 
 def json_paths(doc, path=()):
-    """Every (path, value) in a JSON document."""
+    """Every (path, value) of a JSON document, the root first."""
     yield path, doc
     if isinstance(doc, dict):
         for k, v in doc.items():
@@ -1548,6 +1464,7 @@ def json_paths(doc, path=()):
 
 
 def json_set(doc, path, value):
+    """`doc` with the value at `path` replaced (the root: `value` itself)."""
     if not path:
         return value
     node = doc
@@ -1557,13 +1474,17 @@ def json_set(doc, path, value):
     return doc
 
 
+def show_path(path) -> str:
+    return ".".join(map(str, path)) or "the root"
+
+
 def mutate_rotor(rng: random.Random, text: str) -> tuple[bytes, list[str]]:
-    """1 to 3 JSON-aware mutations of a rotor file, or raw byte mutations; returns the bytes
-    and what was done."""
+    """1 to 3 JSON-aware mutations of a rotor file, or (a quarter of the cases) raw byte
+    mutations; returns the bytes and what was done."""
     doc = json.loads(text)
     desc = []
-    raw_ops = rng.random() < 0.25
-    for _ in range(0 if raw_ops else rng.choice((1, 1, 2, 3))):
+    raw = rng.random() < 0.25
+    for _ in range(0 if raw else rng.choice((1, 1, 2, 3))):
         paths = list(json_paths(doc))
         numbers = [
             (p, v) for p, v in paths if isinstance(v, (int, float)) and not isinstance(v, bool)
@@ -1579,107 +1500,99 @@ def mutate_rotor(rng: random.Random, text: str) -> tuple[bytes, list[str]]:
             p, v = rng.choice(sized if sized and rng.random() < 0.5 else numbers)
             new = rng.choice(NUMBER_BOMBS + (-v, v * 1e6, v * 1e-6))
             doc = json_set(doc, p, new)
-            desc.append(f"{'.'.join(map(str, p))}: {v!r} -> {new!r}")
+            desc.append(f"{show_path(p)}: {v!r} -> {new!r}")
         elif op == "delete" and len(paths) > 1:
             p, _ = rng.choice(paths[1:])
             parent = doc
             for k in p[:-1]:
                 parent = parent[k]
             del parent[p[-1]]
-            desc.append(f"deleted {'.'.join(map(str, p))}")
+            desc.append(f"deleted {show_path(p)}")
         elif op == "unknown" and dicts:
             p, d = rng.choice(dicts)
             d["fuzz_unknown_key"] = rng.choice((1, "x", [1, 2], {"a": None}))
-            desc.append(f"unknown key in {'.'.join(map(str, p)) or 'the root'}")
+            desc.append(f"an unknown key in {show_path(p)}")
         elif op in ("duplicate", "huge") and lists:
             p, v = rng.choice(lists)
-            times = rng.choice((10, 100, 1000)) if op == "duplicate" else 100000
-            doc = json_set(doc, p, v * times if op == "duplicate" else [v[0]] * times)
-            new_len = len(v) * times if op == "duplicate" else times
-            desc.append(f"{'.'.join(map(str, p))}: {len(v)} -> {new_len} entries")
-        elif op == "type":
+            if op == "duplicate":
+                new = v * rng.choice((10, 100, 1000))
+            else:
+                new = [v[0]] * rng.choice((257, 1000, 100000))
+            doc = json_set(doc, p, new)
+            desc.append(f"{show_path(p)}: {len(v)} -> {len(new)} entries")
+            break  # the entries are shared: no more mutations, and none of a huge document
+        elif op == "nest":
+            p, _ = rng.choice(paths)
+            doc = json_set(doc, p, NEST)
+            desc.append(f"{show_path(p)}: 100000 nested arrays")
+        else:
             p, v = rng.choice(paths)
             new = rng.choice(([], {}, "text", 1, None, True, [None]))
             doc = json_set(doc, p, new)
-            desc.append(f"{'.'.join(map(str, p)) or 'the root'}: {type(v).__name__} -> {new!r}")
-        elif op == "nest":
-            p, _ = rng.choice(paths)
-            doc = json_set(doc, p, "@NEST@")
-            desc.append(f"{'.'.join(map(str, p)) or 'the root'}: nested 100000 deep")
+            desc.append(f"{show_path(p)}: {type(v).__name__} -> {new!r}")
     data = json.dumps(doc, indent=1).encode()
-    data = data.replace(b'"@NEST@"', b"[" * 100000 + b"]" * 100000)
-    if raw_ops:
-        data = bytearray(data)
-        for _ in range(rng.choice((1, 2, 4, 16))):
-            op = rng.choice(("bitflip", "byte", "insert", "truncate"))
-            off = rng.randrange(len(data))
-            if op == "bitflip":
-                data[off] ^= 1 << rng.randrange(8)
-            elif op == "byte":
-                data[off] = rng.choice(
-                    (0, 0xFF, 0x80, ord("9"), ord("-"), ord("["), rng.randrange(256))
-                )
-            elif op == "insert":
-                data[off:off] = rng.choice((b"\x00", b"\xef\xbb\xbf", b"1e999", b"-", b"9" * 400))
-            else:
-                del data[max(off, 1) :]
-            desc.append(f"raw {op} @{off}")
-        data = bytes(data)
-    return data, desc
+    data = data.replace(json.dumps(NEST).encode(), b"[" * 100000 + b"]" * 100000, 1)
+    if not raw:
+        return data, desc
+    data = bytearray(data)
+    for _ in range(rng.choice((1, 2, 4, 16))):
+        op = rng.choice(("bitflip", "byte", "insert", "truncate"))
+        off = rng.randrange(len(data))
+        if op == "bitflip":
+            data[off] ^= 1 << rng.randrange(8)
+        elif op == "byte":
+            data[off] = rng.choice(
+                (0, 0xFF, 0x80, ord("9"), ord("-"), ord("["), rng.randrange(256))
+            )
+        elif op == "insert":
+            data[off:off] = rng.choice((b"\x00", b"\xef\xbb\xbf", b"1e999", b"-", b"9" * 400))
+        else:
+            del data[max(off, 1) :]
+        desc.append(f"raw {op} @{off}")
+    return bytes(data), desc
 
 
-class RotorMutator(Child):
-    """A mutated rotor file as rotor.file: initialization, calculated parameters, steps."""
+class RotorMutator(Mutator):
+    """A mutated rotor file as rotor.file: initialization, the calculated parameters read in
+    initialization mode, a few steps."""
 
-    def run(self):
-        rng = self.rng
-        source = rng.choice(self.model.rotor_files)
-        data, desc = mutate_rotor(rng, (self.model.resources / source).read_text())
-        path = self.work / f"rotor_{self.spec['index']}.json"
-        path.write_bytes(data)
-        self.emit(
-            ev="case", what=f"{source} ({len(data)} bytes): " + "; ".join(desc), files=[path.name]
+    def case(self, case: int):
+        source = self.rng.choice(self.model.rotor_files)
+        data, desc = mutate_rotor(self.rng, (self.model.resources / source).read_text())
+        path = self.work / f"rotor_{case}.json"
+        self.start_case(
+            case, f"{source} ({len(data)} bytes): " + "; ".join(desc), {path.name: data}
         )
         inst = self.instantiate()
         if inst is None:
             return
         self.set_values(inst, "String", [(self.model.by_name["rotor.file"].vr, str(path).encode())])
-        self.call(
-            "fmi2SetupExperiment",
-            [inst.label, 0, 0.0, 0.0, 0, 0.0],
-            inst.ptr,
-            0,
-            0.0,
-            0.0,
-            0,
-            0.0,
-            inst=inst,
-        )
+        self.call("fmi2SetupExperiment", inst.c, 0, 0.0, 0.0, 0, 0.0, inst=inst)
         if self.simple("fmi2EnterInitializationMode", inst) == OK:
             inst.mode = "init"
             calc = [v.vr for v in self.model.variables if v.causality == "calculatedParameter"]
-            self.get_reals(inst, inst.ptr, calc, len(calc))
+            self.get_values("Real", inst.c, inst, calc, len(calc))
             if self.simple("fmi2ExitInitializationMode", inst) == OK:
                 inst.mode = "step"
                 self.step_a_few(inst, 3)
-        self.free_instance(inst)
 
 
 # --------------------------------------------------------------------------------------------
 # Parent side: children, timeouts, aggregation, report
 # --------------------------------------------------------------------------------------------
 
+MAX_PARTS = 20  # children of one call sequence (continuations after crashes and hangs)
+
 
 @dataclass
 class ChildResult:
-    index: int
+    child: str  # "K", or "K.P" for the P-th continuation of child K after a crash or hang
     outcome: str = "ok"  # ok, crash, hang
     detail: str = ""
     calls: list[dict] = field(default_factory=list)
     violations: list[dict] = field(default_factory=list)
-    case: dict | None = None
+    case: dict | None = None  # mutate modes: the case being run last
     stderr: str = ""
-    wall: float = 0.0
 
     @property
     def pending(self) -> dict | None:
@@ -1691,25 +1604,20 @@ def child_main(spec: dict):
     limit = spec["memory_limit"] << 20
     resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     cls = {"calls": CallFuzzer, "mutate-state": StateMutator, "mutate-rotor": RotorMutator}
-    child = cls[spec["mode"]](spec)
-    if spec["mode"] == "calls":
-        child.run(spec["calls"])
-    else:
-        child.run()
-    child.emit(ev="done")
+    cls[spec["mode"]](spec).run()
+    print(json.dumps({"ev": "done"}), flush=True)
 
 
 def run_child(spec: dict, timeout: float) -> ChildResult:
     """Runs one child; kills it when one call (or its start) takes longer than `timeout`."""
-    res = ChildResult(spec["index"])
-    err_path = Path(spec["work"]) / f"child_{spec['index']}.stderr"
-    t0 = time.monotonic()
+    res = ChildResult(spec["child"])
+    err_path = Path(spec["work"]) / f"child_{spec['child']}.stderr"
     with open(err_path, "wb") as err:
         proc = subprocess.Popen(
             [sys.executable, str(Path(__file__).resolve()), "--child", json.dumps(spec)],
+            stdin=subprocess.DEVNULL,
             stdout=subprocess.PIPE,
             stderr=err,
-            stdin=subprocess.DEVNULL,
         )
     fd = proc.stdout.fileno()
     sel = selectors.DefaultSelector()
@@ -1720,9 +1628,9 @@ def run_child(spec: dict, timeout: float) -> ChildResult:
         if remaining <= 0:
             proc.kill()
             res.outcome = "hang"
-            pending = res.pending
-            what = f"{pending['fn']}({pending['args']})" if pending else "start-up"
-            res.detail = f"{what} did not return within {timeout:g} s"
+            p = res.pending
+            res.detail = f"{p['fn'] + '(' + p['args'] + ')' if p else 'start-up'} did not return"
+            res.detail += f" within {timeout:g} s"
             break
         if not sel.select(remaining):
             continue
@@ -1730,8 +1638,7 @@ def run_child(spec: dict, timeout: float) -> ChildResult:
         if not chunk:
             break
         last = time.monotonic()
-        buf += chunk
-        *lines, buf = buf.split(b"\n")
+        *lines, buf = (buf + chunk).split(b"\n")
         for line in lines:
             try:
                 rec = json.loads(line)
@@ -1739,65 +1646,96 @@ def run_child(spec: dict, timeout: float) -> ChildResult:
                 continue  # not ours (something else wrote to stdout)
             ev = rec.pop("ev")
             if ev == "call":
-                res.calls.append(rec)
+                res.calls.append({**rec, "case": res.case["case"]} if res.case else rec)
             elif ev == "ret":
                 res.calls[-1].update(status=rec["status"], dt=rec["dt"], log=rec["log"])
             elif ev == "violation":
-                res.violations.append(rec)
+                res.violations.append({**rec, "case": res.case})
             elif ev == "case":
                 res.case = rec
-            elif ev == "done":
-                done = True
+            done = done or ev == "done"
     sel.close()
     proc.stdout.close()
     rc = proc.wait()
-    res.wall = time.monotonic() - t0
-    res.stderr = err_path.read_text(errors="replace")[-2000:]
+    err = err_path.read_text(errors="replace").strip()
+    res.stderr = err if len(err) <= 1600 else f"{err[:800]}\n[...]\n{err[-800:]}"
     if res.outcome != "hang" and not done:
         res.outcome = "crash"
         how = f"signal {signal.Signals(-rc).name}" if rc < 0 else f"exit code {rc}"
-        pending = res.pending
-        where = f"in {pending['fn']}({pending['args']})" if pending else "outside an FMI call"
-        res.detail = f"{how} {where}"
+        p = res.pending
+        res.detail = f"{how} in {p['fn']}({p['args']})" if p else f"{how} outside an FMI call"
     return res
+
+
+def run_sequence(spec: dict, timeout: float) -> list[ChildResult]:
+    """One child and, after a crash or a hang, its continuations (K.1, K.2, …): in mode calls
+    until its budget of calls is spent, in the mutate modes with the cases after the one that
+    failed."""
+    results = []
+    for part in range(MAX_PARTS if spec["mode"] == "calls" else len(spec["cases"])):
+        child = spec["child"] if part == 0 else f"{spec['child']}.{part}"
+        res = run_child({**spec, "child": child}, timeout)
+        results.append(res)
+        if res.outcome == "ok":
+            break
+        if spec["mode"] == "calls":
+            spec = {**spec, "calls": spec["calls"] - max(len(res.calls), 1)}
+            more = spec["calls"] > 0
+        else:
+            cases = spec["cases"]
+            failed = res.case["case"] if res.case else cases[0]
+            spec = {**spec, "cases": cases[cases.index(failed) + 1 :]}
+            more = bool(spec["cases"])
+        if not more:
+            break
+        spec["self_test"] = None
+    return results
 
 
 def call_text(c: dict) -> str:
     s = f"#{c['i']} {c['fn']}({c['args']})"
-    if "status" in c:
-        s += f" -> {c['status']}"
-        if c.get("log"):
-            s += f"   log: {c['log'][:160]}"
-    else:
-        s += " -> (no return)"
-    return s
+    if "status" not in c:
+        return s + " -> (no return)"
+    s += f" -> {c['status']}"
+    return s + (f"   log: {c['log'][:160]}" if c.get("log") else "")
 
 
-def findings_of(res: ChildResult, mode: str, seed: int, argv_base: list[str]) -> list[dict]:
-    reproduce = " ".join(argv_base + ["--replay", str(res.index)])
-    common = {"mode": mode, "seed": seed, "child": res.index, "reproduce": reproduce}
-    if res.case:
-        common["case"] = res.case["what"]
+def findings_of(res: ChildResult, mode: str, seed: int, reproduce: str) -> list[dict]:
+    """The findings of one child. `reproduce`: the command line that replays, without the
+    child (mode calls) or case (mutate modes) it ends with."""
+
+    def common(case: dict | None) -> dict:
+        f = {"mode": mode, "seed": seed, "child": res.child}
+        if case is None:
+            return {**f, "reproduce": reproduce + res.child}
+        return {
+            **f,
+            "case": case["case"],
+            "input": case["what"],
+            "files": case["files"],
+            "reproduce": reproduce + str(case["case"]),
+        }
+
     out = []
     if res.outcome != "ok":
         p = res.pending
         out.append(
             {
-                **common,
+                **common(res.case),
                 "kind": res.outcome,
                 "function": p["fn"] if p else None,
                 "call": f"{p['fn']}({p['args']})" if p else None,
                 "detail": res.detail,
                 "last_calls": [call_text(c) for c in res.calls[-12:]],
-                "stderr": res.stderr.strip()[-600:],
+                "stderr": res.stderr,
             }
         )
-    by_call = {c["i"]: c for c in res.calls}
+    by_number = {c["i"]: c for c in res.calls}
     for v in res.violations:
-        c = by_call.get(v["i"])
+        c = by_number.get(v["i"])
         out.append(
             {
-                **common,
+                **common(v["case"]),
                 "kind": "violation",
                 "function": v["fn"],
                 "call": call_text(c) if c else None,
@@ -1809,10 +1747,15 @@ def findings_of(res: ChildResult, mode: str, seed: int, argv_base: list[str]) ->
 
 
 def signature(f: dict) -> tuple:
-    """Findings with the same signature are one problem (numbers stripped from the detail)."""
-    detail = re.sub(r"[-+0-9.e]+|'[^']*'|\[[^\]]*\]", "#", f["detail"].split(" did not return")[0])
-    first_err = f.get("stderr", "").splitlines()[:1]
-    return f["kind"], f["function"], detail if f["kind"] == "violation" else "", tuple(first_err)
+    """Findings with the same signature count as one problem in the text report: kind,
+    function, and the violation's message or the first stderr line, without numbers."""
+
+    def strip(text: str) -> str:
+        return re.sub(r"'[^']*'|\[[^\]]*\]|[-+]?\d[\d.e+-]*", "#", text)
+
+    first_err = (f.get("stderr") or "").partition("\n")[0]
+    detail = f["detail"] if f["kind"] == "violation" else first_err
+    return f["kind"], f["function"], strip(detail)
 
 
 def run(args: argparse.Namespace) -> dict:
@@ -1822,71 +1765,60 @@ def run(args: argparse.Namespace) -> dict:
         unpack_fmu(fmu, tmp / "fmu")
         work = tmp / "work"
         work.mkdir()
-        if args.mode == "calls":
-            k = args.calls_per_instance
-            budgets = [min(k, args.calls - i * k) for i in range(math.ceil(args.calls / k))]
+        common = {
+            "mode": args.mode,
+            "seed": args.seed,
+            "fmu_dir": str(tmp / "fmu"),
+            "work": str(work),
+            "memory_limit": args.memory_limit,
+            "self_test": None,
+        }
+        k, m = args.calls_per_instance, args.cases_per_child
+        if args.replay is not None:
+            what = {"calls": k} if args.mode == "calls" else {"cases": [int(args.replay)]}
+            specs = [{**common, "child": args.replay, **what}]
+        elif args.mode == "calls":
+            budgets = [min(k, args.calls - i) for i in range(0, args.calls, k)]
+            specs = [{**common, "child": str(i), "calls": b} for i, b in enumerate(budgets)]
         else:
-            budgets = [0] * args.cases
-        indices = [args.replay] if args.replay is not None else range(len(budgets))
-        specs = [
-            {
-                "mode": args.mode,
-                "seed": args.seed,
-                "index": i,
-                "calls": budgets[i] if args.replay is None else args.calls_per_instance,
-                "fmu_dir": str(tmp / "fmu"),
-                "work": str(work),
-                "memory_limit": args.memory_limit,
-                "self_test": args.self_test if i == 0 else None,
-            }
-            for i in indices
-        ]
+            specs = [
+                {**common, "child": str(i // m), "cases": list(range(i, min(i + m, args.cases)))}
+                for i in range(0, args.cases, m)
+            ]
+        specs[0]["self_test"] = args.self_test
         t0 = time.monotonic()
         with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-            results = list(pool.map(lambda s: run_child(s, args.timeout), specs))
+            runs = list(pool.map(lambda s: run_sequence(s, args.timeout), specs))
         wall = time.monotonic() - t0
-        argv_base = [
-            "scripts/fuzz_fmu.py",
-            "--fmu",
-            str(fmu),
-            "--mode",
-            args.mode,
-            "--seed",
-            str(args.seed),
-            "--calls-per-instance",
-            str(args.calls_per_instance),
-            "--timeout",
-            str(args.timeout),
-        ]
-        findings = [f for r in results for f in findings_of(r, args.mode, args.seed, argv_base)]
+        results = [r for rs in runs for r in rs]
+        reproduce = f"scripts/fuzz_fmu.py --fmu {fmu} --mode {args.mode} --seed {args.seed} "
+        if args.mode == "calls":
+            reproduce += f"--calls-per-instance {k} "
+        reproduce += f"--timeout {args.timeout:g} --replay "
+        findings = [f for r in results for f in findings_of(r, args.mode, args.seed, reproduce)]
         artifacts = None
-        failed_cases = [r for r in results if r.case and (r.outcome != "ok" or r.violations)]
-        if failed_cases:
+        if any(f.get("files") for f in findings):
             artifacts = Path(args.artifacts or tempfile.mkdtemp(prefix="rotordrop-fuzz-"))
             artifacts.mkdir(parents=True, exist_ok=True)
-            for r in failed_cases:
-                for name in r.case.get("files", []):
-                    shutil.copy(work / name, artifacts / name)
             for f in findings:
-                f["files"] = [
-                    str(artifacts / n)
-                    for r in failed_cases
-                    if r.index == f["child"]
-                    for n in r.case.get("files", [])
-                ]
+                for name in f.get("files", []):
+                    shutil.copy(work / name, artifacts / name)
+                f["files"] = [str(artifacts / name) for name in f.get("files", [])]
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     counts: dict[str, Counter] = {}
     slowest: dict[str, dict] = {}
+    slow = []
     for r in results:
         for c in r.calls:
             counts.setdefault(c["fn"], Counter())[c.get("status", "(no return)")] += 1
-            if c.get("dt", 0) > slowest.get(c["fn"], {}).get("dt", -1):
-                slowest[c["fn"]] = {
-                    "dt": c.get("dt", 0),
-                    "call": f"{c['fn']}({c['args']})",
-                    "child": r.index,
-                }
+            dt = c.get("dt", 0.0)
+            where = {"child": r.child, **({"case": c["case"]} if "case" in c else {})}
+            timed = {"dt": dt, "call": call_text(c), **where}
+            if dt >= slowest.get(c["fn"], {}).get("dt", 0.0):
+                slowest[c["fn"]] = timed
+            if dt > args.slow:
+                slow.append(timed)
     n_calls = sum(len(r.calls) for r in results)
     report = {
         "fmu": str(fmu),
@@ -1895,7 +1827,6 @@ def run(args: argparse.Namespace) -> dict:
         "children": len(results),
         "calls": n_calls,
         "wall_seconds": round(wall, 2),
-        "calls_per_second": round(n_calls / wall, 1) if wall else None,
         "jobs": args.jobs,
         "timeout": args.timeout,
         "crashes": sum(r.outcome == "crash" for r in results),
@@ -1903,6 +1834,7 @@ def run(args: argparse.Namespace) -> dict:
         "violations": sum(len(r.violations) for r in results),
         "status_counts": {fn: dict(c) for fn, c in sorted(counts.items())},
         "slowest": dict(sorted(slowest.items())),
+        "slow_calls": sorted(slow, key=lambda x: -x["dt"]),
         "findings": findings,
         "artifacts": str(artifacts) if artifacts else None,
     }
@@ -1914,16 +1846,17 @@ def run(args: argparse.Namespace) -> dict:
 def print_report(rep: dict):
     print(
         f"fuzz_fmu {rep['mode']}: seed {rep['seed']}, {rep['children']} children, "
-        f"{rep['calls']} calls in {rep['wall_seconds']} s ({rep['calls_per_second']} calls/s, "
-        f"{rep['jobs']} jobs); {rep['crashes']} crashes, {rep['hangs']} hangs, "
-        f"{rep['violations']} invariant violations"
+        f"{rep['calls']} calls in {rep['wall_seconds']} s ({rep['jobs']} jobs): "
+        f"{rep['crashes']} crashes, {rep['hangs']} hangs, {rep['violations']} violations"
     )
-    print("\nstatus counts per function (slowest call):")
+    print("\nstatus counts per function [slowest call]:")
     for fn, c in rep["status_counts"].items():
         counts = ", ".join(f"{k} {v}" for k, v in sorted(c.items()))
-        print(f"  {fn:32s} {counts}   [{rep['slowest'][fn]['dt'] * 1e3:.1f} ms]")
-    for line in rep.get("call_log", []):
-        print("  " + line)
+        print(f"  {fn:30s} {counts}  [{rep['slowest'][fn]['dt'] * 1e3:.1f} ms]")
+    if "call_log" in rep:
+        print("\ncall log:")
+        for line in rep["call_log"]:
+            print("  " + line)
     groups: dict[tuple, list[dict]] = {}
     for f in rep["findings"]:
         groups.setdefault(signature(f), []).append(f)
@@ -1933,10 +1866,11 @@ def print_report(rep: dict):
         f = fs[0]
         print(f"\n[{n}] {f['kind'].upper()}: {f['detail']}")
         print(f"    child {f['child']}, {len(fs)} occurrence(s)")
-        for other in fs[1:9]:
-            print(f"    also child {other['child']}: {other['call'] or other['detail']}")
-        if f.get("case"):
-            print(f"    case: {f['case']}")
+        for o in fs[1:9]:
+            what = f"case {o['case']}: {o['input']}" if "case" in o else o["call"] or o["detail"]
+            print(f"    also child {o['child']}: {what[:200]}")
+        if "case" in f:
+            print(f"    case {f['case']}: {f['input']}")
         for path in f.get("files", []):
             print(f"    input: {path}")
         if f.get("stderr"):
@@ -1945,26 +1879,35 @@ def print_report(rep: dict):
         for line in f["last_calls"]:
             print("      " + line)
         print(f"    reproduce: {f['reproduce']}")
+    if rep["slow_calls"]:
+        print(f"\n{len(rep['slow_calls'])} calls took longer than --slow (not a failure):")
+        for c in rep["slow_calls"][:10]:
+            case = f", case {c['case']}" if "case" in c else ""
+            print(f"  {c['dt']:.2f} s  child {c['child']}{case}: {c['call'][:200]}")
     if rep["artifacts"]:
         print(f"\ninputs of the failed cases kept in {rep['artifacts']}")
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(
-        description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     ap.add_argument("--fmu", default=str(DEFAULT_FMU), help="the FMU (default: %(default)s)")
     ap.add_argument("--mode", choices=MODES, default="calls", help="default: %(default)s")
     ap.add_argument("--calls", type=int, default=3000, help="calls in all (mode calls)")
     ap.add_argument("--calls-per-instance", type=int, default=200, help="calls per child")
-    ap.add_argument("--cases", type=int, default=60, help="mutated inputs (mutate modes)")
+    ap.add_argument("--cases", type=int, default=200, help="mutated inputs (mutate modes)")
+    ap.add_argument("--cases-per-child", type=int, default=25, help="cases per child")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--timeout", type=float, default=10.0, help="seconds one FMI call may take")
+    ap.add_argument("--slow", type=float, default=1.0, help="list calls slower than this [s]")
     ap.add_argument(
-        "--jobs", type=int, default=min(2, os.cpu_count() or 1), help="children at a time"
+        "--jobs", type=int, default=min(2, os.cpu_count() or 1), help="children at once"
     )
-    ap.add_argument("--memory-limit", type=int, default=4096, help="children's RLIMIT_AS in MiB")
-    ap.add_argument("--replay", type=int, metavar="K", help="run only child K, print its call log")
+    ap.add_argument("--memory-limit", type=int, default=4096, help="children's RLIMIT_AS [MiB]")
+    ap.add_argument(
+        "--replay", metavar="K", help="run only child K (or K.P), or case K, print its calls"
+    )
     ap.add_argument("--artifacts", help="folder for the inputs of failed mutation cases")
     ap.add_argument("--json", action="store_true", help="print the report as JSON")
     ap.add_argument("--child", help=argparse.SUPPRESS)
@@ -1973,14 +1916,15 @@ def main(argv=None) -> int:
     if args.child:
         child_main(json.loads(args.child))
         return 0
+    sizes = (args.calls, args.calls_per_instance, args.cases, args.cases_per_child, args.jobs)
+    if min(sizes) < 1 or args.timeout <= 0:
+        ap.error("the sizes, --jobs and --timeout must be positive")
     if not Path(args.fmu).is_file():
         print(
             f"fuzz_fmu: {args.fmu} does not exist: build it with ./scripts/build_fmu.sh",
             file=sys.stderr,
         )
         return 2
-    if min(args.calls, args.calls_per_instance, args.cases, args.jobs) < 1 or args.timeout <= 0:
-        ap.error("--calls, --calls-per-instance, --cases, --jobs and --timeout must be positive")
     rep = run(args)
     if args.json:
         print(json.dumps(rep, indent=1))

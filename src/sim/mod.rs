@@ -229,9 +229,10 @@ impl Simulation {
 
     /// Advances to `tau_end` [s] after the start, exactly. On failure the state is that of the
     /// last successful time ([`Simulation::elapsed`]). Refused before any work
-    /// ([`SimError::Usage`]) when a fixed-step method would need more than
-    /// `solver.maxStepsPerCall` steps; the adaptive method stops with
-    /// [`SimError::Integration`] at the time it reached when it runs out of them.
+    /// ([`SimError::Usage`]) when the interval needs more than `solver.maxStepsPerCall` steps
+    /// of `solver.step` (RK4's step, the adaptive method's largest); the adaptive method, whose
+    /// step count is only known by running, also stops with [`SimError::Integration`] at the time
+    /// it reached when it runs out of them.
     pub fn step_elapsed_to(&mut self, tau_end: f64) -> Result<(), SimError> {
         if !tau_end.is_finite() || tau_end < self.time {
             return Err(SimError::Usage(format!(
@@ -239,17 +240,21 @@ impl Simulation {
                 self.time
             )));
         }
-        if let Integrator::Rk4(rk4) = &self.integrator {
-            // Steps on the grid plus at most two shortened ones (onto the grid, onto the end).
-            let needed = ((tau_end - self.time) / rk4.step_size()).ceil() + 2.0;
-            if needed > self.max_steps as f64 {
-                return Err(SimError::Usage(format!(
-                    "a step of {:?} s needs about {needed:.3e} steps of solver.step = {:?} s, more than solver.maxStepsPerCall = {}: take shorter communication steps (or raise the limit)",
-                    tau_end - self.time,
-                    rk4.step_size(),
-                    self.max_steps
-                )));
-            }
+        // At least (interval / largest step) steps: solver.step is RK4's step and the adaptive
+        // method's largest; RK4 adds at most two shortened ones (onto the grid, onto the end).
+        let h_max = self.params.real("solver.step");
+        let extra = if matches!(self.integrator, Integrator::Rk4(_)) {
+            2.0
+        } else {
+            0.0
+        };
+        let needed = ((tau_end - self.time) / h_max).ceil() + extra;
+        if needed > self.max_steps as f64 {
+            return Err(SimError::Usage(format!(
+                "a step of {:?} s needs at least {needed:.3e} steps of solver.step = {h_max:?} s, more than solver.maxStepsPerCall = {}: take shorter communication steps (or raise the limit)",
+                tau_end - self.time,
+                self.max_steps
+            )));
         }
         if let Some(td) = self.timed_drop {
             // A drop time within round-off of the end time (a master's accumulated steps) is

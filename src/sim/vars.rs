@@ -396,7 +396,7 @@ pub static PARAMETERS: &[ParamSpec] = &[
         display_unit: "",
         min: Some(1.0),
         max: Some(MAX_STEPS_PER_CALL_LIMIT as f64),
-        description: "most integration steps one fmi2DoStep may take: RK4 refuses a longer communication step before any work (fmi2Error, the instance unchanged); the adaptive method stops where the budget runs out (fmi2Discard, consistent at the last successful time)",
+        description: "most integration steps one fmi2DoStep may take: a communication step that needs more steps of solver.step is refused before any work (fmi2Error, the instance unchanged); the adaptive method also stops where the budget runs out (fmi2Discard, consistent at the last successful time)",
     },
 ];
 

@@ -1,0 +1,101 @@
+"""Hostile-input fuzzing of RotorDrop.fmu's raw C API (issue 12, item 7): scripts/fuzz_fmu.py in
+each mode with fixed seeds and budgets small enough for CI, demanding no crash, hang or
+violated invariant; and the fuzzer's own self-tests, which show that a crash, a hang and a
+violation are reported (so that the fuzz tests can fail).
+
+One FMI call may take TIMEOUT seconds before it counts as a hang: generous, so that a loaded CI
+machine does not turn a slow but bounded call into a failure (a real hang never returns); the
+calls slower than 1 s are printed with the figures."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "fuzz_fmu.py"
+TIMEOUT = 30
+
+
+def fuzz(fmu, *args, timeout=TIMEOUT):
+    """Runs the fuzzer; returns (exit status, JSON report)."""
+    cmd = [sys.executable, str(SCRIPT), "--fmu", fmu, "--json", "--timeout", str(timeout), *args]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert p.stdout, p.stderr
+    return p.returncode, json.loads(p.stdout)
+
+
+def summary(rep) -> str:
+    lines = [
+        f"{rep['mode']} seed {rep['seed']}: {rep['calls']} calls in {rep['children']} children, "
+        f"{rep['wall_seconds']} s; {rep['crashes']} crashes, {rep['hangs']} hangs, "
+        f"{rep['violations']} violations"
+    ]
+    for fn, counts in rep["status_counts"].items():
+        slowest = rep["slowest"][fn]["dt"] * 1e3
+        lines.append(f"  {fn:30s} {counts}  slowest {slowest:.1f} ms")
+    for c in rep["slow_calls"][:5]:
+        lines.append(f"  slow: {c['dt']:.2f} s, child {c['child']}: {c['call'][:160]}")
+    for f in rep["findings"][:10]:
+        lines.append(
+            f"  {f['kind']}: {f['detail']}\n    {f.get('input', '')}\n    {f['reproduce']}"
+        )
+    return "\n".join(lines)
+
+
+def assert_clean(rc, rep):
+    print(summary(rep))
+    assert (rep["crashes"], rep["hangs"], rep["violations"]) == (0, 0, 0), summary(rep)
+    assert rc == 0
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_random_call_sequences_never_crash_hang_or_break_an_invariant(fmu, seed):
+    rc, rep = fuzz(fmu, "--calls", "1500", "--calls-per-instance", "150", "--seed", str(seed))
+    assert_clean(rc, rep)
+    assert rep["calls"] >= 1500
+    # Every one of the 34 functions was called, and the sequences got past initialization.
+    assert len(rep["status_counts"]) == 34
+    assert rep["status_counts"]["fmi2DoStep"].get("OK", 0) > 50
+
+
+def test_mutated_serialized_states_never_crash_or_hang(fmu):
+    rc, rep = fuzz(fmu, "--mode", "mutate-state", "--cases", "600", "--seed", "1")
+    assert_clean(rc, rep)
+    assert rep["status_counts"]["fmi2SetFMUstate"].get("OK", 0) > 0  # some restores succeed
+
+
+def test_mutated_rotor_files_never_crash_hang_or_exhaust_memory(fmu):
+    rc, rep = fuzz(fmu, "--mode", "mutate-rotor", "--cases", "200", "--seed", "1")
+    assert_clean(rc, rep)
+    assert rep["status_counts"]["fmi2ExitInitializationMode"].get("OK", 0) > 0
+
+
+@pytest.mark.parametrize(
+    "kind, expected",
+    [("crash", "signal SIGSEGV"), ("hang", "did not return within 2 s"), ("violation", "")],
+)
+def test_the_fuzzer_reports_a_crash_a_hang_and_a_violation(fmu, kind, expected):
+    rc, rep = fuzz(
+        fmu, "--calls", "20", "--calls-per-instance", "10", "--self-test", kind, timeout=2
+    )
+    print(summary(rep))
+    assert rc == 1
+    found = [f for f in rep["findings"] if f["function"] == "selfTest"]
+    assert [f["kind"] for f in found] == [kind]
+    assert expected in found[0]["detail"]
+    assert found[0]["reproduce"].endswith("--replay 0")
+    assert any("fmi2" in c for c in found[0]["last_calls"])  # the calls before it are logged
+    # The rest of child 0's budget still ran (in a continuation child after a crash or hang).
+    assert rep["calls"] >= 20
+
+
+def test_a_missing_fmu_is_a_usage_error(tmp_path):
+    p = subprocess.run(
+        [sys.executable, str(SCRIPT), "--fmu", str(tmp_path / "none.fmu")],
+        capture_output=True,
+        text=True,
+    )
+    assert p.returncode == 2
+    assert "does not exist" in p.stderr and "none.fmu" in p.stderr
