@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{44ceffbd-848a-be69-d3f4-f4b4f411f818}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{a59f84cd-e89c-c53a-f675-6fddf6403a76}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -130,8 +130,8 @@
       <String start="rotor_default.json"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="modes.flexible" valueReference="1" description="number of free-free flexible modes kept, counted over both bending planes (even, at least 2); the 4 rigid-body modes are always kept" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="2" start="32"/>
+    <ScalarVariable name="modes.flexible" valueReference="1" description="number of free-free flexible modes kept, counted over both bending planes (even, 2 to 200: the work per step grows with its square); the 4 rigid-body modes are always kept" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="2" max="200" start="32"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="modes.dampingScale" valueReference="2" description="factor on the modal damping ratios of Table 3 (1: as measured; 0: undamped rotor)" causality="parameter" variability="fixed" initial="exact">

@@ -17,12 +17,17 @@ use fmi_sys::fmi2::*;
 fn within<T: Send + 'static>(secs: f64, what: &str, f: impl FnOnce() -> T + Send + 'static) -> T {
     let (tx, rx) = mpsc::channel();
     let t0 = Instant::now();
-    std::thread::spawn(move || {
+    let worker = std::thread::spawn(move || {
         let _ = tx.send(f());
     });
     match rx.recv_timeout(Duration::from_secs_f64(secs)) {
         Ok(v) => v,
-        Err(_) => panic!(
+        // The closure panicked (an assertion): report that panic, not a timeout.
+        Err(mpsc::RecvTimeoutError::Disconnected) => match worker.join() {
+            Err(panic) => std::panic::resume_unwind(panic),
+            Ok(()) => unreachable!("the worker ended without sending"),
+        },
+        Err(mpsc::RecvTimeoutError::Timeout) => panic!(
             "{what}: no return within {secs} s ({:.1} s)",
             t0.elapsed().as_secs_f64()
         ),
@@ -179,11 +184,23 @@ fn the_adaptive_method_stops_where_its_step_budget_runs_out_with_a_discard() {
     within(60.0, "adaptive budget", || {
         let f = small("adaptive");
         assert_eq!(f.set_integer("solver.method", 2), OK);
+        // The largest step 1 ms: the precheck counts at least h / 1 ms steps, while accuracy
+        // keeps the actual steps near 1e-5 s.
+        assert_eq!(f.set_real("solver.step", 1e-3), OK);
         assert_eq!(f.set_integer("solver.maxStepsPerCall", 200), OK);
         f.init(None);
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(unsafe { lib().fmi2GetFMUstate(f.c, &mut s) }, OK);
-        assert_eq!(f.step(0.0, 1e300), DISCARD);
+        // A step that needs more than 200 of the largest steps is refused before any work ...
+        assert_eq!(f.step(0.0, 1e300), ERROR);
+        assert!(
+            f.last_error().contains("solver.maxStepsPerCall = 200"),
+            "{}",
+            f.last_error()
+        );
+        // ... one that might fit (100 of the largest) but does not stops where the budget runs
+        // out, with a discard.
+        assert_eq!(f.step(0.0, 0.1), DISCARD);
         assert!(
             f.last_error().contains("more than 200"),
             "{}",
@@ -196,11 +213,8 @@ fn the_adaptive_method_stops_where_its_step_budget_runs_out_with_a_discard() {
             },
             OK
         );
-        // 200 steps of at most solver.step = 1.5e-5 s: consistent, partway.
-        assert!(
-            last > 0.0 && last <= 200.0 * 1.5e-5 * (1.0 + 1e-12),
-            "{last}"
-        );
+        // Consistent, partway.
+        assert!(last > 0.0 && last < 0.1, "{last}");
         assert!(f.real("rb2.rotor.y").is_finite());
         // The saved state recovers the instance.
         assert_eq!(unsafe { lib().fmi2SetFMUstate(f.c, s) }, OK);
@@ -380,4 +394,30 @@ fn log_lines_print_numbers_in_shortest_form() {
         .collect();
     assert!(long.is_empty(), "{long:?}");
     assert!(f.log.has("5e-324"), "{:?}", f.log.lines());
+}
+
+#[test]
+fn a_timed_drop_after_a_start_of_1e12_happens_at_its_time_since_the_start() {
+    // drop.time = start + 5 ms: the drop comes at the communication point nearest 5 ms after the
+    // start (the absolute time carries ~1e-4 s of round-off at 1e12 s), not at once.
+    let h = 1e-4;
+    for start in [0.0, 1e12] {
+        let f = small("timed");
+        assert_eq!(f.set_real("drop.time", start + 5e-3), OK);
+        assert_eq!(f.setup(start, None), OK);
+        assert_eq!(f.enter_init(), OK);
+        assert_eq!(f.exit_init(), OK);
+        assert!(!f.boolean("dropped"), "start {start:e}: dropped at once");
+        let first = (1..=100)
+            .find(|&k| {
+                assert_eq!(f.step(start + (k - 1) as f64 * h, h), OK);
+                f.boolean("dropped")
+            })
+            .expect("dropped within 10 ms");
+        // 5 ms is step 50; at 1e12 s the drop time's round-off (ulp 1.2e-4 s) moves it by one.
+        assert!(
+            (49..=52).contains(&first),
+            "start {start:e}: dropped at step {first}"
+        );
+    }
 }

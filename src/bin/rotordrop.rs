@@ -22,6 +22,9 @@ const USAGE: &str = "usage:
 Without --rotor the default rotor (resources/rotors/rotor_default.json, built in) is used.";
 
 /// Parsed `--key value` options and flags.
+
+/// Largest `--count` / `--points`: each sizes a result table (and an eigen-solution per point).
+const MAX_COUNT: usize = 10_000;
 struct Args {
     opts: Vec<(String, Option<String>)>,
 }
@@ -74,9 +77,13 @@ impl Args {
     fn count(&self, name: &str, default: usize) -> Result<usize, String> {
         match self.value(name) {
             None => Ok(default),
-            Some(s) => s
-                .parse::<usize>()
-                .map_err(|_| format!("option {name}: '{s}' is not a whole number")),
+            Some(s) => match s.parse::<usize>() {
+                Ok(n) if n <= MAX_COUNT => Ok(n),
+                Ok(n) => Err(format!(
+                    "option {name}: {n} is above the limit of {MAX_COUNT}"
+                )),
+                Err(_) => Err(format!("option {name}: '{s}' is not a whole number")),
+            },
         }
     }
 

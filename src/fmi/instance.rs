@@ -774,6 +774,24 @@ impl Instance {
     pub fn restore(&mut self, s: &super::fmu_state::FmuState) -> FmiResult {
         // All or nothing: a state that does not fit is refused with the instance unchanged
         // (a rebuilt model only replaces the current one once the state is in it).
+        if let Some(state) = &s.sim {
+            // The model's time since the start must be where the state says the FMU is.
+            let tau = state.first().copied().unwrap_or(f64::NAN);
+            let (t, last) = (s.values.start_time + tau, s.values.last_successful_time);
+            if !(tau.is_finite() && (t - last).abs() <= time_tolerance(last)) {
+                return Err(FmiError::usage(format!(
+                    "FMU state: the model is {tau:?} s after the start {:?} s, but the last successful time is {last:?} s",
+                    s.values.start_time
+                )));
+            }
+            if let Some(stop) = s.values.stop_time {
+                if t > stop + time_tolerance(stop) {
+                    return Err(FmiError::usage(format!(
+                        "FMU state: time {t:?} s is past the stop time {stop:?} s"
+                    )));
+                }
+            }
+        }
         match &s.sim {
             None => self.sim = None,
             Some(state) => {

@@ -1,5 +1,6 @@
 //! The live objects handed to the importer: instances (`fmi2Component`) and FMU states
-//! (`fmi2FMUstate`), each known by an opaque handle that is never reused in the process.
+//! (`fmi2FMUstate`), each known by an opaque handle that is never reused while the library is
+//! loaded (and starts from a different number at each load).
 //!
 //! An importer's pointer is looked up here before anything is read through it, so a NULL, freed,
 //! stale or foreign pointer is refused without touching memory (FMI 2.0 §2.1.5: the component
@@ -58,6 +59,14 @@ fn table() -> MutexGuard<'static, Table> {
 
 impl Table {
     fn handle(&mut self) -> Option<usize> {
+        if self.next == 0 {
+            // Numbering starts at a per-load point (from the clock), so that a handle kept from
+            // an earlier load of the library is not likely to name an object of this one.
+            let nanos = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(1, |d| d.subsec_nanos() as usize ^ d.as_secs() as usize);
+            self.next = 1 + ((nanos & 0xF_FFFF) << 12);
+        }
         let h = self.next.checked_mul(STRIDE)?.checked_add(BASE)?;
         self.next += 1;
         Some(h)

@@ -64,25 +64,28 @@ impl fmt::Display for PhysicsError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             PhysicsError::NotFinite { field, value } => {
-                write!(f, "{field} = {value}: must be a finite number")
+                write!(f, "{field} = {value:?}: must be a finite number")
             }
             PhysicsError::Negative { field, value } => {
-                write!(f, "{field} = {value}: must not be negative")
+                write!(f, "{field} = {value:?}: must not be negative")
             }
             PhysicsError::NotPositive { field, value } => {
-                write!(f, "{field} = {value}: must be positive")
+                write!(f, "{field} = {value:?}: must be positive")
             }
             PhysicsError::OutOfRange {
                 field,
                 value,
                 min,
                 max,
-            } => write!(f, "{field} = {value}: must lie between {min} and {max}"),
+            } => write!(
+                f,
+                "{field} = {value:?}: must lie between {min:?} and {max:?}"
+            ),
             PhysicsError::Inconsistent {
                 field,
                 value,
                 reason,
-            } => write!(f, "{field} = {value}: {reason}"),
+            } => write!(f, "{field} = {value:?}: {reason}"),
         }
     }
 }

@@ -208,7 +208,18 @@ impl RotorDescription {
         let io = |e: std::io::Error| {
             RotorError::Io(format!("cannot read rotor file '{}': {e}", path.display()))
         };
-        let meta = std::fs::metadata(path).map_err(io)?;
+        // Opened without blocking (a FIFO swapped in for the file would block an open for
+        // ever), then checked on the open handle, so the file checked is the file read.
+        let mut options = std::fs::OpenOptions::new();
+        options.read(true);
+        #[cfg(target_os = "linux")]
+        {
+            use std::os::unix::fs::OpenOptionsExt;
+            const O_NONBLOCK: i32 = 0o4000; // Linux, x86-64 and AArch64
+            options.custom_flags(O_NONBLOCK);
+        }
+        let file = options.open(path).map_err(io)?;
+        let meta = file.metadata().map_err(io)?;
         if !meta.is_file() {
             return Err(RotorError::Io(format!(
                 "rotor file '{}' is not a regular file",
@@ -225,9 +236,7 @@ impl RotorDescription {
             return Err(too_large(meta.len()));
         }
         let mut text = String::new();
-        std::fs::File::open(path)
-            .map_err(io)?
-            .take(MAX_FILE_BYTES + 1)
+        file.take(MAX_FILE_BYTES + 1)
             .read_to_string(&mut text)
             .map_err(io)?;
         if text.len() as u64 > MAX_FILE_BYTES {
@@ -349,7 +358,10 @@ impl RotorDescription {
         }
         let inside = |o: &Obj, key: &str, z: f64| -> Result<(), RotorError> {
             if z < 0.0 || z > length * (1.0 + 1e-12) {
-                Err(o.invalid(key, &format!("{z} m is outside the shaft [0, {length}] m")))
+                Err(o.invalid(
+                    key,
+                    &format!("{z:?} m is outside the shaft [0, {length:?}] m"),
+                ))
             } else {
                 Ok(())
             }

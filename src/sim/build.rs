@@ -55,17 +55,17 @@ pub fn load_rotor(
     if let Some(dir) = resource_dir {
         let p = dir.join(&path);
         if p.exists() {
-            let inside = match (p.canonicalize(), dir.canonicalize()) {
-                (Ok(f), Ok(d)) => f.starts_with(d),
-                _ => false,
+            // The file checked is the file read: the canonical path.
+            let canonical = match (p.canonicalize(), dir.canonicalize()) {
+                (Ok(f), Ok(d)) if f.starts_with(&d) => f,
+                _ => {
+                    return Err(SimError::Rotor(format!(
+                        "rotor.file '{name}' resolves to a file outside the resources folder '{}'",
+                        dir.display()
+                    )))
+                }
             };
-            if !inside {
-                return Err(SimError::Rotor(format!(
-                    "rotor.file '{name}' resolves to a file outside the resources folder '{}'",
-                    dir.display()
-                )));
-            }
-            return RotorDescription::from_file(&p).map_err(rotor_err);
+            return RotorDescription::from_file(&canonical).map_err(rotor_err);
         }
     }
     match name {

@@ -283,7 +283,7 @@ impl WhirlTracker {
         let (ct, tt) = (s[6], s[7]);
         if !(ct >= 0.0 && tt >= ct && tt <= max_time) || !(s[8] == 0.0 || s[8] == 1.0) {
             return Err(format!(
-                "whirl contact time {ct} s of {tt} s is inconsistent (at most {max_time} s)"
+                "whirl contact time {ct:?} s of {tt:?} s is inconsistent (at most {max_time:?} s)"
             ));
         }
         Ok(Self {
@@ -530,7 +530,7 @@ impl Severity {
         let last_time = match s[0] {
             x if x.is_nan() => None,
             x if x.is_finite() => Some(x),
-            x => return Err(format!("last metrics time {x} is not finite")),
+            x => return Err(format!("last metrics time {x:?} is not finite")),
         };
         let since_drop = match (drop_time, last_time) {
             (None, _) => 0.0,
@@ -538,7 +538,7 @@ impl Severity {
             (Some(td), Some(tl)) => {
                 if !(tl >= td - eps && tl <= time + eps) {
                     return Err(format!(
-                        "last metrics time {tl} s is not between the drop at {td} s and the time {time} s"
+                        "last metrics time {tl:?} s is not between the drop at {td:?} s and the time {time:?} s"
                     ));
                 }
                 tl - td
@@ -562,7 +562,7 @@ impl Severity {
                 let absent_ok = i == 6 && x.is_nan();
                 if !(absent_ok || x.is_finite() && *x >= 0.0 && *x <= SAVED_VALUE_LIMIT) {
                     return Err(format!(
-                        "rb{}: {name} {x} must be finite, >= 0 and below {SAVED_VALUE_LIMIT:e}",
+                        "rb{}: {name} {x:?} must be finite, >= 0 and below {SAVED_VALUE_LIMIT:e}",
                         k + 1
                     ));
                 }

@@ -101,7 +101,10 @@ impl Simulation {
         // scenario: drop.time = 0); with the AMB force inputs it is ignored, so that the
         // controller acts until a later timed drop or the Boolean input `drop`.
         let drop_time = params.real("drop.time");
-        let at_start = drop_time <= start_time + TIME_EPS * (1.0 + start_time.abs());
+        // Compared in time since the start, with a tolerance of the round-off of the two
+        // absolute times only (not one growing with the start time).
+        let at_start = drop_time - start_time
+            <= TIME_EPS + 4.0 * f64::EPSILON * start_time.abs().max(drop_time.abs());
         let mut timed_drop = None;
         let mut warnings = built.warnings;
         if drop_time >= 0.0 {
@@ -111,7 +114,7 @@ impl Simulation {
                 model.latch_drop(0.0);
             } else {
                 warnings.push(format!(
-                    "drop.time = {drop_time} s is not after the start time {start_time} s: ignored with amb.mode = forceInputs (the input 'drop' triggers the drop)"
+                    "drop.time = {drop_time:?} s is not after the start time {start_time:?} s: ignored with amb.mode = forceInputs (the input 'drop' triggers the drop)"
                 ));
             }
         }

@@ -74,6 +74,13 @@ impl Scenario {
                 run.output_interval
             )));
         }
+        // The history holds every output point: bound it before running.
+        let points = (run.stop_time - run.start_time) / run.output_interval;
+        if !(points.is_finite() && points <= MAX_OUTPUT_POINTS as f64) {
+            return Err(SimError::Usage(format!(
+                "scenario gives {points:.3e} output points (stop_time - start_time over output_interval), above the limit of {MAX_OUTPUT_POINTS}"
+            )));
+        }
         Ok(Self { params, run })
     }
 
@@ -130,6 +137,9 @@ impl History {
         Ok(())
     }
 }
+
+/// Most output points a scenario may record (about 8 GB of history at the most).
+pub const MAX_OUTPUT_POINTS: usize = 10_000_000;
 
 /// Runs a scenario, recording outputs every `output_interval` (and at the stop time). `progress`
 /// is called with the fraction done after each output point.

@@ -260,8 +260,8 @@ pub static PARAMETERS: &[ParamSpec] = &[
         unit: "",
         display_unit: "",
         min: Some(2.0),
-        max: None,
-        description: "number of free-free flexible modes kept, counted over both bending planes (even, at least 2); the 4 rigid-body modes are always kept",
+        max: Some(200.0),
+        description: "number of free-free flexible modes kept, counted over both bending planes (even, 2 to 200: the work per step grows with its square); the 4 rigid-body modes are always kept",
     },
     real(
         2,
