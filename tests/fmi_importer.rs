@@ -811,9 +811,15 @@ fn missing_or_malformed_rotor_files_fail_initialization_naming_the_file() {
         "{:?}",
         f.log.lines()
     );
-    // too many modes for the mesh
+    // too many modes for the mesh (56 flexible modes), and above the parameter's maximum
     assert_eq!(unsafe { lib().fmi2Reset(f.c) }, OK);
-    assert_eq!(f.set_integer("modes.flexible", 100_000), OK);
+    assert_eq!(f.set_integer("modes.flexible", 100_000), ERROR);
+    assert!(
+        f.last_error().contains("above its maximum 200"),
+        "{}",
+        f.last_error()
+    );
+    assert_eq!(f.set_integer("modes.flexible", 200), OK);
     assert_eq!(f.enter_init(), OK);
     assert_eq!(f.exit_init(), ERROR);
     assert!(f.last_error().contains("modes"), "{}", f.last_error());

@@ -193,9 +193,12 @@ class Runner:
         return v.start
 
     def max_modes(self):
-        """The mesh's full flexible-mode count, read from the FMU's error for a too-large request."""
+        """The most flexible modes the FMU can keep for the rotor: the mesh's full count, read from
+        the FMU's error for a request at the parameter's maximum, or that maximum if the mesh has
+        more."""
+        cap = int(self.by_name["modes.flexible"].max)
         try:
-            self.run({"modes.flexible": 100000}, stop_time=1e-4, output_interval=1e-4, outputs=["rb2.rotor.x"])
+            self.run({"modes.flexible": cap}, stop_time=1e-4, output_interval=1e-4, outputs=["rb2.rotor.x"])
         except FmuError as e:
             import re
 
@@ -203,7 +206,7 @@ class Runner:
             if m:
                 return int(m.group(1))
             raise
-        raise RuntimeError("the FMU accepted 100000 modes")
+        return cap
 
 
 _RUNNERS = {}

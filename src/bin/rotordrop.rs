@@ -21,10 +21,10 @@ const USAGE: &str = "usage:
   rotordrop bench [--json] [--quick]
 Without --rotor the default rotor (resources/rotors/rotor_default.json, built in) is used.";
 
-/// Parsed `--key value` options and flags.
-
 /// Largest `--count` / `--points`: each sizes a result table (and an eigen-solution per point).
 const MAX_COUNT: usize = 10_000;
+
+/// Parsed `--key value` options and flags.
 struct Args {
     opts: Vec<(String, Option<String>)>,
 }
