@@ -75,6 +75,8 @@ pub struct Simulation {
     scheduled_drop: Option<f64>,
     /// Most integration steps one call may take (`solver.maxStepsPerCall`).
     max_steps: u64,
+    /// `solver.step` [s] (read once: a parameter lookup by name is a scan of the table).
+    solver_step: f64,
     calculated: Vec<f64>,
     warnings: Vec<String>,
 }
@@ -128,6 +130,7 @@ impl Simulation {
             timed_drop,
             scheduled_drop: timed_drop,
             max_steps: build::max_steps_per_call(params)?,
+            solver_step: params.real("solver.step"),
             calculated: built.calculated,
             warnings,
         })
@@ -245,7 +248,7 @@ impl Simulation {
         }
         // At least (interval / largest step) steps: solver.step is RK4's step and the adaptive
         // method's largest; RK4 adds at most two shortened ones (onto the grid, onto the end).
-        let h_max = self.params.real("solver.step");
+        let h_max = self.solver_step;
         let extra = if matches!(self.integrator, Integrator::Rk4(_)) {
             2.0
         } else {
