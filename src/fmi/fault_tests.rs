@@ -26,6 +26,22 @@ pub fn inject_panic() {
 #[path = "../../tests/common/log.rs"]
 mod log;
 
+/// `fmi2Instantiate` of a co-simulation instance without resources.
+fn instantiate(name: &str, cb: &fmi2CallbackFunctions) -> fmi2Component {
+    let (name, g) = (CString::new(name).unwrap(), CString::new(guid()).unwrap());
+    unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmi2Type_fmi2CoSimulation,
+            g.as_ptr(),
+            std::ptr::null(),
+            cb,
+            0,
+            0,
+        )
+    }
+}
+
 /// Setup, enter and exit initialization and one step, all asserted OK.
 unsafe fn init_and_step(c: fmi2Component) {
     unsafe {
@@ -43,21 +59,7 @@ unsafe fn init_and_step(c: fmi2Component) {
 fn a_panic_in_do_step_is_an_error_with_a_log_line_and_the_instance_is_then_refused() {
     let lines = log::Log::default();
     let cb = log::callbacks(&lines);
-    let (name, g) = (
-        CString::new("panic").unwrap(),
-        CString::new(guid()).unwrap(),
-    );
-    let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            fmi2Type_fmi2CoSimulation,
-            g.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        )
-    };
+    let c = instantiate("panic", &cb);
     assert!(!c.is_null());
     unsafe { init_and_step(c) };
     PANIC_IN_DO_STEP.with(|p| p.set(true));
@@ -90,4 +92,63 @@ fn a_panic_in_do_step_is_an_error_with_a_log_line_and_the_instance_is_then_refus
         assert_eq!(fmi2DoStep(c, 1e-4, 1e-4, 1), fmi2Status_fmi2Error);
         fmi2FreeInstance(c);
     }
+}
+
+/// What [`hostile_logger`] does: on the first error line it calls back into its own instance
+/// (a second call, which must be refused) and frees it (which must wait for the running call).
+struct Hostile {
+    c: Cell<fmi2Component>,
+    reentered: Cell<Option<fmi2Status>>,
+    freed: Cell<bool>,
+}
+
+unsafe extern "C" fn hostile_logger(
+    env: fmi2ComponentEnvironment,
+    _name: fmi2String,
+    status: fmi2Status,
+    _category: fmi2String,
+    _format: fmi2String,
+    _message: *const std::ffi::c_char,
+) {
+    let h = unsafe { &*(env as *const Hostile) };
+    if status == fmi2Status_fmi2Error && !h.freed.get() {
+        let c = h.c.get();
+        let vr = 0u32;
+        let mut x = 0.0;
+        h.reentered
+            .set(Some(unsafe { fmi2GetReal(c, &vr, 1, &mut x) }));
+        h.freed.set(true);
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
+
+#[test]
+fn a_logger_that_frees_or_reenters_its_instance_during_a_call_is_handled_after_the_call() {
+    let h = Hostile {
+        c: Cell::new(std::ptr::null_mut()),
+        reentered: Cell::new(None),
+        freed: Cell::new(false),
+    };
+    let cb = log::callbacks_with(
+        hostile_logger,
+        &h as *const Hostile as *mut std::ffi::c_void,
+    );
+    let c = instantiate("hostile", &cb);
+    assert!(!c.is_null());
+    h.c.set(c);
+    unsafe { init_and_step(c) };
+    // A wrong step is logged as an error; the logger re-enters and frees the instance.
+    assert_eq!(unsafe { fmi2DoStep(c, 0.0, -1.0, 1) }, fmi2Status_fmi2Error);
+    assert!(h.freed.get());
+    assert_eq!(
+        h.reentered.get(),
+        Some(fmi2Status_fmi2Error),
+        "re-entry refused"
+    );
+    // The free happened when the call ended: the handle is dead now.
+    assert_eq!(
+        unsafe { fmi2DoStep(c, 1e-4, 1e-4, 1) },
+        fmi2Status_fmi2Error
+    );
+    unsafe { fmi2FreeInstance(c) };
 }

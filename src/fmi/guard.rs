@@ -94,10 +94,21 @@ pub fn guard(
     f: impl FnOnce(&mut Instance) -> FmiResult,
 ) -> fmi2Status {
     // SAFETY: looked up in the registry of live instances before any use: a NULL, freed or
-    // foreign `c` is refused without reading through it (no instance, so no logger to tell).
-    let Some(inst) = (unsafe { registry::instance(c) }) else {
+    // foreign `c` is refused without reading through it (no instance, so no logger to tell),
+    // and so is a call from inside a running one (the logger calling back).
+    let Some(inst) = (unsafe { registry::enter(c) }) else {
         return fmi2Status_fmi2Error;
     };
+    let status = run(inst, func, f);
+    // A free the logger asked for during the call happens now, after the last use of `inst`.
+    if let Some(removed) = registry::leave(c) {
+        free_removed(removed);
+    }
+    status
+}
+
+/// The body of [`guard`] on an entered instance.
+fn run(inst: &mut Instance, func: Func, f: impl FnOnce(&mut Instance) -> FmiResult) -> fmi2Status {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         inst.log(fmi2Status_fmi2OK, Category::Calls, func.name());
         if !func.allowed_in(inst.mode) {
@@ -173,23 +184,28 @@ pub unsafe fn instantiate(
 /// `fmi2FreeInstance`: frees the instance and every FMU state it made. NULL, a freed (stale)
 /// or a foreign pointer does nothing: it is not in the registry.
 pub fn free_instance(c: fmi2Component) {
-    if let Some((inst, states)) = registry::remove_instance(c) {
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            inst.log(fmi2Status_fmi2OK, Category::Calls, "fmi2FreeInstance");
-            if !states.is_empty() {
-                inst.log(
-                    fmi2Status_fmi2OK,
-                    Category::Events,
-                    &format!(
-                        "fmi2FreeInstance: also freed {} FMU state(s) not freed with fmi2FreeFMUstate",
-                        states.len()
-                    ),
-                );
-            }
-            drop(states);
-            drop(inst);
-        }));
+    if let Some(removed) = registry::remove_instance(c) {
+        free_removed(removed);
     }
+}
+
+/// Logs the free and drops an instance with its states.
+fn free_removed((inst, states): registry::Removed) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        inst.log(fmi2Status_fmi2OK, Category::Calls, "fmi2FreeInstance");
+        if !states.is_empty() {
+            inst.log(
+                fmi2Status_fmi2OK,
+                Category::Events,
+                &format!(
+                    "fmi2FreeInstance: also freed {} FMU state(s) not freed with fmi2FreeFMUstate",
+                    states.len()
+                ),
+            );
+        }
+        drop(states);
+        drop(inst);
+    }));
 }
 
 /// A C string argument as UTF-8 (invalid UTF-8 is replaced); NULL → None.

@@ -32,10 +32,22 @@ struct Owned<T>(*mut T);
 // importer use from whichever thread calls the instance.
 unsafe impl<T> Send for Owned<T> {}
 
+/// A live instance and whether a call on it is running.
+struct Live {
+    inst: Owned<Instance>,
+    /// A call is running ([`enter`] … [`leave`]).
+    busy: bool,
+    /// `fmi2FreeInstance` came while busy (from the importer's logger): freed at [`leave`].
+    free_pending: bool,
+}
+
+/// An instance and the states it owned, out of the table: the caller drops them.
+pub type Removed = (Box<Instance>, Vec<Box<FmuState>>);
+
 struct Table {
     /// The number behind the next handle.
     next: usize,
-    instances: BTreeMap<usize, Owned<Instance>>,
+    instances: BTreeMap<usize, Live>,
     /// State handle → (owning instance handle, state).
     states: BTreeMap<usize, (usize, Owned<FmuState>)>,
 }
@@ -87,26 +99,62 @@ impl Table {
 pub fn add_instance(inst: Box<Instance>) -> Option<fmi2Component> {
     let mut t = table();
     let h = t.handle()?;
-    t.instances.insert(h, Owned(Box::into_raw(inst)));
+    t.instances.insert(
+        h,
+        Live {
+            inst: Owned(Box::into_raw(inst)),
+            busy: false,
+            free_pending: false,
+        },
+    );
     Some(h as fmi2Component)
 }
 
-/// The live instance behind `c`, if it is one.
+/// Starts a call on the live instance behind `c`: the instance, or `None` if `c` is not live or
+/// a call on it is already running (the importer's logger calling back into the same
+/// instance: refused, since the running call holds it). End the call with [`leave`].
 ///
 /// # Safety
-/// The importer does not use the same instance from two threads at once, and does not free it
-/// while a call on it runs (FMI 2.0 §2.1.5).
-pub unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    let p = table().instances.get(&(c as usize))?.0;
-    // SAFETY: `p` came from Box::into_raw and stays allocated until removed from the table,
-    // which only `remove_instance` does (see above).
-    Some(unsafe { &mut *p })
+/// The importer does not use the same instance from two threads at once (FMI 2.0 §2.1.5).
+pub unsafe fn enter<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+    let mut t = table();
+    let live = t.instances.get_mut(&(c as usize))?;
+    if live.busy {
+        return None;
+    }
+    live.busy = true;
+    // SAFETY: from Box::into_raw; it stays allocated while in the table, and is not removed
+    // while busy (`remove_instance` defers to `leave`), so it outlives the call.
+    Some(unsafe { &mut *live.inst.0 })
 }
 
-/// Takes the instance behind `c` and the states it owns out of the table (`None`: not live).
-pub fn remove_instance(c: fmi2Component) -> Option<(Box<Instance>, Vec<Box<FmuState>>)> {
+/// Ends the call [`enter`] started; if `fmi2FreeInstance` came meanwhile, the instance and its
+/// states, to be dropped by the caller once it no longer uses the instance.
+pub fn leave(c: fmi2Component) -> Option<Removed> {
     let mut t = table();
-    let inst = t.instances.remove(&(c as usize))?;
+    let live = t.instances.get_mut(&(c as usize))?;
+    live.busy = false;
+    if live.free_pending {
+        take_instance(&mut t, c)
+    } else {
+        None
+    }
+}
+
+/// Takes the instance behind `c` and the states it owns out of the table (`None`: not live, or
+/// a call on it is running, in which case it is freed when that call ends).
+pub fn remove_instance(c: fmi2Component) -> Option<Removed> {
+    let mut t = table();
+    let live = t.instances.get_mut(&(c as usize))?;
+    if live.busy {
+        live.free_pending = true;
+        return None;
+    }
+    take_instance(&mut t, c)
+}
+
+fn take_instance(t: &mut Table, c: fmi2Component) -> Option<Removed> {
+    let live = t.instances.remove(&(c as usize))?;
     let owned: Vec<usize> = t
         .states
         .iter()
@@ -121,7 +169,7 @@ pub fn remove_instance(c: fmi2Component) -> Option<(Box<Instance>, Vec<Box<FmuSt
         .collect();
     t.shrink();
     // SAFETY: as above.
-    Some((unsafe { Box::from_raw(inst.0) }, states))
+    Some((unsafe { Box::from_raw(live.inst.0) }, states))
 }
 
 /// Why an `fmi2FMUstate` was refused.

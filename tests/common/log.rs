@@ -68,6 +68,22 @@ unsafe extern "C" fn record_log(
 }
 
 pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
+    callbacks_with(record_log, log as *const Log as *mut c_void)
+}
+
+/// A logger called as the FMU calls it: `(env, name, status, category, "%s", message)`.
+pub type Logger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    *const c_char,
+);
+
+/// The callbacks with `logger` (see [`record_log`] for why a six-argument function will do) and
+/// the environment `env`.
+pub fn callbacks_with(logger: Logger, env: *mut c_void) -> fmi2CallbackFunctions {
     type Variadic = unsafe extern "C" fn(
         fmi2ComponentEnvironment,
         fmi2String,
@@ -76,15 +92,12 @@ pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
         fmi2String,
         ...
     );
-    let f: unsafe extern "C" fn(_, _, _, _, _, _) = record_log;
     fmi2CallbackFunctions {
         // SAFETY: see record_log.
-        logger: Some(unsafe {
-            std::mem::transmute::<unsafe extern "C" fn(_, _, _, _, _, _), Variadic>(f)
-        }),
+        logger: Some(unsafe { std::mem::transmute::<Logger, Variadic>(logger) }),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
-        componentEnvironment: log as *const Log as *mut c_void,
+        componentEnvironment: env,
     }
 }
