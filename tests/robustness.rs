@@ -202,7 +202,8 @@ fn the_adaptive_method_stops_where_its_step_budget_runs_out_with_a_discard() {
         // out, with a discard.
         assert_eq!(f.step(0.0, 0.1), DISCARD);
         assert!(
-            f.last_error().contains("more than 200"),
+            f.last_error()
+                .contains("more than solver.maxStepsPerCall = 200 integration steps"),
             "{}",
             f.last_error()
         );
@@ -420,4 +421,48 @@ fn a_timed_drop_after_a_start_of_1e12_happens_at_its_time_since_the_start() {
             "start {start:e}: dropped at step {first}"
         );
     }
+}
+
+#[test]
+fn a_timed_drop_inside_a_step_does_not_double_the_adaptive_budget() {
+    use rotordrop::sim::vars::{ParamValues, Value};
+    use rotordrop::sim::{SimError, Simulation};
+    // Held until 30 ms, then dropped: one call to 60 ms with the drop inside it runs as two
+    // integration legs. Count each leg's attempts with a large budget first.
+    let params = |budget: i32| {
+        let mut p = ParamValues::default();
+        for (name, v) in [
+            ("modes.flexible", Value::Integer(8)),
+            ("solver.method", Value::String("adaptive".into())),
+            ("solver.step", Value::Real(1e-3)),
+            ("drop.time", Value::Real(0.03)),
+            ("solver.maxStepsPerCall", Value::Integer(budget)),
+        ] {
+            p.set(name, v).unwrap();
+        }
+        p
+    };
+    let attempts = |s: &Simulation| s.stats().steps + s.stats().rejected;
+    let mut sim = Simulation::new(&params(1_000_000), None, 0.0).unwrap();
+    sim.step_elapsed_to(0.03).unwrap();
+    let held = attempts(&sim);
+    sim.step_elapsed_to(0.06).unwrap();
+    let dropped = attempts(&sim) - held;
+    println!("attempts: {held} held, {dropped} after the drop");
+    // A budget each leg fits in alone, but not both together: the call stops at the budget.
+    let budget = held.max(dropped) + held.min(dropped) / 2;
+    let mut sim = Simulation::new(&params(budget as i32), None, 0.0).unwrap();
+    let e = sim.step_elapsed_to(0.06).unwrap_err();
+    assert!(matches!(e, SimError::Integration { .. }), "{e}");
+    assert!(
+        e.to_string()
+            .contains(&format!("solver.maxStepsPerCall = {budget}")),
+        "{e}"
+    );
+    assert!(
+        attempts(&sim) <= budget,
+        "{} attempts, budget {budget}",
+        attempts(&sim)
+    );
+    assert!(sim.dropped() && sim.elapsed() < 0.06, "{}", sim.elapsed());
 }

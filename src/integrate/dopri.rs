@@ -314,6 +314,11 @@ impl DormandPrince {
     }
 
     /// Work counters since construction or the last `reset`.
+    /// Sets [`DopriSettings::max_steps_per_call`] (the attempts one `advance` may make).
+    pub fn set_max_steps_per_call(&mut self, max: Option<u64>) {
+        self.settings.max_steps_per_call = max;
+    }
+
     pub fn stats(&self) -> Stats {
         self.stats
     }

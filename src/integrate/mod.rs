@@ -206,6 +206,14 @@ impl Integrator {
         }
     }
 
+    /// The adaptive method's step budget for the next `advance` calls (attempts, accepted and
+    /// rejected); RK4 has none (its step count is known in advance).
+    pub fn set_step_budget(&mut self, max: Option<u64>) {
+        if let Integrator::DormandPrince(m) = self {
+            m.set_max_steps_per_call(max);
+        }
+    }
+
     /// Work counters since construction or the last `reset`.
     pub fn stats(&self) -> Stats {
         match self {

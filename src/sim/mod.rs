@@ -11,7 +11,7 @@ pub mod vars;
 use std::fmt;
 use std::path::Path;
 
-use crate::integrate::{Integrator, INTERNAL_STATE_LEN};
+use crate::integrate::{IntegrationError, Integrator, INTERNAL_STATE_LEN};
 use metrics::{Severity, SEVERITY_OUTPUTS};
 use model::{rb, DropModel};
 use vars::{Output, ParamError, ParamValues, INPUTS, OUTPUTS};
@@ -219,7 +219,14 @@ impl Simulation {
         self.time = t;
         r.map_err(|e| SimError::Integration {
             time: t,
-            cause: e.to_string(),
+            cause: match e {
+                // Stated as the call's budget (a leg after a timed drop has what was left).
+                IntegrationError::TooManySteps { time, .. } => format!(
+                    "more than solver.maxStepsPerCall = {} integration steps in one call, stopped at {time:?} s after the start",
+                    self.max_steps
+                ),
+                e => e.to_string(),
+            },
         })
     }
 
@@ -262,6 +269,8 @@ impl Simulation {
                 self.max_steps
             )));
         }
+        let attempts = |s: crate::integrate::Stats| s.steps + s.rejected;
+        let before = attempts(self.integrator.stats());
         if let Some(td) = self.timed_drop {
             // A drop time within round-off of the end time (a master's accumulated steps) is
             // taken as the end time, so the drop shows at that communication point.
@@ -275,7 +284,13 @@ impl Simulation {
             }
         }
         if tau_end > self.time {
-            self.advance(tau_end)?;
+            // The budget is per call: what a leg before the drop used counts.
+            let used = attempts(self.integrator.stats()) - before;
+            self.integrator
+                .set_step_budget(Some(self.max_steps.saturating_sub(used).max(1)));
+            let r = self.advance(tau_end);
+            self.integrator.set_step_budget(Some(self.max_steps));
+            r?;
         }
         Ok(())
     }
