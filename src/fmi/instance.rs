@@ -776,7 +776,7 @@ impl Instance {
         // (a rebuilt model only replaces the current one once the state is in it).
         if let Some(state) = &s.sim {
             // The model's time since the start must be where the state says the FMU is.
-            let tau = state.first().copied().unwrap_or(f64::NAN);
+            let tau = Simulation::saved_elapsed(state);
             let (t, last) = (s.values.start_time + tau, s.values.last_successful_time);
             if !(tau.is_finite() && (t - last).abs() <= time_tolerance(last)) {
                 return Err(FmiError::usage(format!(

@@ -240,9 +240,3 @@ pub fn remove_state(owner: fmi2Component, s: fmi2FMUstate) -> Result<Box<FmuStat
     // SAFETY: from Box::into_raw, now out of the table: owned here alone.
     Ok(unsafe { Box::from_raw(p.0) })
 }
-
-/// Numbers of live instances and states (for tests).
-pub fn live_counts() -> (usize, usize) {
-    let t = table();
-    (t.instances.len(), t.states.len())
-}

@@ -294,6 +294,20 @@ mod tests {
         FrictionModel::coulomb(0.3).unwrap()
     }
 
+    /// The journal `pen` beyond the 300 µm gap straight down, at rest relative to the ring
+    /// (δ̇ = 0), spinning at `spin` [rad/s] on a ring at rest; Coulomb friction μ = 0.3.
+    fn pressed_down(c: &RingContact, pen: f64, spin: f64) -> ContactState {
+        c.evaluate(
+            &coulomb(),
+            [0.0, -(300e-6 + pen)],
+            [0.0; 2],
+            [0.0; 2],
+            [0.0; 2],
+            spin,
+            0.0,
+        )
+    }
+
     #[test]
     fn normal_force_never_pulls_when_separating_fast() {
         let c = contact(ContactDamping::Linear);
@@ -569,15 +583,7 @@ mod tests {
             let mut s = ContactSpec::paper_rb2();
             s.exponent = n;
             let c = RingContact::new(&s).unwrap();
-            let st = c.evaluate(
-                &coulomb(),
-                [0.0, -(300e-6 + pen)],
-                [0.0; 2],
-                [0.0; 2],
-                [0.0; 2],
-                0.0,
-                0.0,
-            );
+            let st = pressed_down(&c, pen, 0.0);
             // F = K δ^n by hand: 5e8·(4e-5)^n — 2e4 N for n = 1, 126.5 N for n = 1.5.
             let f = 5e8 * pen.powf(n);
             assert!(
@@ -608,15 +614,7 @@ mod tests {
         let c = contact(ContactDamping::Linear);
         let pen = 40e-6;
         for w in [1000.0, -1000.0] {
-            let st = c.evaluate(
-                &coulomb(),
-                [0.0, -(300e-6 + pen)],
-                [0.0; 2],
-                [0.0; 2],
-                [0.0; 2],
-                w,
-                0.0,
-            );
+            let st = pressed_down(&c, pen, w);
             let p = 0.3 * 5e8 * pen * pen.sqrt() * 1000.0 * 0.0347;
             assert!(
                 (st.friction_power() - p).abs() < 1e-9 * p,

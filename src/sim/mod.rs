@@ -438,6 +438,12 @@ impl Simulation {
         v
     }
 
+    /// The time since the start [s] a [`Simulation::save_state`] vector holds (its first
+    /// value; NaN for an empty one), so that a caller can check it before restoring.
+    pub fn saved_elapsed(state: &[f64]) -> f64 {
+        state.first().copied().unwrap_or(f64::NAN)
+    }
+
     /// Restores a state from [`Simulation::save_state`] of a model built with the same parameters
     /// and start time. Nothing changes unless every field is valid, in form and in meaning:
     /// - the length fits this model (its state vector, hence its mode count);
@@ -505,7 +511,7 @@ impl Simulation {
             }
             Integrator::DormandPrince(_) => {
                 let h = internal[0];
-                let h_max = self.params.real("solver.step");
+                let h_max = self.solver_step;
                 if !(h.is_nan() || (h > 0.0 && h <= h_max)) {
                     return bad(format!(
                         "adaptive step {h:?} s is not in (0, solver.step = {h_max:?} s]"
