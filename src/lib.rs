@@ -10,6 +10,7 @@
 //!
 //! The physics modules depend on nalgebra alone; nothing depends on [`fmi`].
 
+pub mod amb;
 pub mod fmi;
 pub mod integrate;
 pub mod physics;

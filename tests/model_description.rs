@@ -3,18 +3,21 @@
 
 mod common;
 
-use rotordrop::fmi::model_description::{guid, model_description};
+use rotordrop::fmi::model_description::model_description_of;
+use rotordrop::fmi::models::KINDS;
 
 #[test]
-fn committed_model_description_is_current() {
-    let path = common::root().join("modelDescription/modelDescription.xml");
-    let committed = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(
-        committed == model_description(),
-        "{} is stale: regenerate it with\n    cargo run -p fmu-build -- --write-model-description\nand commit it",
-        path.display()
-    );
-    assert!(committed.contains(&format!("guid=\"{}\"", guid())));
+fn committed_model_descriptions_are_current() {
+    for kind in KINDS {
+        let path = common::root().join(kind.description_file);
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == model_description_of(kind),
+            "{} is stale: regenerate it with\n    cargo run -p fmu-build -- --write-model-description\nand commit it",
+            path.display()
+        );
+        assert!(committed.contains(&format!("guid=\"{}\"", kind.guid())));
+    }
 }
 
 #[test]

@@ -1,9 +1,9 @@
-//! `documentation/index.html`: what the model is, how to run it with fmpy, and the variables,
-//! generated from the same table as modelDescription.xml.
+//! `documentation/index.html` of each FMU: what the model is, how to run it, and the variables,
+//! generated from the same table as its modelDescription.xml.
 
-use rotordrop::fmi::model_description::{escape, guid, real, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME};
-use rotordrop::fmi::variables::{variables, Causality, FmiType, Start};
-use rotordrop::sim::vars::ENUM_TYPES;
+use rotordrop::fmi::model::ModelKind;
+use rotordrop::fmi::model_description::{escape, real};
+use rotordrop::fmi::variables::{Causality, FmiType, Start};
 
 fn start_text(v: &rotordrop::fmi::variables::Variable) -> String {
     match (&v.start, v.ty) {
@@ -18,7 +18,54 @@ fn start_text(v: &rotordrop::fmi::variables::Variable) -> String {
     }
 }
 
-pub fn index_html() -> String {
+/// What the page says about the model before its variables (HTML).
+fn intro(kind: &ModelKind) -> String {
+    let [_, stop, step] = kind.default_experiment;
+    if kind.identifier() == "RotorDrop" {
+        return format!(
+            r#"<p>An FMI 2.0 co-simulation FMU of a flexible rotor levitated by active magnetic bearings (AMBs)
+that drops onto its retainer ball bearings when the AMBs fail, after Kärkkäinen, Sopanen and
+Mikkola, <i>Dynamic simulation of a flexible rotor during drop on retainer bearings</i>,
+J. Sound Vib. 306 (2007) 601–617. The rotor is a Timoshenko-beam finite-element model reduced to
+its rigid-body and first free–free flexible modes; each retainer bearing is a ball bearing with
+Hertzian ball contacts and lubricant film on a flexibly supported housing; the rotor–inner-ring
+contact has Hertzian stiffness, damping and friction; the rotor spins down under aerodynamic
+drag.</p>
+<p>With the default parameters and no inputs the FMU runs the paper's scenario: the rotor is held
+centred at 15 000 rpm until <code>drop.time</code>, then falls onto the bearings. With
+<code>amb.mode = forceInputs</code> an external controller (AmbController.fmu, from the same
+build) supplies the AMB forces through the inputs until the Boolean input <code>drop</code>
+becomes true.</p>
+
+<h2>Running it</h2>
+<pre>import fmpy
+result = fmpy.simulate_fmu('RotorDrop.fmu', stop_time={stop}, output_interval={step},
+                           start_values={{'friction.mu': 0.1}},
+                           output=['rb2.rotor.x', 'rb2.rotor.y', 'rb2.contact.force'])
+print(result['rb2.contact.force'].max())</pre>"#,
+            stop = real(stop),
+            step = real(step)
+        );
+    }
+    format!(
+        r#"<p>A decentralised sampled PID controller for RotorDrop's two active magnetic bearings, as an
+FMI 2.0 co-simulation FMU: per bearing and axis a PID on the sensor displacement with a filtered
+derivative, a bias-current linearised actuator F = k_i i + k_s x, current saturation with
+anti-windup and gravity feed-forward, sampled every <code>samplePeriod</code> (outputs held in
+between), and a latching power failure (<code>powerFail.time</code> or the input
+<code>powerFail</code>; the command decays with <code>powerFail.decayTime</code>).</p>
+<h2>Coupling it to RotorDrop</h2>
+<p>RotorDrop with <code>amb.mode = forceInputs</code>; connect RotorDrop's
+<code>amb1.sensor.x</code> … <code>amb2.sensor.y</code> to the inputs of the same names, the
+outputs <code>amb1.Fx</code> … <code>amb2.Fy</code> to RotorDrop's inputs of the same names, and
+<code>failed</code> to RotorDrop's <code>drop</code>. Step the controller first at each
+communication point (Gauss-Seidel): it samples the sensors at the point and its forces act over
+the step. Default communication step {step} s, the sample period.</p>"#,
+        step = real(step)
+    )
+}
+
+pub fn index_html(kind: &ModelKind) -> String {
     let mut rows = String::new();
     for group in [
         Causality::Parameter,
@@ -30,7 +77,7 @@ pub fn index_html() -> String {
             "<tr><th colspan=\"6\" class=\"group\">{}</th></tr>\n",
             group.as_str()
         ));
-        for v in variables().iter().filter(|v| v.causality == group) {
+        for v in kind.variables().iter().filter(|v| v.causality == group) {
             let ty = match v.ty {
                 FmiType::Enumeration(t) => t.name.to_string(),
                 t => t.element().to_string(),
@@ -52,7 +99,10 @@ pub fn index_html() -> String {
         }
     }
     let mut enums = String::new();
-    for t in ENUM_TYPES {
+    if !kind.vocabulary.enum_types.is_empty() {
+        enums.push_str("<h2>Enumerations</h2>\n");
+    }
+    for t in kind.vocabulary.enum_types {
         enums.push_str(&format!("<h3>{}</h3>\n<ol>\n", escape(t.name)));
         for (name, desc) in t.items {
             enums.push_str(&format!(
@@ -68,7 +118,7 @@ pub fn index_html() -> String {
 <html lang="en">
 <head>
 <meta charset="utf-8">
-<title>RotorDrop FMU</title>
+<title>{id} FMU</title>
 <style>
 body {{ font-family: sans-serif; max-width: 72em; margin: 2em auto; line-height: 1.4; }}
 table {{ border-collapse: collapse; font-size: 90%; }}
@@ -78,26 +128,8 @@ pre {{ background: #f6f6f6; padding: 0.8em; }}
 </style>
 </head>
 <body>
-<h1>RotorDrop</h1>
-<p>An FMI 2.0 co-simulation FMU of a flexible rotor levitated by active magnetic bearings (AMBs)
-that drops onto its retainer ball bearings when the AMBs fail, after Kärkkäinen, Sopanen and
-Mikkola, <i>Dynamic simulation of a flexible rotor during drop on retainer bearings</i>,
-J. Sound Vib. 306 (2007) 601–617. The rotor is a Timoshenko-beam finite-element model reduced to
-its rigid-body and first free–free flexible modes; each retainer bearing is a ball bearing with
-Hertzian ball contacts and lubricant film on a flexibly supported housing; the rotor–inner-ring
-contact has Hertzian stiffness, damping and friction; the rotor spins down under aerodynamic
-drag.</p>
-<p>With the default parameters and no inputs the FMU runs the paper's scenario: the rotor is held
-centred at 15 000 rpm until <code>drop.time</code>, then falls onto the bearings. With
-<code>amb.mode = forceInputs</code> an external controller supplies the AMB forces through the
-inputs until the Boolean input <code>drop</code> becomes true.</p>
-
-<h2>Running it</h2>
-<pre>import fmpy
-result = fmpy.simulate_fmu('RotorDrop.fmu', stop_time={stop}, output_interval={step},
-                           start_values={{'friction.mu': 0.1}},
-                           output=['rb2.rotor.x', 'rb2.rotor.y', 'rb2.contact.force'])
-print(result['rb2.contact.force'].max())</pre>
+<h1>{id}</h1>
+{intro}
 <p>Capabilities: variable communication step size, get/set and serialize FMU state. Inputs are held
 constant over a communication step. Platform: <code>linux64</code>. GUID
 <code>{guid}</code>.</p>
@@ -105,19 +137,17 @@ constant over a communication step. Platform: <code>linux64</code>. GUID
 <h2>Variables</h2>
 <p>Value references are unique across types; enumerations are read and written as Integers (item
 index from 1). All parameters are fixed: set them before <code>fmi2ExitInitializationMode</code>.
-Calculated parameters (rotor mass, inertias, free–free frequencies) can be read in
-initialization mode, before any simulation.</p>
+Calculated parameters can be read in initialization mode, before any simulation.</p>
 <table>
 <tr><th>name</th><th>vr</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>
 {rows}</table>
 
-<h2>Enumerations</h2>
 {enums}
 </body>
 </html>
 "#,
-        stop = real(DEFAULT_STOP_TIME),
-        step = real(DEFAULT_STEP_SIZE),
-        guid = escape(guid()),
+        id = escape(kind.identifier()),
+        intro = intro(kind),
+        guid = escape(kind.guid()),
     )
 }

@@ -1,20 +1,23 @@
-//! Packages `target/fmu/RotorDrop.fmu`.
+//! Packages `target/fmu/RotorDrop.fmu` and `target/fmu/AmbController.fmu`, one per model of
+//! `rotordrop::fmi::models::KINDS`.
 //!
 //! `cargo run -p fmu-build --release` builds the release cdylib (`cargo build --release --lib -p
-//! rotordrop`), checks that it resolves all 34 fmi2 functions, and writes the archive with
-//! `modelDescription.xml` (generated from the variable table), `binaries/linux64/RotorDrop.so`,
-//! `resources/` (every file of the repository's `resources/rotors/`) and
-//! `documentation/index.html`.
+//! rotordrop`), checks that it resolves all 34 fmi2 functions, and writes each archive with
+//! `modelDescription.xml` (generated from the model's variable table),
+//! `binaries/linux64/<modelIdentifier>.so` (the same library in both: it serves the model whose
+//! GUID `fmi2Instantiate` is given), `resources/` (RotorDrop: every file of the repository's
+//! `resources/rotors/`) and `documentation/index.html`.
 //!
 //! The binaries folder is named after the platform the library is built for (FMI 2.0 §2.1.4:
 //! `linux64`, `win64`, `darwin64`, and the 32-bit `linux32`, `win32`), the library after the
 //! model identifier with the platform's extension (`.so`, `.dll`, `.dylib`).
 //!
-//! Options: `--write-model-description` regenerates the committed
-//! `modelDescription/modelDescription.xml` and exits; `--no-build` packages the library already
-//! built; `--out PATH` writes the FMU elsewhere; `--add-binary PLATFORM=PATH` (repeatable) adds a
-//! library built on another machine, e.g. `--add-binary win64=RotorDrop.dll`, so that one FMU
-//! carries several platforms (the file's extension must be that platform's).
+//! Options: `--write-model-description` regenerates the committed descriptions
+//! (`modelDescription/modelDescription.xml`, `modelDescription/AmbController/modelDescription.xml`)
+//! and exits; `--no-build` packages the library already built; `--out DIR` writes the FMUs into
+//! another folder; `--add-binary PLATFORM=PATH` (repeatable) adds a library built on another
+//! machine, e.g. `--add-binary win64=rotordrop.dll`, so that the FMUs carry several platforms
+//! (the file's extension must be that platform's).
 
 mod doc;
 mod zip;
@@ -22,8 +25,10 @@ mod zip;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use rotordrop::fmi::model_description::model_description;
-use rotordrop::fmi::{FMI2_CS_FUNCTIONS, MODEL_IDENTIFIER};
+use rotordrop::fmi::model::ModelKind;
+use rotordrop::fmi::model_description::model_description_of;
+use rotordrop::fmi::models::KINDS;
+use rotordrop::fmi::FMI2_CS_FUNCTIONS;
 
 fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -148,8 +153,10 @@ fn added_binaries(args: &[String], native: &str) -> Result<Vec<(String, PathBuf)
     Ok(out)
 }
 
-/// The archive paths of the binaries: the native one and the added ones, sorted by platform.
+/// The archive paths of the binaries of model `id`: the native one and the added ones, sorted by
+/// platform.
 fn binary_entries(
+    id: &str,
     native: (&str, Vec<u8>),
     added: Vec<(String, Vec<u8>)>,
 ) -> Result<Vec<(String, Vec<u8>)>, String> {
@@ -159,10 +166,7 @@ fn binary_entries(
     all.into_iter()
         .map(|(platform, data)| {
             let ext = platform_extension(&platform)?;
-            Ok((
-                format!("binaries/{platform}/{MODEL_IDENTIFIER}.{ext}"),
-                data,
-            ))
+            Ok((format!("binaries/{platform}/{id}.{ext}"), data))
         })
         .collect()
 }
@@ -170,12 +174,14 @@ fn binary_entries(
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let root = workspace_root();
-    let xml = model_description();
     if args.iter().any(|a| a == "--write-model-description") {
-        let p = root.join("modelDescription/modelDescription.xml");
-        std::fs::create_dir_all(p.parent().unwrap()).map_err(|e| e.to_string())?;
-        std::fs::write(&p, &xml).map_err(|e| format!("{}: {e}", p.display()))?;
-        println!("wrote {}", p.display());
+        for kind in KINDS {
+            let p = root.join(kind.description_file);
+            std::fs::create_dir_all(p.parent().unwrap()).map_err(|e| e.to_string())?;
+            std::fs::write(&p, model_description_of(kind))
+                .map_err(|e| format!("{}: {e}", p.display()))?;
+            println!("wrote {}", p.display());
+        }
         return Ok(());
     }
     if !args.iter().any(|a| a == "--no-build") {
@@ -198,24 +204,48 @@ fn run() -> Result<(), String> {
         }
         extra.push((p, data));
     }
-    let binaries = binary_entries((platform, so), extra)?;
+    let out_dir = match args.iter().position(|a| a == "--out") {
+        Some(i) => PathBuf::from(args.get(i + 1).ok_or("--out needs a folder")?),
+        None => target.join("fmu"),
+    };
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    for kind in KINDS {
+        let binaries = binary_entries(kind.identifier(), (platform, so.clone()), extra.clone())?;
+        package(&root, kind, &binaries, &out_dir)?;
+    }
+    Ok(())
+}
 
+/// Writes `OUT_DIR/<modelIdentifier>.fmu` of one model.
+fn package(
+    root: &Path,
+    kind: &ModelKind,
+    binaries: &[(String, Vec<u8>)],
+    out_dir: &Path,
+) -> Result<(), String> {
     let mut z = zip::ZipWriter::default();
-    z.file("modelDescription.xml", xml.as_bytes(), false);
+    z.file(
+        "modelDescription.xml",
+        model_description_of(kind).as_bytes(),
+        false,
+    );
     z.dir("binaries/");
-    for (entry, data) in &binaries {
+    for (entry, data) in binaries {
         let folder = &entry[..entry.rfind('/').expect("binaries/PLATFORM/") + 1];
         z.dir(folder);
         z.file(entry, data, true);
     }
     z.dir("resources/");
-    let rotors = root.join("resources/rotors");
-    let mut files: Vec<PathBuf> = match std::fs::read_dir(&rotors) {
-        Ok(rd) => rd
+    let mut files: Vec<PathBuf> = match kind
+        .resource_folder
+        .map(|f| std::fs::read_dir(root.join(f)))
+    {
+        Some(Ok(rd)) => rd
             .filter_map(|e| e.ok().map(|e| e.path()))
             .filter(|p| p.is_file())
             .collect(),
-        Err(_) => Vec::new(),
+        Some(Err(e)) => return Err(format!("{}: {e}", kind.resource_folder.unwrap_or(""))),
+        None => Vec::new(),
     };
     files.sort();
     for f in &files {
@@ -229,17 +259,10 @@ fn run() -> Result<(), String> {
     z.dir("documentation/");
     z.file(
         "documentation/index.html",
-        doc::index_html().as_bytes(),
+        doc::index_html(kind).as_bytes(),
         false,
     );
-
-    let out = match args.iter().position(|a| a == "--out") {
-        Some(i) => PathBuf::from(args.get(i + 1).ok_or("--out needs a path")?),
-        None => target.join("fmu").join(format!("{MODEL_IDENTIFIER}.fmu")),
-    };
-    if let Some(d) = out.parent() {
-        std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
-    }
+    let out = out_dir.join(format!("{}.fmu", kind.identifier()));
     std::fs::write(&out, z.finish()).map_err(|e| format!("{}: {e}", out.display()))?;
     let platforms: Vec<&str> = binaries
         .iter()
@@ -284,6 +307,7 @@ mod tests {
         let added = added_binaries(&a, "linux64").unwrap();
         assert_eq!(added.len(), 2);
         let entries = binary_entries(
+            "RotorDrop",
             ("linux64", vec![1]),
             added.into_iter().map(|(p, _)| (p, vec![2])).collect(),
         )

@@ -273,8 +273,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     s: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard(c, Func::SerializedFMUstateSize, |_| unsafe {
-        put(size, "size", state_ref(c, s)?.serialize().len())
+    guard(c, Func::SerializedFMUstateSize, |i| unsafe {
+        put(size, "size", state_ref(c, s)?.serialize(i.kind()).len())
     })
 }
 
@@ -285,8 +285,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guard(c, Func::SerializeFMUstate, |_| {
-        write_serialized(unsafe { state_ref(c, s)? }.serialize(), unsafe {
+    guard(c, Func::SerializeFMUstate, |i| {
+        write_serialized(unsafe { state_ref(c, s)? }.serialize(i.kind()), unsafe {
             slice_mut(bytes as *mut u8, size, "serializedState")?
         })
     })
@@ -313,10 +313,13 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     s: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard(c, Func::DeSerializeFMUstate, |_| unsafe {
+    guard(c, Func::DeSerializeFMUstate, |i| unsafe {
         // `*FMUstate` is output only here (the reuse rule is fmi2GetFMUstate's): always a new
         // copy, never a read of what the pointer held on entry.
-        let state = FmuState::deserialize(slice(bytes as *const u8, size, "serializedState")?)?;
+        let state = FmuState::deserialize(
+            slice(bytes as *const u8, size, "serializedState")?,
+            i.kind(),
+        )?;
         let slot = out(s, "FMUstate")?;
         *slot = registry::add_state(c, state)
             .ok_or_else(|| FmiError::usage("out of FMU state handles"))?;

@@ -19,9 +19,9 @@
 
 use super::guard::{FmiError, FmiResult};
 use super::instance::Values;
-use super::model_description::guid;
+use super::model::ModelKind;
 use super::state::Mode;
-use crate::sim::vars::{ParamValues, Value, CALCULATED, INPUTS, PARAMETERS};
+use crate::sim::vars::{ParamValues, Value};
 
 const HEADER_MAGIC: &[u8; 8] = b"RDFMUST\0";
 /// Version of the serialized format; bump on any layout change. 2: the simulation state ends
@@ -43,10 +43,10 @@ impl FmuState {
         Self { mode, values, sim }
     }
 
-    /// The serialized bytes.
-    pub fn serialize(&self) -> Vec<u8> {
+    /// The serialized bytes of a state of a `kind` instance.
+    pub fn serialize(&self, kind: &ModelKind) -> Vec<u8> {
         let mut p = Writer::default();
-        p.string(guid());
+        p.string(kind.guid());
         p.u8(self.mode as u8);
         let v = &self.values;
         p.f64(v.start_time);
@@ -56,8 +56,9 @@ impl FmuState {
         p.u8(v.terminated as u8);
         p.u32(v.last_step_status);
         p.f64s(&v.inputs);
-        p.u32(PARAMETERS.len() as u32);
-        for i in 0..PARAMETERS.len() {
+        let n_params = kind.vocabulary.parameters.len();
+        p.u32(n_params as u32);
+        for i in 0..n_params {
             match v.params.value(i) {
                 Value::Real(x) => {
                     p.u8(0);
@@ -88,8 +89,9 @@ impl FmuState {
         out
     }
 
-    /// Reads a serialized state, checking everything.
-    pub fn deserialize(bytes: &[u8]) -> FmiResult<FmuState> {
+    /// Reads a serialized state for a `kind` instance, checking everything.
+    pub fn deserialize(bytes: &[u8], kind: &ModelKind) -> FmiResult<FmuState> {
+        let vocab = kind.vocabulary;
         let bad = |m: String| FmiError::usage(format!("serialized FMU state rejected: {m}"));
         if bytes.len() < HEADER_LEN {
             return Err(bad(format!(
@@ -121,10 +123,11 @@ impl FmuState {
         };
         let parse = |r: &mut Reader| -> Result<FmuState, String> {
             let g = r.string()?;
-            if g != guid() {
+            if g != kind.guid() {
                 return Err(format!(
-                    "written by a model with GUID {g}, this is {}",
-                    guid()
+                    "written by a model with GUID {g}, this is {} {}",
+                    kind.identifier(),
+                    kind.guid()
                 ));
             }
             let mode = Mode::from_u8(r.u8()?).ok_or("unknown mode")?;
@@ -135,7 +138,7 @@ impl FmuState {
                 last_successful_time: r.f64()?,
                 terminated: r.u8()? != 0,
                 last_step_status: r.u32()?,
-                ..Values::default()
+                ..Values::new(kind)
             };
             if !v.start_time.is_finite() || !v.last_successful_time.is_finite() {
                 return Err("non-finite times".into());
@@ -161,21 +164,21 @@ impl FmuState {
             if v.inputs.iter().any(|x| !x.is_finite()) {
                 return Err("non-finite inputs".into());
             }
-            if v.inputs.len() != INPUTS.len() {
+            if v.inputs.len() != vocab.inputs.len() {
                 return Err(format!(
                     "{} inputs, the model has {}",
                     v.inputs.len(),
-                    INPUTS.len()
+                    vocab.inputs.len()
                 ));
             }
             let n = r.u32()? as usize;
-            if n != PARAMETERS.len() {
+            if n != vocab.parameters.len() {
                 return Err(format!(
                     "{n} parameters, the model has {}",
-                    PARAMETERS.len()
+                    vocab.parameters.len()
                 ));
             }
-            let mut params = ParamValues::default();
+            let mut params = ParamValues::new(vocab);
             for i in 0..n {
                 let value = match r.u8()? {
                     0 => Value::Real(r.f64()?),
@@ -190,7 +193,7 @@ impl FmuState {
             v.calculated = r.opt_f64s()?;
             if v.calculated
                 .as_ref()
-                .is_some_and(|c| c.len() != CALCULATED.len())
+                .is_some_and(|c| c.len() != vocab.calculated.len())
             {
                 return Err("calculated parameters of the wrong length".into());
             }
@@ -301,6 +304,7 @@ impl Reader<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::models::{AMB_CONTROLLER, ROTORDROP};
 
     fn sample() -> FmuState {
         let mut v = Values::default();
@@ -316,30 +320,39 @@ mod tests {
     #[test]
     fn serialization_round_trips_to_an_equal_state() {
         let s = sample();
-        assert_eq!(FmuState::deserialize(&s.serialize()).unwrap(), s);
+        assert_eq!(
+            FmuState::deserialize(&s.serialize(&ROTORDROP), &ROTORDROP).unwrap(),
+            s
+        );
+        // A state of one model is not one of the other's.
+        let e = FmuState::deserialize(&s.serialize(&ROTORDROP), &AMB_CONTROLLER).unwrap_err();
+        assert!(e.message.contains("GUID"), "{}", e.message);
     }
 
     #[test]
     fn wrong_sizes_versions_and_magic_are_rejected() {
-        let b = sample().serialize();
-        assert!(FmuState::deserialize(&b[..b.len() - 1]).is_err());
+        let b = sample().serialize(&ROTORDROP);
+        assert!(FmuState::deserialize(&b[..b.len() - 1], &ROTORDROP).is_err());
         // A larger buffer than the state is fine (the header carries the length) ...
         let mut longer = b.clone();
         longer.push(0);
-        assert_eq!(FmuState::deserialize(&longer).unwrap(), sample());
+        assert_eq!(
+            FmuState::deserialize(&longer, &ROTORDROP).unwrap(),
+            sample()
+        );
         // ... but a header claiming more than the buffer holds is not.
         let mut claims_more = b.clone();
         claims_more[12] = claims_more[12].wrapping_add(1);
-        assert!(FmuState::deserialize(&claims_more).is_err());
+        assert!(FmuState::deserialize(&claims_more, &ROTORDROP).is_err());
         let mut v2 = b.clone();
         v2[8] = (FORMAT_VERSION + 1) as u8;
-        assert!(FmuState::deserialize(&v2)
+        assert!(FmuState::deserialize(&v2, &ROTORDROP)
             .unwrap_err()
             .message
             .contains("version"));
         let mut m = b.clone();
         m[0] = b'X';
-        assert!(FmuState::deserialize(&m).is_err());
-        assert!(FmuState::deserialize(&[]).is_err());
+        assert!(FmuState::deserialize(&m, &ROTORDROP).is_err());
+        assert!(FmuState::deserialize(&[], &ROTORDROP).is_err());
     }
 }

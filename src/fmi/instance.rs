@@ -1,5 +1,7 @@
-//! One FMU instance in safe Rust: the copied callbacks and log settings, the parameter values
-//! (`sim::vars::ParamValues`), the inputs, the mode, and the `sim::Simulation` built from them.
+//! One FMU instance in safe Rust, whatever the model: the copied callbacks and log settings, the
+//! model's kind (chosen by GUID), the parameter values (`sim::vars::ParamValues`), the inputs,
+//! the mode, and the model built from them (a [`Model`]: RotorDrop's `sim::Simulation` or the
+//! AMB controller).
 //!
 //! Lifecycle: values are set while instantiated or in initialization mode; the model is built
 //! lazily when an output is read in initialization mode, and at the latest at
@@ -13,18 +15,19 @@ use std::path::{Path, PathBuf};
 use fmi_sys::fmi2::*;
 
 use super::guard::{FmiError, FmiResult};
-use super::model_description::guid;
+use super::model::{Model, ModelKind, StepError};
+use super::models::{self, ROTORDROP};
 use super::state::Mode;
-use super::variables::{by_value_reference, Access, Causality, Source, Variable};
+use super::variables::{Access, Causality, Source, Variable};
 use super::{time_tolerance, uri, Category, LOG_CATEGORIES, N_CATEGORIES};
-use crate::sim::vars::{self, ParamValues, Value, CALCULATED, INPUTS, OUTPUTS};
-use crate::sim::{calculated_parameters, SimError, Simulation};
+use crate::sim::vars::{ParamValues, Value};
 
 /// The FMI layer hands the instance pointer from thread to thread (one thread at a time, the
-/// importer's obligation), so everything in it must be `Send`.
+/// importer's obligation), so everything in it must be `Send` (a `Model` is `Send` by its
+/// trait bound).
 const _: fn() = || {
     fn assert_send<T: Send>() {}
-    assert_send::<Simulation>();
+    assert_send::<Box<dyn Model>>();
     assert_send::<ParamValues>();
 };
 
@@ -84,7 +87,7 @@ fn c_string(s: &str) -> CString {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Values {
     pub params: ParamValues,
-    /// Indexed like [`INPUTS`]; the Boolean input as 0/1.
+    /// Indexed like the vocabulary's inputs; a Boolean input as 0/1.
     pub inputs: Vec<f64>,
     pub start_time: f64,
     pub stop_time: Option<f64>,
@@ -96,11 +99,19 @@ pub struct Values {
     pub last_step_status: fmi2Status,
 }
 
+/// RotorDrop's values after instantiation.
 impl Default for Values {
     fn default() -> Self {
+        Self::new(&ROTORDROP)
+    }
+}
+
+impl Values {
+    /// The values of a fresh instance of `kind`.
+    pub fn new(kind: &ModelKind) -> Self {
         Self {
-            params: ParamValues::default(),
-            inputs: vec![0.0; INPUTS.len()],
+            params: ParamValues::new(kind.vocabulary),
+            inputs: vec![0.0; kind.vocabulary.inputs.len()],
             start_time: 0.0,
             stop_time: None,
             tolerance: None,
@@ -114,11 +125,13 @@ impl Default for Values {
 
 /// One FMU instance.
 pub struct Instance {
+    /// The model, chosen by GUID at instantiation.
+    kind: &'static ModelKind,
     logger: Logger,
     resource_dir: Option<PathBuf>,
     pub(crate) mode: Mode,
     pub(crate) values: Values,
-    sim: Option<Simulation>,
+    sim: Option<Box<dyn Model>>,
     /// Outputs of `sim` at its current state (`None`: to be recomputed).
     outputs: Option<Vec<f64>>,
     /// The storage of an invalidated `outputs`, reused by the next computation.
@@ -128,6 +141,11 @@ pub struct Instance {
 }
 
 impl Instance {
+    /// The model this is an instance of.
+    pub fn kind(&self) -> &'static ModelKind {
+        self.kind
+    }
+
     /// Logs through the importer's logger if the category is enabled.
     pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
         self.logger.log(status, category, message);
@@ -163,20 +181,24 @@ impl Instance {
         let Some(name) = name.filter(|n| !n.is_empty()) else {
             return Err("instanceName is NULL or empty".into());
         };
+        let kind = match fmu_guid {
+            None => return Err("fmuGUID is NULL".into()),
+            Some(g) => models::by_guid(g).ok_or_else(|| {
+                let known: Vec<String> = models::KINDS
+                    .iter()
+                    .map(|k| format!("{} '{}'", k.identifier(), k.guid()))
+                    .collect();
+                format!(
+                    "GUID '{g}' matches none of this binary's models ({}): modelDescription.xml and binary from different builds?",
+                    known.join(", ")
+                )
+            })?,
+        };
         if fmu_type != fmi2Type_fmi2CoSimulation {
             return Err(format!(
-                "fmuType {fmu_type} is not supported: RotorDrop is a co-simulation FMU only (fmi2CoSimulation = 1)"
+                "fmuType {fmu_type} is not supported: {} is a co-simulation FMU only (fmi2CoSimulation = 1)",
+                kind.identifier()
             ));
-        }
-        match fmu_guid {
-            Some(g) if g == guid() => {}
-            Some(g) => {
-                return Err(format!(
-                    "GUID '{g}' does not match this binary's '{}' (modelDescription.xml and binary from different builds?)",
-                    guid()
-                ))
-            }
-            None => return Err("fmuGUID is NULL".into()),
         }
         // An unusable resource location is a warning, not a failure: the instance runs with
         // the built-in rotor files (and an absolute rotor.file), and the log says so.
@@ -195,10 +217,11 @@ impl Instance {
             },
         };
         let inst = Box::new(Instance {
+            kind,
             logger: Logger::new(functions, name, logging_on),
             resource_dir,
             mode: Mode::Instantiated,
-            values: Values::default(),
+            values: Values::new(kind),
             sim: None,
             outputs: None,
             output_buffer: Vec::new(),
@@ -216,7 +239,12 @@ impl Instance {
                 fmi2Status_fmi2Warning,
                 Category::StatusWarning,
                 &format!(
-                    "fmi2Instantiate: {w}: no resources folder; rotor.file must be a built-in rotor name or an absolute path"
+                    "fmi2Instantiate: {w}: no resources folder{}",
+                    if kind.resource_folder.is_some() {
+                        "; rotor.file must be a built-in rotor name or an absolute path"
+                    } else {
+                        ""
+                    }
                 ),
             );
         }
@@ -297,6 +325,10 @@ impl Instance {
     /// `fmi2ExitInitializationMode`: builds the model (if not yet built for these parameters).
     pub fn exit_initialization_mode(&mut self) -> FmiResult {
         self.ensure_sim().map_err(|e| FmiError::failed(e.message))?;
+        if let Some(sim) = &mut self.sim {
+            sim.exit_initialization();
+        }
+        self.invalidate_outputs();
         let calc = self.sim.as_ref().map(|s| s.calculated());
         self.values.calculated = calc;
         self.mode = Mode::StepComplete;
@@ -313,7 +345,7 @@ impl Instance {
     /// model); callbacks, resource location and log settings are kept.
     pub fn reset(&mut self) -> FmiResult {
         self.mode = Mode::Instantiated;
-        self.values = Values::default();
+        self.values = Values::new(self.kind);
         self.sim = None;
         self.invalidate_outputs();
         self.strings.clear();
@@ -330,30 +362,17 @@ impl Instance {
         if self.sim.is_some() {
             return Ok(());
         }
-        // fmi2SetupExperiment's tolerance, when defined, is the adaptive method's relative
-        // tolerance (it overrides solver.tolerance); RK4 has none to apply.
-        let params = model_params(&self.values)?;
-        if let Some(tol) = self.values.tolerance {
-            if params.item("solver.method") == "adaptive" {
-                self.event(&format!(
-                    "solver.tolerance = {tol:?} from fmi2SetupExperiment"
-                ));
-            } else {
-                self.event(&format!(
-                    "fmi2SetupExperiment tolerance {tol:?} not used: solver.method = rk4 has a fixed step"
-                ));
-            }
+        // fmi2SetupExperiment's tolerance, when defined, goes to the model's parameters as the
+        // model says (RotorDrop: the adaptive method's relative tolerance).
+        let (params, tolerance_event) = model_params(self.kind, &self.values)?;
+        if let Some(e) = tolerance_event {
+            self.event(&e);
         }
-        let mut sim = Simulation::new(&params, self.resource_dir(), self.values.start_time)
+        let mut sim = (self.kind.build)(&params, self.resource_dir(), self.values.start_time)
             .map_err(|e| FmiError::usage(format!("the model cannot be built: {e}")))?;
-        for (i, spec) in INPUTS.iter().enumerate() {
-            let x = self.values.inputs[i];
-            if spec.boolean {
-                sim.set_drop(x != 0.0);
-            } else {
-                sim.set_input(i, x)
-                    .map_err(|e| FmiError::usage(format!("input '{}': {e}", spec.name)))?;
-            }
+        for (i, spec) in self.kind.vocabulary.inputs.iter().enumerate() {
+            sim.set_input(i, self.values.inputs[i])
+                .map_err(|e| FmiError::usage(format!("input '{}': {e}", spec.name)))?;
         }
         self.event(&format!(
             "model built at t = {:?} s",
@@ -378,14 +397,14 @@ impl Instance {
         if self.values.calculated.is_none() {
             let c = match &self.sim {
                 Some(sim) => sim.calculated(),
-                None => calculated_parameters(&self.values.params, self.resource_dir())
+                None => (self.kind.calculated)(&self.values.params, self.resource_dir())
                     .map_err(|e| FmiError::usage(format!("calculated parameters: {e}")))?,
             };
-            if c.len() != CALCULATED.len() {
+            let n = self.kind.vocabulary.calculated.len();
+            if c.len() != n {
                 return Err(FmiError::failed(format!(
-                    "the model returned {} calculated parameters, expected {}",
-                    c.len(),
-                    CALCULATED.len()
+                    "the model returned {} calculated parameters, expected {n}",
+                    c.len()
                 )));
             }
             self.values.calculated = Some(c);
@@ -405,7 +424,7 @@ impl Instance {
             self.ensure_sim()?;
             // Reuse the previous step's buffer: no allocation per communication step.
             let mut out = std::mem::take(&mut self.output_buffer);
-            out.resize(OUTPUTS.len(), 0.0);
+            out.resize(self.kind.vocabulary.outputs.len(), 0.0);
             if let Some(sim) = &self.sim {
                 sim.outputs(&mut out);
             }
@@ -414,8 +433,10 @@ impl Instance {
         Ok(self.outputs.as_deref().unwrap_or(&[]))
     }
 
-    fn lookup(vr: u32, access: Access) -> FmiResult<&'static Variable> {
-        let v = by_value_reference(vr)
+    fn lookup(&self, vr: u32, access: Access) -> FmiResult<&'static Variable> {
+        let v = self
+            .kind
+            .by_value_reference(vr)
             .ok_or_else(|| FmiError::usage(format!("unknown value reference {vr}")))?;
         if v.ty.access() != access {
             return Err(FmiError::usage(format!(
@@ -450,7 +471,7 @@ impl Instance {
     /// `fmi2GetReal`.
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> FmiResult {
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::lookup(vr, Access::Real)?;
+            let v = self.lookup(vr, Access::Real)?;
             out[k] = self.real_value(v)?;
         }
         Ok(())
@@ -459,7 +480,7 @@ impl Instance {
     /// `fmi2GetInteger` (Integer and Enumeration variables).
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> FmiResult {
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::lookup(vr, Access::Integer)?;
+            let v = self.lookup(vr, Access::Integer)?;
             out[k] = match v.source_value(&self.values) {
                 Some(Value::Integer(i)) => *i,
                 _ => {
@@ -476,7 +497,7 @@ impl Instance {
     /// `fmi2GetBoolean`.
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [fmi2Boolean]) -> FmiResult {
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::lookup(vr, Access::Boolean)?;
+            let v = self.lookup(vr, Access::Boolean)?;
             let b = match v.source {
                 Source::Parameter(i) => match self.values.params.value(i) {
                     Value::Boolean(b) => *b,
@@ -497,7 +518,7 @@ impl Instance {
     pub fn get_string(&mut self, vrs: &[u32], out: &mut [fmi2String]) -> FmiResult {
         let mut strings = Vec::with_capacity(vrs.len());
         for &vr in vrs {
-            let v = Self::lookup(vr, Access::String)?;
+            let v = self.lookup(vr, Access::String)?;
             match v.source_value(&self.values) {
                 Some(Value::String(s)) => strings.push(c_string(s)),
                 _ => {
@@ -555,7 +576,7 @@ impl Instance {
         let mut inputs = self.values.inputs.clone();
         let mut touched_inputs = Vec::new();
         for (vr, value) in items {
-            let v = Self::lookup(vr, access)?;
+            let v = self.lookup(vr, access)?;
             self.check_settable(v)?;
             match v.source {
                 Source::Parameter(i) => {
@@ -594,15 +615,10 @@ impl Instance {
             }
         }
         if let Some(sim) = &mut self.sim {
+            let specs = self.kind.vocabulary.inputs;
             for &i in &touched_inputs {
-                if INPUTS[i].boolean {
-                    if inputs[i] != 0.0 && i == vars::input::DROP {
-                        sim.set_drop(true);
-                    }
-                } else {
-                    sim.set_input(i, inputs[i])
-                        .map_err(|e| FmiError::usage(format!("input '{}': {e}", INPUTS[i].name)))?;
-                }
+                sim.set_input(i, inputs[i])
+                    .map_err(|e| FmiError::usage(format!("input '{}': {e}", specs[i].name)))?;
             }
             if !touched_inputs.is_empty() {
                 self.invalidate_outputs();
@@ -663,7 +679,7 @@ impl Instance {
     }
 
     /// `fmi2DoStep`: from `t` (within [`TIME_TOLERANCE`] of the FMU's time) to exactly `t + h`.
-    /// The model is integrated in time since the start (`Simulation::step_elapsed_to`): it
+    /// The model is integrated in time since the start (`Model::step_elapsed_to`): it
     /// advances by `h` itself, so that a start time of 1e12 s gives the same trajectory as 0.
     pub fn do_step(&mut self, t: f64, h: f64) -> FmiResult {
         #[cfg(test)]
@@ -699,30 +715,27 @@ impl Instance {
             }
             tau_target = tau_target.min(tau_stop.max(tau));
         }
-        let was_dropped = sim.dropped();
+        let was_latched = sim.latched();
         match sim.step_elapsed_to(tau_target) {
             Ok(()) => {
                 self.values.last_successful_time = sim.time();
                 self.values.last_step_status = fmi2Status_fmi2OK;
             }
-            Err(SimError::Integration { time, cause }) => {
+            Err(StepError::Discard(m)) => {
                 self.values.last_successful_time = sim.time();
                 self.values.terminated = true;
                 self.values.last_step_status = fmi2Status_fmi2Discard;
                 return Err(FmiError::discard(
-                    format!(
-                        "integration failed {time:?} s after the start ({cause}); last successful time {:?} s",
-                        sim.time()
-                    ),
+                    format!("{m}; last successful time {:?} s", sim.time()),
                     Some(Mode::StepFailed),
                 ));
             }
-            Err(SimError::Usage(m)) => {
+            Err(StepError::Refused(m)) => {
                 // Refused before any work (e.g. more steps than solver.maxStepsPerCall): the
                 // instance is unchanged and the master may retry with a shorter step.
                 return Err(FmiError::usage(m));
             }
-            Err(e) => {
+            Err(StepError::Failed(e)) => {
                 self.values.last_step_status = fmi2Status_fmi2Error;
                 return Err(FmiError::failed(format!(
                     "step to {target:?} s failed: {e}"
@@ -731,26 +744,24 @@ impl Instance {
         }
         // Read what is needed from the cached outputs without copying them (no allocation here
         // beyond the cache itself).
-        let (bad, dropped_now) = {
-            let out = self.outputs()?;
-            (
-                out.iter()
-                    .enumerate()
-                    .find(|(_, x)| !x.is_finite())
-                    .map(|(i, &x)| (i, x)),
-                out[vars::Output::DROPPED as usize] != 0.0,
-            )
-        };
+        let latched_now = self.sim.as_ref().is_some_and(|s| s.latched());
+        let bad = self
+            .outputs()?
+            .iter()
+            .enumerate()
+            .find(|(_, x)| !x.is_finite())
+            .map(|(i, &x)| (i, x));
         if let Some((i, x)) = bad {
             self.values.last_step_status = fmi2Status_fmi2Error;
             return Err(FmiError::failed(format!(
                 "output '{}' is {x} at t = {target:?} s",
-                OUTPUTS[i].name
+                self.kind.vocabulary.outputs[i].name
             )));
         }
-        if !was_dropped && dropped_now {
+        if !was_latched && latched_now {
             self.event(&format!(
-                "drop: the AMBs failed in the step to t = {target:?} s"
+                "{} in the step to t = {target:?} s",
+                self.kind.latch_event
             ));
         }
         Ok(())
@@ -776,7 +787,7 @@ impl Instance {
         // (a rebuilt model only replaces the current one once the state is in it).
         if let Some(state) = &s.sim {
             // The model's time since the start must be where the state says the FMU is.
-            let tau = Simulation::saved_elapsed(state);
+            let tau = (self.kind.saved_elapsed)(state);
             let (t, last) = (s.values.start_time + tau, s.values.last_successful_time);
             if !(tau.is_finite() && (t - last).abs() <= time_tolerance(last)) {
                 return Err(FmiError::usage(format!(
@@ -795,7 +806,7 @@ impl Instance {
         match &s.sim {
             None => self.sim = None,
             Some(state) => {
-                let params = model_params(&s.values)?;
+                let (params, _) = model_params(self.kind, &s.values)?;
                 // The model integrates in time since its start: reuse it only if it was built
                 // with the same parameters and the same start time.
                 let reuse = self.sim.as_ref().is_some_and(|sim| {
@@ -803,12 +814,12 @@ impl Instance {
                         && sim.start_time().to_bits() == s.values.start_time.to_bits()
                 });
                 let misfit =
-                    |e: SimError| FmiError::usage(format!("FMU state does not fit the model: {e}"));
+                    |e: String| FmiError::usage(format!("FMU state does not fit the model: {e}"));
                 match (&mut self.sim, reuse) {
                     (Some(sim), true) => sim.restore_state(state).map_err(misfit)?,
                     _ => {
                         let mut sim =
-                            Simulation::new(&params, self.resource_dir(), s.values.start_time)
+                            (self.kind.build)(&params, self.resource_dir(), s.values.start_time)
                                 .map_err(|e| {
                                     FmiError::usage(format!(
                                         "FMU state: the model cannot be rebuilt: {e}"
@@ -852,15 +863,12 @@ fn article(word: &str) -> &'static str {
 }
 
 /// The parameters the model is built with: the instance's, with fmi2SetupExperiment's tolerance
-/// (when defined) as the adaptive method's relative tolerance, overriding solver.tolerance.
-fn model_params(values: &Values) -> FmiResult<ParamValues> {
+/// (when defined) applied as the model says; and what to log about that tolerance.
+fn model_params(kind: &ModelKind, values: &Values) -> FmiResult<(ParamValues, Option<String>)> {
     let mut params = values.params.clone();
-    if let Some(tol) = values.tolerance {
-        if params.item("solver.method") == "adaptive" {
-            params
-                .set("solver.tolerance", Value::Real(tol))
-                .map_err(|e| FmiError::usage(format!("fmi2SetupExperiment tolerance: {e}")))?;
-        }
-    }
-    Ok(params)
+    let event = match values.tolerance {
+        Some(tol) => Some((kind.apply_tolerance)(&mut params, tol).map_err(FmiError::usage)?),
+        None => None,
+    };
+    Ok((params, event))
 }

@@ -25,7 +25,9 @@ mod fault_tests;
 pub mod fmu_state;
 mod guard;
 pub mod instance;
+pub mod model;
 pub mod model_description;
+pub mod models;
 pub mod registry;
 pub mod state;
 pub mod uri;
@@ -69,7 +71,8 @@ pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
-/// `modelIdentifier`: the name of the shared library in `binaries/linux64/` and of the FMU.
+/// RotorDrop's `modelIdentifier`: the name of the shared library in `binaries/linux64/` and of
+/// the FMU. The same library is also `AmbController` ([`models`]).
 pub const MODEL_IDENTIFIER: &str = "RotorDrop";
 
 /// A log category of `<LogCategories>`; the index into [`LOG_CATEGORIES`].

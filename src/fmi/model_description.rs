@@ -1,5 +1,5 @@
-//! `modelDescription.xml` generated from the variable table ([`super::variables`]), and the GUID
-//! as a hash of that text.
+//! A model's `modelDescription.xml` generated from its variable table ([`super::variables`]) and
+//! its [`ModelKind`], and the GUID as a hash of that text. One generator for every model.
 //!
 //! The text is deterministic (table order; no `generationDateAndTime`: the attribute is optional
 //! in FMI 2.0, and a fixed fake date would claim what is not true), so the committed copy
@@ -13,15 +13,15 @@
 //! unit test checks the starts, and `min`/`max` are `Option`s of finite bounds).
 
 use std::fmt::Write;
-use std::sync::OnceLock;
 
+use super::model::ModelKind;
+use super::models::ROTORDROP;
 use super::variables::{
-    display_unit, variables, Causality, FmiType, Initial, Start, Variable, DISPLAY_UNITS, UNITS,
+    display_unit, Causality, FmiType, Initial, Start, Variable, DISPLAY_UNITS, UNITS,
 };
-use super::{LOG_CATEGORIES, MODEL_IDENTIFIER};
-use crate::sim::vars::ENUM_TYPES;
+use super::LOG_CATEGORIES;
 
-/// `<DefaultExperiment>`: the paper's drop, 0.1 s; a 100 µs communication step (the paper's
+/// RotorDrop's `<DefaultExperiment>`: the paper's drop, 0.1 s; a 100 µs communication step (the paper's
 /// figures resolve the bounces at that rate; the solver sub-steps at `solver.step` inside it).
 pub const DEFAULT_START_TIME: f64 = 0.0;
 pub const DEFAULT_STOP_TIME: f64 = 0.1;
@@ -109,21 +109,22 @@ fn variable_xml(out: &mut String, v: &Variable) {
     out.push_str("/>\n    </ScalarVariable>\n");
 }
 
-/// The full modelDescription.xml text with the given GUID.
-fn generate_with_guid(guid: &str) -> String {
-    let vars = variables();
+/// The full modelDescription.xml text of `kind` with the given GUID.
+fn generate_with_guid(kind: &ModelKind, guid: &str) -> String {
+    let vars = kind.variables();
+    let id = kind.identifier();
     let mut out = String::new();
     out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         out,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{MODEL_IDENTIFIER}\" guid=\"{guid}\" description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
-        escape("Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)"),
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{id}\" guid=\"{guid}\" description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
+        escape(kind.description),
         env!("CARGO_PKG_VERSION"),
         env!("CARGO_PKG_VERSION"),
     );
     let _ = writeln!(
         out,
-        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>"
+        "  <CoSimulation modelIdentifier=\"{id}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>"
     );
 
     // Units: those used, in the order of UNITS; display units used under each.
@@ -135,7 +136,13 @@ fn generate_with_guid(guid: &str) -> String {
         let _ = writeln!(out, "    <Unit name=\"{}\">", escape(u.name));
         if let Some(b) = u.base {
             out.push_str("      <BaseUnit");
-            for (name, e) in [("kg", b.kg), ("m", b.m), ("s", b.s), ("rad", b.rad)] {
+            for (name, e) in [
+                ("kg", b.kg),
+                ("m", b.m),
+                ("s", b.s),
+                ("A", b.a),
+                ("rad", b.rad),
+            ] {
                 if e != 0 {
                     let _ = write!(out, " {name}=\"{e}\"");
                 }
@@ -164,8 +171,11 @@ fn generate_with_guid(guid: &str) -> String {
     }
     out.push_str("  </UnitDefinitions>\n");
 
-    out.push_str("  <TypeDefinitions>\n");
-    for ty in ENUM_TYPES {
+    let enum_types = kind.vocabulary.enum_types;
+    if !enum_types.is_empty() {
+        out.push_str("  <TypeDefinitions>\n");
+    }
+    for ty in enum_types {
         let _ = writeln!(out, "    <SimpleType name=\"{}\">", escape(ty.name));
         out.push_str("      <Enumeration>\n");
         for (i, (name, desc)) in ty.items.iter().enumerate() {
@@ -179,7 +189,9 @@ fn generate_with_guid(guid: &str) -> String {
         }
         out.push_str("      </Enumeration>\n    </SimpleType>\n");
     }
-    out.push_str("  </TypeDefinitions>\n");
+    if !enum_types.is_empty() {
+        out.push_str("  </TypeDefinitions>\n");
+    }
 
     out.push_str("  <LogCategories>\n");
     for (name, desc) in LOG_CATEGORIES {
@@ -191,12 +203,13 @@ fn generate_with_guid(guid: &str) -> String {
     }
     out.push_str("  </LogCategories>\n");
 
+    let [start, stop, step] = kind.default_experiment;
     let _ = writeln!(
         out,
         "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
-        real(DEFAULT_START_TIME),
-        real(DEFAULT_STOP_TIME),
-        real(DEFAULT_STEP_SIZE)
+        real(start),
+        real(stop),
+        real(step)
     );
 
     out.push_str("  <ModelVariables>\n");
@@ -206,25 +219,31 @@ fn generate_with_guid(guid: &str) -> String {
     }
     out.push_str("  </ModelVariables>\n");
 
-    // Direct feedthrough: only `dropped` follows an input (`drop`) within a communication point;
-    // every other output changes only through fmi2DoStep, so it depends on no input
-    // (dependencies="" — without the attribute a master would see an algebraic loop through
-    // any AMB controller).
-    let drop_input = vars
-        .iter()
-        .find(|v| v.causality == Causality::Input && v.name == "drop")
-        .map(|v| v.index());
+    // Direct feedthrough: only the outputs listed in `kind.feedthrough` follow an input within a
+    // communication point (RotorDrop: `dropped` follows `drop`); every other output changes
+    // only through fmi2DoStep, so it depends on no input (dependencies="": without the
+    // attribute a master would see an algebraic loop through the coupled FMU).
+    let index_of = |name: &str| {
+        vars.iter()
+            .find(|v| v.causality == Causality::Input && v.name == name)
+            .map(|v| v.index().to_string())
+            .unwrap_or_else(|| panic!("{id}: feedthrough input '{name}' is not an input"))
+    };
     out.push_str("  <ModelStructure>\n    <Outputs>\n");
-    for v in outputs() {
-        match (v.name, drop_input) {
-            ("dropped", Some(d)) => {
+    for v in outputs(kind) {
+        match kind.feedthrough.iter().find(|(o, _)| *o == v.name) {
+            Some((_, inputs)) => {
+                let deps: Vec<String> = inputs.iter().map(|i| index_of(i)).collect();
+                let kinds = vec!["dependent"; deps.len()];
                 let _ = writeln!(
                     out,
-                    "      <Unknown index=\"{}\" dependencies=\"{d}\" dependenciesKind=\"dependent\"/>",
-                    v.index()
+                    "      <Unknown index=\"{}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>",
+                    v.index(),
+                    deps.join(" "),
+                    kinds.join(" ")
                 );
             }
-            _ => {
+            None => {
                 let _ = writeln!(
                     out,
                     "      <Unknown index=\"{}\" dependencies=\"\"/>",
@@ -234,7 +253,7 @@ fn generate_with_guid(guid: &str) -> String {
         }
     }
     out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
-    for v in initial_unknowns() {
+    for v in initial_unknowns(kind) {
         let _ = writeln!(out, "      <Unknown index=\"{}\"/>", v.index());
     }
     out.push_str("    </InitialUnknowns>\n  </ModelStructure>\n");
@@ -243,8 +262,8 @@ fn generate_with_guid(guid: &str) -> String {
 }
 
 /// `<ModelStructure><Outputs>`: exactly the outputs, by index.
-pub fn outputs() -> Vec<&'static Variable> {
-    variables()
+pub fn outputs(kind: &ModelKind) -> Vec<&'static Variable> {
+    kind.variables()
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .collect()
@@ -252,8 +271,9 @@ pub fn outputs() -> Vec<&'static Variable> {
 
 /// `<ModelStructure><InitialUnknowns>` for co-simulation: the outputs with initial approx or
 /// calculated, and all calculated parameters, sorted by index.
-pub fn initial_unknowns() -> Vec<&'static Variable> {
-    let mut v: Vec<&Variable> = variables()
+pub fn initial_unknowns(kind: &ModelKind) -> Vec<&'static Variable> {
+    let mut v: Vec<&Variable> = kind
+        .variables()
         .iter()
         .filter(|v| match v.causality {
             Causality::Output => v.initial == Some(Initial::Calculated),
@@ -277,41 +297,47 @@ fn fnv1a_128(bytes: &[u8]) -> u128 {
     h
 }
 
-/// The GUID: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from the hash of the description
-/// generated with an empty GUID.
-/// Kept in static storage (a fixed-size array, not a `String`), so that unloading the library
-/// leaves nothing on the heap.
-pub fn guid() -> &'static str {
-    static GUID: OnceLock<[u8; GUID_LEN]> = OnceLock::new();
-    let bytes = GUID.get_or_init(|| {
-        let h = fnv1a_128(generate_with_guid("").as_bytes());
-        let x = format!("{h:032x}");
-        let text = format!(
-            "{{{}-{}-{}-{}-{}}}",
-            &x[0..8],
-            &x[8..12],
-            &x[12..16],
-            &x[16..20],
-            &x[20..32]
-        );
-        let mut b = [0; GUID_LEN];
-        b.copy_from_slice(text.as_bytes());
-        b
-    });
-    std::str::from_utf8(bytes).unwrap_or_default()
+/// The GUID of `kind`: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from the hash of its
+/// description generated with an empty GUID (each model keeps it in static storage, see
+/// [`super::model::model_statics`]).
+pub fn compute_guid(kind: &ModelKind) -> [u8; GUID_LEN] {
+    let h = fnv1a_128(generate_with_guid(kind, "").as_bytes());
+    let x = format!("{h:032x}");
+    let text = format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &x[0..8],
+        &x[8..12],
+        &x[12..16],
+        &x[16..20],
+        &x[20..32]
+    );
+    let mut b = [0; GUID_LEN];
+    b.copy_from_slice(text.as_bytes());
+    b
 }
 
 /// `{` + 32 hex digits + 4 hyphens + `}`.
-const GUID_LEN: usize = 38;
+pub const GUID_LEN: usize = 38;
 
-/// The modelDescription.xml text (what `fmu-build` writes and the committed file must equal).
+/// RotorDrop's GUID.
+pub fn guid() -> &'static str {
+    ROTORDROP.guid()
+}
+
+/// The modelDescription.xml text of `kind` (what `fmu-build` writes and the committed file
+/// must equal).
+pub fn model_description_of(kind: &ModelKind) -> String {
+    generate_with_guid(kind, kind.guid())
+}
+
+/// RotorDrop's modelDescription.xml text.
 pub fn model_description() -> String {
-    generate_with_guid(guid())
+    model_description_of(&ROTORDROP)
 }
 
 /// Unused-display-unit guard for the generator: each display unit referenced is defined.
-pub fn undefined_display_units() -> Vec<String> {
-    variables()
+pub fn undefined_display_units(kind: &ModelKind) -> Vec<String> {
+    kind.variables()
         .iter()
         .filter(|v| !v.display_unit.is_empty() && display_unit(v.unit, v.display_unit).is_none())
         .map(|v| format!("{}: {} under {}", v.name, v.display_unit, v.unit))
@@ -340,23 +366,32 @@ mod tests {
 
     #[test]
     fn description_has_no_non_finite_number_and_a_stable_guid() {
-        let xml = model_description();
-        for bad in ["NaN", "inf\"", "INF"] {
-            assert!(!xml.contains(bad), "{bad} in modelDescription.xml");
+        for kind in crate::fmi::models::KINDS {
+            let xml = model_description_of(kind);
+            for bad in ["NaN", "inf\"", "INF"] {
+                assert!(!xml.contains(bad), "{bad} in modelDescription.xml");
+            }
+            assert_eq!(kind.guid().len(), 38);
+            assert!(xml.contains(kind.guid()));
+            assert!(undefined_display_units(kind).is_empty());
+            // No fake generation date (issue 11): the optional attribute is left out.
+            assert!(!xml.contains("generationDateAndTime"));
         }
-        assert_eq!(guid().len(), 38);
-        assert!(xml.contains(guid()));
-        assert!(undefined_display_units().is_empty());
-        // No fake generation date (issue 11): the optional attribute is left out.
-        assert!(!xml.contains("generationDateAndTime"));
+        // Two models, two GUIDs (fmi2Instantiate tells them apart by it).
+        assert_ne!(
+            crate::fmi::models::KINDS[0].guid(),
+            crate::fmi::models::KINDS[1].guid()
+        );
     }
 
     #[test]
     fn initial_unknowns_are_outputs_plus_calculated_parameters_sorted() {
-        let iu = initial_unknowns();
-        let n_out = outputs().len();
-        let n_calc = crate::sim::vars::CALCULATED.len();
-        assert_eq!(iu.len(), n_out + n_calc);
-        assert!(iu.windows(2).all(|w| w[0].index() < w[1].index()));
+        for kind in crate::fmi::models::KINDS {
+            let iu = initial_unknowns(kind);
+            let n_out = outputs(kind).len();
+            let n_calc = kind.vocabulary.calculated.len();
+            assert_eq!(iu.len(), n_out + n_calc);
+            assert!(iu.windows(2).all(|w| w[0].index() < w[1].index()));
+        }
     }
 }

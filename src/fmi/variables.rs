@@ -1,18 +1,20 @@
-//! The FMI variable table, derived from the model vocabulary in [`crate::sim::vars`] and nothing
-//! else: value references, FMI type, causality, variability, initial, start, unit, display unit
-//! and description of every variable, plus the unit and display-unit definitions.
+//! The FMI variable table of a model, derived from its vocabulary ([`crate::sim::vars::Vocabulary`])
+//! and nothing else: value references, FMI type, causality, variability, initial, start, unit,
+//! display unit and description of every variable, plus the unit and display-unit definitions
+//! that all models share.
 //!
 //! The C getters and setters ([`super::instance`]), `modelDescription.xml` and the GUID
-//! ([`super::model_description`]) all read this table. Value reference = position in the table
-//! (0-based, unique across types); the `<ModelVariables>` index is position + 1.
+//! ([`super::model_description`]) all read this table. Value references are explicit in the
+//! vocabulary (unique across types); the `<ModelVariables>` index is position + 1. Each model's
+//! table is built once into static storage by [`super::model::model_statics`]; [`variables`],
+//! [`by_value_reference`] and [`by_name`] here are RotorDrop's.
 //!
 //! Order: parameters, calculated parameters, inputs, outputs (each in the order of its table in
 //! `sim::vars`). All parameters are `fixed`: the model is built from them at
 //! `fmi2ExitInitializationMode` and `Simulation` has no way to change one during a run.
 
-use std::sync::OnceLock;
-
-use crate::sim::vars::{self, EnumType, Kind, CALCULATED, INPUTS, OUTPUTS, PARAMETERS};
+use super::models::rotordrop;
+use crate::sim::vars::{self, EnumType, Kind, Vocabulary};
 
 /// FMI 2.0 base type of a variable (enumerations are read and written with `fmi2Get/SetInteger`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -155,13 +157,15 @@ impl Variable {
     }
 }
 
-fn build() -> Vec<Variable> {
+/// The variable table of a vocabulary: parameters, calculated parameters, inputs, outputs, each
+/// in its table's order.
+pub fn build(vocab: &Vocabulary) -> Vec<Variable> {
     let mut v: Vec<Variable> = Vec::new();
     let mut push = |mut var: Variable| {
         var.position = v.len();
         v.push(var);
     };
-    for (i, p) in PARAMETERS.iter().enumerate() {
+    for (i, p) in vocab.parameters.iter().enumerate() {
         let (ty, start) = match (p.kind, p.default) {
             (Kind::Real, vars::Default::Real(x)) => (FmiType::Real, Start::Real(x)),
             (Kind::Integer, vars::Default::Integer(x)) => (FmiType::Integer, Start::Integer(x)),
@@ -200,7 +204,7 @@ fn build() -> Vec<Variable> {
             source: Source::Parameter(i),
         });
     }
-    for (i, c) in CALCULATED.iter().enumerate() {
+    for (i, c) in vocab.calculated.iter().enumerate() {
         push(Variable {
             name: c.name,
             value_reference: c.vr,
@@ -218,7 +222,7 @@ fn build() -> Vec<Variable> {
             source: Source::Calculated(i),
         });
     }
-    for (i, s) in INPUTS.iter().enumerate() {
+    for (i, s) in vocab.inputs.iter().enumerate() {
         let (ty, variability, start) = if s.boolean {
             (
                 FmiType::Boolean,
@@ -245,9 +249,11 @@ fn build() -> Vec<Variable> {
             source: Source::Input(i),
         });
     }
-    for (i, s) in OUTPUTS.iter().enumerate() {
+    for (i, s) in vocab.outputs.iter().enumerate() {
         let (ty, variability) = if s.boolean {
             (FmiType::Boolean, Variability::Discrete)
+        } else if vocab.outputs_discrete {
+            (FmiType::Real, Variability::Discrete)
         } else {
             (FmiType::Real, Variability::Continuous)
         };
@@ -271,75 +277,17 @@ fn build() -> Vec<Variable> {
     v
 }
 
-/// Number of variables: every parameter, calculated parameter, input and output.
-pub const N_VARIABLES: usize = PARAMETERS.len() + CALCULATED.len() + INPUTS.len() + OUTPUTS.len();
-
-/// The largest `vr` of a vocabulary table (`const`: a loop, as `Iterator` is not const).
-macro_rules! max_vr {
-    ($table:expr) => {{
-        let mut max = 0;
-        let mut i = 0;
-        while i < $table.len() {
-            if $table[i].vr > max {
-                max = $table[i].vr;
-            }
-            i += 1;
-        }
-        max
-    }};
-}
-
-/// One more than the largest value reference (the length of the lookup table).
-const VR_TABLE_LEN: usize = {
-    let m = [
-        max_vr!(PARAMETERS),
-        max_vr!(CALCULATED),
-        max_vr!(INPUTS),
-        max_vr!(OUTPUTS),
-    ];
-    let mut max = 0;
-    let mut i = 0;
-    while i < m.len() {
-        if m[i] > max {
-            max = m[i];
-        }
-        i += 1;
-    }
-    max as usize + 1
-};
-
-/// The variable table (built once per process from the immutable `sim::vars` tables). It lives in
-/// static storage, not on the heap, so that unloading the library leaves nothing behind.
+/// RotorDrop's variable table.
 pub fn variables() -> &'static [Variable] {
-    static TABLE: OnceLock<[Variable; N_VARIABLES]> = OnceLock::new();
-    TABLE.get_or_init(|| {
-        build().try_into().unwrap_or_else(|v: Vec<Variable>| {
-            unreachable!("{} variables, N_VARIABLES = {N_VARIABLES}", v.len())
-        })
-    })
+    rotordrop::variables()
 }
 
-/// The variable with value reference `vr`.
+/// RotorDrop's variable with value reference `vr`.
 pub fn by_value_reference(vr: u32) -> Option<&'static Variable> {
-    // Value references are small and dense (new ones take the next number): a table indexed by
-    // them, built once, in static storage like the variable table.
-    static BY_VR: OnceLock<[u16; VR_TABLE_LEN]> = OnceLock::new();
-    const NONE: u16 = u16::MAX;
-    const _: () = assert!(N_VARIABLES < NONE as usize);
-    let table = BY_VR.get_or_init(|| {
-        let mut t = [NONE; VR_TABLE_LEN];
-        for (i, v) in variables().iter().enumerate() {
-            t[v.value_reference as usize] = i as u16;
-        }
-        t
-    });
-    match table.get(vr as usize) {
-        Some(&i) if i != NONE => Some(&variables()[i as usize]),
-        _ => None,
-    }
+    rotordrop::by_value_reference(vr)
 }
 
-/// The variable called `name`.
+/// RotorDrop's variable called `name`.
 pub fn by_name(name: &str) -> Option<&'static Variable> {
     variables().iter().find(|v| v.name == name)
 }
@@ -350,6 +298,7 @@ pub struct BaseUnit {
     pub kg: i32,
     pub m: i32,
     pub s: i32,
+    pub a: i32,
     pub rad: i32,
 }
 
@@ -361,7 +310,24 @@ pub struct UnitDef {
 }
 
 const fn b(kg: i32, m: i32, s: i32, rad: i32) -> Option<BaseUnit> {
-    Some(BaseUnit { kg, m, s, rad })
+    Some(BaseUnit {
+        kg,
+        m,
+        s,
+        a: 0,
+        rad,
+    })
+}
+
+/// A unit with an ampere exponent (the AMB controller's gains and currents).
+const fn ba(kg: i32, m: i32, s: i32, a: i32) -> Option<BaseUnit> {
+    Some(BaseUnit {
+        kg,
+        m,
+        s,
+        a,
+        rad: 0,
+    })
 }
 
 /// Every unit a variable may use. A unit test checks that each unit in `sim::vars` is here.
@@ -450,6 +416,26 @@ pub static UNITS: &[UnitDef] = &[
         name: "J",
         base: b(1, 2, -2, 0),
     },
+    UnitDef {
+        name: "A",
+        base: ba(0, 0, 0, 1),
+    },
+    UnitDef {
+        name: "A/m",
+        base: ba(0, -1, 0, 1),
+    },
+    UnitDef {
+        name: "A/(m.s)",
+        base: ba(0, -1, -1, 1),
+    },
+    UnitDef {
+        name: "A.s/m",
+        base: ba(0, -1, 1, 1),
+    },
+    UnitDef {
+        name: "N/A",
+        base: ba(1, 1, -2, -1),
+    },
 ];
 
 /// A display unit: `display = factor * value + offset` (FMI 2.0 `<DisplayUnit>`).
@@ -497,9 +483,16 @@ pub fn display_unit(unit: &str, name: &str) -> Option<&'static DisplayUnitDef> {
 mod tests {
     use super::*;
 
+    use crate::fmi::models::KINDS;
+
+    /// Every variable of every model.
+    fn all() -> impl Iterator<Item = &'static Variable> {
+        KINDS.iter().flat_map(|k| k.variables())
+    }
+
     #[test]
     fn every_unit_and_display_unit_used_is_defined_under_its_unit() {
-        for v in variables() {
+        for v in all() {
             if !v.unit.is_empty() {
                 assert!(
                     UNITS.iter().any(|u| u.name == v.unit),
@@ -522,41 +515,64 @@ mod tests {
 
     #[test]
     fn table_covers_every_vocabulary_entry_once_with_unique_value_references() {
-        let n = PARAMETERS.len() + CALCULATED.len() + INPUTS.len() + OUTPUTS.len();
-        assert_eq!(variables().len(), n);
-        let mut seen = std::collections::HashMap::new();
-        for (i, v) in variables().iter().enumerate() {
-            assert_eq!(v.position, i);
-            if let Some(other) = seen.insert(v.value_reference, v.name) {
-                panic!(
-                    "value reference {} of both {other} and {}",
-                    v.value_reference, v.name
+        for k in KINDS {
+            let voc = k.vocabulary;
+            let n =
+                voc.parameters.len() + voc.calculated.len() + voc.inputs.len() + voc.outputs.len();
+            assert_eq!(k.variables().len(), n);
+            let mut seen = std::collections::HashMap::new();
+            let mut names = std::collections::HashSet::new();
+            for (i, v) in k.variables().iter().enumerate() {
+                assert_eq!(v.position, i);
+                assert!(names.insert(v.name), "{}: '{}' twice", voc.name, v.name);
+                if let Some(other) = seen.insert(v.value_reference, v.name) {
+                    panic!(
+                        "{}: value reference {} of both {other} and {}",
+                        voc.name, v.value_reference, v.name
+                    );
+                }
+                assert_eq!(
+                    k.by_name(v.name).unwrap().value_reference,
+                    v.value_reference
+                );
+                assert_eq!(
+                    k.by_value_reference(v.value_reference).unwrap().name,
+                    v.name
                 );
             }
-            assert_eq!(by_name(v.name).unwrap().value_reference, v.value_reference);
-            assert_eq!(by_value_reference(v.value_reference).unwrap().name, v.name);
+            let max = k
+                .variables()
+                .iter()
+                .map(|v| v.value_reference)
+                .max()
+                .unwrap();
+            assert!(k.by_value_reference(max + 1).is_none());
         }
-        let max = variables().iter().map(|v| v.value_reference).max().unwrap();
-        assert!(by_value_reference(max + 1).is_none());
     }
 
     #[test]
     fn released_value_references_never_change() {
-        // modelDescription/value_references.tsv (committed): every released name keeps its
-        // number; a variable not listed there is new and must take a number above all listed
-        // ones (then add it to the file).
+        for k in KINDS {
+            released_value_references_of(k);
+        }
+    }
+
+    fn released_value_references_of(k: &crate::fmi::model::ModelKind) {
+        // modelDescription/value_references.tsv (committed; one per model): every released
+        // name keeps its number; a variable not listed there is new and must take a number
+        // above all listed ones (then add it to the file).
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join(crate::sim::vars::VALUE_REFERENCES_FILE);
+            .join(k.vocabulary.value_references_file);
         let text =
             std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let mut listed = std::collections::HashMap::new();
-        for (k, line) in text.lines().enumerate() {
+        for (n, line) in text.lines().enumerate() {
             let (name, vr) = line
                 .split_once('\t')
-                .unwrap_or_else(|| panic!("line {}: expected name<TAB>vr", k + 1));
-            let vr: u32 = vr.parse().unwrap_or_else(|e| panic!("line {}: {e}", k + 1));
+                .unwrap_or_else(|| panic!("line {}: expected name<TAB>vr", n + 1));
+            let vr: u32 = vr.parse().unwrap_or_else(|e| panic!("line {}: {e}", n + 1));
             assert!(listed.insert(name, vr).is_none(), "{name} listed twice");
-            let v = by_name(name).unwrap_or_else(|| {
+            let v = k.by_name(name).unwrap_or_else(|| {
                 panic!("released variable '{name}' (value reference {vr}) is gone: keep it, or retire its number deliberately")
             });
             assert_eq!(
@@ -565,7 +581,7 @@ mod tests {
             );
         }
         let max_listed = listed.values().copied().max().unwrap_or(0);
-        for v in variables() {
+        for v in k.variables() {
             if !listed.contains_key(v.name) {
                 assert!(
                     v.value_reference > max_listed,
@@ -579,7 +595,7 @@ mod tests {
 
     #[test]
     fn non_real_variables_are_never_continuous_and_inputs_have_no_initial() {
-        for v in variables() {
+        for v in all() {
             if v.ty != FmiType::Real {
                 assert_ne!(v.variability, Variability::Continuous, "{}", v.name);
             }

@@ -729,20 +729,88 @@ impl fmt::Display for ParamError {
 
 impl std::error::Error for ParamError {}
 
-/// Index of a parameter by name.
-pub fn param_index(name: &str) -> Option<usize> {
-    PARAMETERS.iter().position(|p| p.name == name)
+/// Everything that names one model's variables: a table per causality, the enumeration types,
+/// the value-range rules and the value-reference registry. RotorDrop's is [`VOCABULARY`]; the
+/// AMB controller's is `crate::amb::vars::VOCABULARY`. The FMI layer derives a model's variable
+/// table, modelDescription.xml and GUID from its vocabulary and nothing else.
+pub struct Vocabulary {
+    /// The model's name (its FMI `modelIdentifier`).
+    pub name: &'static str,
+    pub parameters: &'static [ParamSpec],
+    pub calculated: &'static [CalculatedSpec],
+    pub inputs: &'static [InputSpec],
+    pub outputs: &'static [OutputSpec],
+    /// Every enumeration type used by a parameter, in declaration order.
+    pub enum_types: &'static [&'static EnumType],
+    /// Parameters whose value must be strictly positive (their `min` of 0 is exclusive).
+    pub strictly_positive: &'static [&'static str],
+    /// Integer parameters that must be even.
+    pub even: &'static [&'static str],
+    /// Real outputs are piecewise constant (held between samples: FMI variability `discrete`)
+    /// rather than `continuous`.
+    pub outputs_discrete: bool,
+    /// The committed registry of released value references (see [`VALUE_REFERENCES_FILE`]).
+    pub value_references_file: &'static str,
 }
 
-/// The values of all parameters, indexed like [`PARAMETERS`].
+impl fmt::Debug for Vocabulary {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Vocabulary({})", self.name)
+    }
+}
+
+/// One vocabulary per model, in static storage: two are the same if they are the same object.
+impl PartialEq for Vocabulary {
+    fn eq(&self, other: &Self) -> bool {
+        std::ptr::eq(self, other)
+    }
+}
+
+impl Vocabulary {
+    /// Index of a parameter by name.
+    pub fn param_index(&self, name: &str) -> Option<usize> {
+        self.parameters.iter().position(|p| p.name == name)
+    }
+}
+
+/// RotorDrop's vocabulary.
+pub static VOCABULARY: Vocabulary = Vocabulary {
+    name: "RotorDrop",
+    parameters: PARAMETERS,
+    calculated: CALCULATED,
+    inputs: INPUTS,
+    outputs: OUTPUTS,
+    enum_types: ENUM_TYPES,
+    strictly_positive: STRICTLY_POSITIVE,
+    even: EVEN,
+    outputs_discrete: false,
+    value_references_file: VALUE_REFERENCES_FILE,
+};
+
+/// Index of a RotorDrop parameter by name.
+pub fn param_index(name: &str) -> Option<usize> {
+    VOCABULARY.param_index(name)
+}
+
+/// The values of all parameters of one model, indexed like its vocabulary's `parameters`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamValues {
+    vocab: &'static Vocabulary,
     values: Vec<Value>,
 }
 
+/// RotorDrop's parameters at their defaults.
 impl std::default::Default for ParamValues {
     fn default() -> Self {
-        let values = PARAMETERS
+        Self::new(&VOCABULARY)
+    }
+}
+
+impl ParamValues {
+    /// The parameters of `vocab` at their defaults.
+    pub fn new(vocab: &'static Vocabulary) -> Self {
+        let values = vocab
+            .parameters
             .iter()
             .map(|p| match (p.default, p.kind) {
                 (Default::Real(v), _) => Value::Real(v),
@@ -755,25 +823,38 @@ impl std::default::Default for ParamValues {
                 (Default::Enum(_), _) => unreachable!("enumeration default on a non-enumeration"),
             })
             .collect();
-        Self { values }
+        Self { vocab, values }
     }
-}
 
-impl ParamValues {
-    /// The value of parameter `index` (see [`PARAMETERS`]).
+    /// The vocabulary these are the parameters of.
+    pub fn vocabulary(&self) -> &'static Vocabulary {
+        self.vocab
+    }
+
+    /// The value of parameter `index` (see [`Vocabulary::parameters`]).
     pub fn value(&self, index: usize) -> &Value {
         &self.values[index]
     }
 
-    fn spec(name: &str) -> Result<(usize, &'static ParamSpec), ParamError> {
-        let i =
-            param_index(name).ok_or_else(|| ParamError(format!("unknown parameter '{name}'")))?;
-        Ok((i, &PARAMETERS[i]))
+    fn spec(&self, name: &str) -> Result<(usize, &'static ParamSpec), ParamError> {
+        let i = self
+            .vocab
+            .param_index(name)
+            .ok_or_else(|| ParamError(format!("unknown parameter '{name}'")))?;
+        Ok((i, &self.vocab.parameters[i]))
+    }
+
+    fn index(&self, name: &str) -> usize {
+        self.vocab
+            .param_index(name)
+            .unwrap_or_else(|| panic!("no parameter '{name}' in {:?}", self.vocab))
     }
 
     /// Sets parameter `index`, checking type and range. On error nothing changes.
     pub fn set_index(&mut self, index: usize, value: Value) -> Result<(), ParamError> {
-        let spec = PARAMETERS
+        let vocab = self.vocab;
+        let spec = vocab
+            .parameters
             .get(index)
             .ok_or_else(|| ParamError(format!("no parameter with index {index}")))?;
         let name = spec.name;
@@ -792,7 +873,7 @@ impl ParamValues {
                     "parameter '{name}' must be finite, got {x:?}"
                 )));
             }
-            if x <= 0.0 && STRICTLY_POSITIVE.contains(&name) {
+            if x <= 0.0 && vocab.strictly_positive.contains(&name) {
                 return Err(ParamError(format!(
                     "parameter '{name}' = {} must be positive",
                     show(x)
@@ -829,7 +910,7 @@ impl ParamValues {
             }
             (Kind::Integer, Value::Integer(i)) => {
                 check_range(i as f64)?;
-                if i % 2 != 0 && EVEN.contains(&name) {
+                if i % 2 != 0 && vocab.even.contains(&name) {
                     return Err(ParamError(format!(
                         "parameter '{name}' = {i} must be even (one mode per bending plane)"
                     )));
@@ -874,14 +955,14 @@ impl ParamValues {
 
     /// Sets a parameter by name.
     pub fn set(&mut self, name: &str, value: Value) -> Result<(), ParamError> {
-        let (i, _) = Self::spec(name)?;
+        let (i, _) = self.spec(name)?;
         self.set_index(i, value)
     }
 
     /// Sets a parameter from a JSON value (scenario files): numbers, booleans, strings, and
     /// enumeration item names.
     pub fn set_json(&mut self, name: &str, value: &serde_json::Value) -> Result<(), ParamError> {
-        let (i, spec) = Self::spec(name)?;
+        let (i, spec) = self.spec(name)?;
         let v = match (spec.kind, value) {
             (Kind::Real, serde_json::Value::Number(n)) => {
                 Value::Real(n.as_f64().unwrap_or(f64::NAN))
@@ -919,7 +1000,7 @@ impl ParamValues {
     /// Real parameter by name. Panics on a name that is not a Real parameter: callers use the
     /// names of [`PARAMETERS`] as literals, and a test checks every one of them.
     pub fn real(&self, name: &str) -> f64 {
-        match self.values[param_index(name).unwrap_or_else(|| panic!("no parameter '{name}'"))] {
+        match self.values[self.index(name)] {
             Value::Real(x) => x,
             ref v => panic!("parameter '{name}' is not Real: {v:?}"),
         }
@@ -927,7 +1008,7 @@ impl ParamValues {
 
     /// Integer (or enumeration index) parameter by name.
     pub fn integer(&self, name: &str) -> i32 {
-        match self.values[param_index(name).unwrap_or_else(|| panic!("no parameter '{name}'"))] {
+        match self.values[self.index(name)] {
             Value::Integer(x) => x,
             ref v => panic!("parameter '{name}' is not Integer: {v:?}"),
         }
@@ -935,7 +1016,7 @@ impl ParamValues {
 
     /// Boolean parameter by name.
     pub fn boolean(&self, name: &str) -> bool {
-        match self.values[param_index(name).unwrap_or_else(|| panic!("no parameter '{name}'"))] {
+        match self.values[self.index(name)] {
             Value::Boolean(x) => x,
             ref v => panic!("parameter '{name}' is not Boolean: {v:?}"),
         }
@@ -943,7 +1024,7 @@ impl ParamValues {
 
     /// String parameter by name.
     pub fn string(&self, name: &str) -> &str {
-        match &self.values[param_index(name).unwrap_or_else(|| panic!("no parameter '{name}'"))] {
+        match &self.values[self.index(name)] {
             Value::String(s) => s,
             v => panic!("parameter '{name}' is not String: {v:?}"),
         }
@@ -951,8 +1032,7 @@ impl ParamValues {
 
     /// Item name of an enumeration parameter.
     pub fn item(&self, name: &str) -> &'static str {
-        let spec =
-            &PARAMETERS[param_index(name).unwrap_or_else(|| panic!("no parameter '{name}'"))];
+        let spec = &self.vocab.parameters[self.index(name)];
         match spec.kind {
             Kind::Enum(ty) => ty
                 .item(self.integer(name))
