@@ -262,8 +262,12 @@ fn package(
         doc::index_html(kind).as_bytes(),
         false,
     );
+    // Written beside and renamed into place: a reader of the FMU (a test, a master loading its
+    // library) never sees a half-written archive.
     let out = out_dir.join(format!("{}.fmu", kind.identifier()));
-    std::fs::write(&out, z.finish()).map_err(|e| format!("{}: {e}", out.display()))?;
+    let partial = out_dir.join(format!(".{}.fmu.partial", kind.identifier()));
+    std::fs::write(&partial, z.finish()).map_err(|e| format!("{}: {e}", partial.display()))?;
+    std::fs::rename(&partial, &out).map_err(|e| format!("{}: {e}", out.display()))?;
     let platforms: Vec<&str> = binaries
         .iter()
         .map(|(e, _)| e.split('/').nth(1).unwrap_or(""))

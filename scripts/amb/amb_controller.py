@@ -27,6 +27,18 @@ the integral removes what they miss.
 Sampling: the controller samples every ``samplePeriod`` (100 us) on the grid t_k = k Ts,
 whatever the communication step, and holds its outputs in between.
 
+Power failure (``powerFail.time`` [s], negative: never by time; or the Boolean input
+``powerFail``): at the first communication point at or after it the command latches off; the
+currents and forces decay from their values at that instant as exp(-(t - t_f)/powerFail.decayTime)
+(the law of RotorDrop's drop.decayTime), or are zero at once (decayTime 0); no sample after it.
+The Boolean output ``failed`` says so (wire it to RotorDrop's ``drop``).
+
+This is the same controller as the native AmbController.fmu that the Rust build writes
+(src/amb/mod.rs): same parameters, inputs and outputs, the matrices and the sample computed
+operation for operation alike, so that for the same input sequence the two give the same
+outputs to round-off (tests/python/test_amb_equivalence.py). Keep this one as the example of
+writing your own controller in Python; use the native one in FMI tools without Python.
+
 Gains (defaults, tuned for the calibrated default rotor: 53.3 kg, centre of mass 0.63 m,
 free-free f1..f4 = 193.5/432/829/1277 Hz): kp = 6000 A/m, ki = 30 000 A/(m s), kd = 12 A s/m,
 derivative by the second-order backward difference filtered with tau = 160 us, no low-pass;
@@ -56,6 +68,8 @@ first-order difference (derivative.order 1) is unstable by bending mode 5.
 
 Build:  python scripts/amb_cosim.py --build-controller   (or scripts/build_amb_fmu.sh)
 """
+
+import math
 
 from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real, Integer, Boolean
 
@@ -147,6 +161,8 @@ class AmbController(Fmi2Slave):
             "currentLimit": 5.0,
             "amb1.feedForwardFy": 0.0,
             "amb2.feedForwardFy": 0.0,
+            "powerFail.time": -1.0,
+            "powerFail.decayTime": 0.0,
         }
         desc = {
             "kp": ("A/m", "proportional gain: control current per sensor displacement"),
@@ -163,6 +179,8 @@ class AmbController(Fmi2Slave):
             "currentLimit": ("A", "saturation of the control current |i| (<= bias current)"),
             "amb1.feedForwardFy": ("N", "static feed-forward force at AMB1 in +y (gravity compensation)"),
             "amb2.feedForwardFy": ("N", "static feed-forward force at AMB2 in +y (gravity compensation)"),
+            "powerFail.time": ("s", "time of the power failure (negative: never by time; the input powerFail can raise it)"),
+            "powerFail.decayTime": ("s", "decay time of the currents and forces after the power failure (0: off at once)"),
         }
         for name in self.p:
             self.register_variable(Real(
@@ -178,6 +196,11 @@ class AmbController(Fmi2Slave):
                 description="rotor displacement at the AMB sensor plane [m]",
                 getter=(lambda n=name: self.u[n]), setter=(lambda v, n=name: self.u.__setitem__(n, v))),
                 nested=False)
+        self.power_fail = False
+        self.register_variable(Boolean(
+            "powerFail", causality=Fmi2Causality.input, variability=Fmi2Variability.discrete,
+            description="power failure: when true, from the next communication point the command is off (latched)",
+            getter=lambda: self.power_fail, setter=lambda v: setattr(self, "power_fail", bool(v))), nested=False)
         # outputs: forces and control currents
         self.y = {f"{b}.F{a}": 0.0 for b in ("amb1", "amb2") for a in ("x", "y")}
         self.y.update({f"{b}.i{a}": 0.0 for b in ("amb1", "amb2") for a in ("x", "y")})
@@ -195,6 +218,10 @@ class AmbController(Fmi2Slave):
             "saturated", causality=Fmi2Causality.output, variability=Fmi2Variability.discrete,
             description="a control current was at its limit in the last sample",
             getter=lambda: self.saturated), nested=False)
+        self.register_variable(Boolean(
+            "failed", causality=Fmi2Causality.output, variability=Fmi2Variability.discrete,
+            description="true once the power has failed (latching)",
+            getter=lambda: self.failed_at is not None), nested=False)
         self._reset_states()
 
     def _reset_states(self):
@@ -202,6 +229,8 @@ class AmbController(Fmi2Slave):
         self.samples = 0
         self.t0 = 0.0
         self._mats = None
+        self.failed_at = None
+        self.fail_values = {}
 
     def setup_experiment(self, start_time, stop_time=None, tolerance=None):
         self._reset_states()
@@ -209,7 +238,25 @@ class AmbController(Fmi2Slave):
 
     def exit_initialization_mode(self):
         # the outputs at the start time come from a sample of the inputs at t0
-        self._sample()
+        if not self._failure(self.t0):
+            self._sample()
+
+    def _failure(self, t):
+        """Latches the power failure if it is due at t and applies its decay; True once failed."""
+        p = self.p
+        if self.failed_at is None:
+            tf = p["powerFail.time"]
+            by_time = tf >= 0.0 and (t - self.t0) >= tf - self.t0 - 1e-9 * p["samplePeriod"]
+            if not (self.power_fail or by_time):
+                return False
+            self.failed_at = t - self.t0
+            self.fail_values = dict(self.y)
+            self.saturated = False
+        tau = p["powerFail.decayTime"]
+        k = math.exp(-((t - self.t0) - self.failed_at) / tau) if tau > 0.0 else 0.0
+        for name, value in self.fail_values.items():
+            self.y[name] = value * k
+        return True
 
     def _sample(self):
         p = self.p
@@ -241,6 +288,8 @@ class AmbController(Fmi2Slave):
         end = current_time + step_size
         # samples at t_k = t0 + k Ts inside (current_time, end]: the one at end is taken at the next
         # call, with the inputs the master sets at that communication point (inputs are only known there).
+        if self._failure(current_time):
+            return True
         k_next = self.samples  # sample index due next (sample 0 was taken at t0)
         t_next = self.t0 + k_next * ts
         if t_next <= current_time + 1e-9 * ts:

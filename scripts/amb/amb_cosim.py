@@ -1,6 +1,16 @@
-"""RotorDrop coupled to the AMB controller FMU (scripts/amb_controller.py, built with pythonfmu):
-levitation at 15 000 rpm with the unbalance acting, power failure at t = 50 ms (the `drop`
-input goes true), drop onto the retainer bearings.
+"""RotorDrop coupled to an AMB controller FMU: levitation at 15 000 rpm with the unbalance acting,
+power failure at t = 50 ms, drop onto the retainer bearings.
+
+Two controllers, the same controller (same parameters, inputs and outputs; the same outputs to
+round-off for the same inputs, tests/python/test_amb_equivalence.py):
+- `--controller native` (the default): target/fmu/AmbController.fmu, built by
+  `cargo run -p fmu-build --release` from the same library as RotorDrop.fmu (src/amb/), no
+  Python in the loop;
+- `--controller python`: scripts/amb/amb_controller.py built with pythonfmu into build/amb/ (the
+  example of writing one's own controller in Python).
+The power failure is the controller's parameter `powerFail.time` and RotorDrop's drop (the fmpy
+master raises RotorDrop's `drop` input at the same communication point; the SSP sets RotorDrop's
+`drop.time`, so that it carries the whole scenario in its parameters).
 
 Two masters, same coupling (controller sensor inputs <- RotorDrop amb*.sensor.x/y, RotorDrop
 amb*.Fx/Fy <- controller forces, RotorDrop drop <- the power-failure signal):
@@ -10,14 +20,16 @@ amb*.Fx/Fy <- controller forces, RotorDrop drop <- the power-failure signal):
   computation delay). `--exchange jacobi` steps both with the values of the previous point,
   which is what fmpy.ssp does.
 - `--master ssp`: scripts/amb_ssp.py writes build/amb/RotorDropAmb.ssp (SystemStructure.ssd
-  with both FMUs and their connections and parameter bindings), run by fmpy.ssp.simulate_ssp
-  (Jacobi: outputs copied to inputs after every step). fmpy 0.3.32's simulate_ssp does not apply
-  the SSD's ParameterBindings itself: this script reads them back from the .ssd and passes them
-  as its parameter_set.
+  with both FMUs and their connections and parameter bindings, validated against the SSP 1.0
+  schema), run by fmpy.ssp.simulate_ssp (Jacobi: outputs copied to inputs after every step).
+  fmpy 0.3.32's simulate_ssp does not apply the SSD's ParameterBindings itself: this script
+  reads them back from the .ssd and passes them as its parameter_set.
 
-Usage: python scripts/amb_cosim.py --master fmpy|ssp [--json] [--step 1e-4] [--plots DIR]
+Usage: python scripts/amb_cosim.py --master fmpy|ssp [--controller native|python] [--json]
+                                   [--step 1e-4] [--stop 0.075] [--drop 0.05] [--plots DIR]
        python scripts/amb_cosim.py --build-controller
-FMU: $ROTORDROP_FMU or target/fmu/RotorDrop.fmu. The controller FMU is built into build/amb/.
+FMU: $ROTORDROP_FMU or target/fmu/RotorDrop.fmu; the native controller next to it
+(AmbController.fmu). The Python controller FMU is built into build/amb/.
 """
 import argparse
 import json
@@ -42,8 +54,27 @@ T_STOP = 0.075
 SENSORS = ["amb1.sensor.x", "amb1.sensor.y", "amb2.sensor.x", "amb2.sensor.y"]
 FORCES = ["amb1.Fx", "amb1.Fy", "amb2.Fx", "amb2.Fy"]
 RECORD = SENSORS + ["rb2.rotor.x", "rb2.rotor.y", "rb2.contact.force", "rb1.contact.force"]
-# RotorDrop parameters of the scenario (all others at their defaults: 15 000 rpm, 1 g unbalance)
+# RotorDrop parameters of the scenario (all others at their defaults: 15 000 rpm, 1 g unbalance);
+# the fmpy master raises the input `drop` at T_DROP, the SSP sets drop.time = T_DROP
 PLANT_PARAMS = {"amb.mode": 2, "drop.time": -1.0, "drop.decayTime": 0.0}
+CONTROLLERS = ("native", "python")
+
+
+def native_controller(fmu=DEFAULT_FMU):
+    """The native AmbController.fmu written by fmu-build next to RotorDrop.fmu."""
+    path = os.path.join(os.path.dirname(os.path.abspath(fmu)), "AmbController.fmu")
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"no native controller at {path}: build it with ./scripts/build_fmu.sh")
+    return path
+
+
+def controller_fmu(controller, fmu=DEFAULT_FMU):
+    """The controller FMU: 'native' (fmu-build's) or 'python' (pythonfmu's)."""
+    if controller == "native":
+        return native_controller(fmu)
+    if controller == "python":
+        return build_controller()
+    raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
 
 
 # ---------------------------------------------------------------- controller FMU
@@ -220,13 +251,22 @@ def initial_outputs(fmu, names, params):
     return vals
 
 
+def ssp_plant_params(t_drop=T_DROP):
+    """RotorDrop's parameters in the SSP: the scenario's, with the drop at t_drop by time."""
+    return dict(PLANT_PARAMS, **{"drop.time": t_drop})
+
+
 def run_ssp(fmu, ctrl_fmu, step=1e-4, t_stop=T_STOP, t_drop=T_DROP, ctrl_params=None):
     sys.path.insert(0, HERE)
     import amb_ssp
     from fmpy.ssp import simulation as sspsim
     from fmpy.ssp.ssd import read_ssd, ParameterSet, Parameter
     ssp = amb_ssp.write_ssp(os.path.join(BUILD, "RotorDropAmb.ssp"), fmu, ctrl_fmu,
-                            plant_params=PLANT_PARAMS, ctrl_params=ctrl_params or {})
+                            plant_params=ssp_plant_params(t_drop), ctrl_params=ctrl_params or {},
+                            stop_time=t_stop)
+    problems = amb_ssp.validate(ssp)
+    if problems:
+        raise ValueError(f"{ssp} does not validate against the SSP 1.0 schema: {problems}")
     # the SSD's parameter bindings, as the parameter_set simulate_ssp applies
     ssd = read_ssd(ssp)
     pset = ParameterSet(name="bindings")
@@ -257,12 +297,10 @@ def run_ssp(fmu, ctrl_fmu, step=1e-4, t_stop=T_STOP, t_drop=T_DROP, ctrl_params=
     sspsim.instantiate_fmu = instantiate_timed
     try:
         wall0 = time.perf_counter()
+        # the power failure is in the parameters (RotorDrop's drop.time, the controller's
+        # powerFail.time): no input function
         out = sspsim.simulate_ssp(ssp, start_time=0.0, stop_time=t_stop - 0.5 * step, step_size=step,
-                                  parameter_set=pset,
-                                  # fmpy.ssp copies a system input to the component only after the step (with the
-                                  # connections): raise powerFail one step early so RotorDrop sees drop = true
-                                  # in the step that starts at t_drop, as in the fmpy master
-                                  input={"powerFail": lambda t: float(t >= t_drop - step - 1e-9 * step)})
+                                  parameter_set=pset)
         wall = time.perf_counter() - wall0
     finally:
         sspsim.instantiate_fmu = orig
@@ -270,12 +308,15 @@ def run_ssp(fmu, ctrl_fmu, step=1e-4, t_stop=T_STOP, t_drop=T_DROP, ctrl_params=
     # the row at t = 0 holds RotorDrop's initial outputs (the levitated static shape: not zero
     # at the sensors and at RB2), read from an instance initialised with the same parameters
     res = {"time": np.concatenate([[0.0], out["time"] + step])}
-    init = initial_outputs(fmu, RECORD, PLANT_PARAMS)
+    init = initial_outputs(fmu, RECORD, ssp_plant_params(t_drop))
     for name in RECORD:
         col = out["RotorDrop." + name]
         res[name] = np.concatenate([[init[name]], col])
+    # the forces that acted in each step (as the fmpy master records them): with the Jacobi
+    # exchange those of the controller's previous step, and none in the first (connections
+    # start at 0)
     for f in FORCES:
-        res["F." + f] = np.concatenate([[0.0], out["AmbController." + f]])
+        res["F." + f] = np.concatenate([[0.0, 0.0], out["AmbController." + f][:-1]])
     res["dropped"] = np.concatenate([[0.0], out["RotorDrop.dropped"].astype(float)])
     res["_wall_s"] = wall
     res["_plant_dostep_s"] = timing["plant"]
@@ -311,7 +352,8 @@ def sync_fit(t, x, y, omega, free_hz=(), poly_degree=1):
 # rotor.freeFree.f1; at 15 000 rpm it splits into ~189/198 Hz backward/forward whirl, too close
 # to separate in 10 ms, so one term at f1 takes both)
 F_BEND1_HZ = 193.5
-SETTLE_WINDOWS = ((0.03, 0.04), (0.04, 0.05))
+# the last two 10 ms windows before the trigger, relative to it
+SETTLE_WINDOWS = ((-0.02, -0.01), (-0.01, 0.0))
 
 
 def evaluate(res, t_drop=T_DROP, window=(0.03, T_DROP), gap=3e-4, omega=1500 * math.pi / 3, f_bend1=F_BEND1_HZ):
@@ -330,7 +372,7 @@ def evaluate(res, t_drop=T_DROP, window=(0.03, T_DROP), gap=3e-4, omega=1500 * m
         out[f"{b}_sync_amplitude_m"] = sync
         free[b] = fb
         # 1x amplitude in the last two 10 ms windows before the trigger (late / early)
-        w1, w2 = [(t > lo + 1e-9) & (t <= hi + 1e-9) for lo, hi in SETTLE_WINDOWS]
+        w1, w2 = [(t > t_drop + lo + 1e-9) & (t <= t_drop + hi + 1e-9) for lo, hi in SETTLE_WINDOWS]
         a1 = sync_fit(t[w1], x[w1], y[w1], omega, (f_bend1,), 3)[0]
         a2 = sync_fit(t[w2], x[w2], y[w2], omega, (f_bend1,), 3)[0]
         settle[b] = a2 / max(a1, 1e-30)
@@ -390,17 +432,20 @@ def plots(res, outdir, t_drop=T_DROP, tag=""):
     plt.close("all")
 
 
-def run(master, fmu=DEFAULT_FMU, step=1e-4, exchange="gauss-seidel", t_stop=T_STOP, ctrl_params=None):
-    ctrl_fmu = build_controller()
+def run(master, fmu=DEFAULT_FMU, step=1e-4, exchange="gauss-seidel", t_stop=T_STOP, ctrl_params=None,
+        controller="native", t_drop=T_DROP):
+    ctrl_fmu = controller_fmu(controller, fmu)
     ff = gravity_feed_forward(fmu)
-    cp = {"amb1.feedForwardFy": ff["amb1.feedForwardFy"], "amb2.feedForwardFy": ff["amb2.feedForwardFy"]}
+    cp = {"amb1.feedForwardFy": ff["amb1.feedForwardFy"], "amb2.feedForwardFy": ff["amb2.feedForwardFy"],
+          "powerFail.time": t_drop}
     cp.update(ctrl_params or {})
     if master == "fmpy":
-        res = run_fmpy(fmu, ctrl_fmu, step=step, t_stop=t_stop, exchange=exchange, ctrl_params=cp)
+        res = run_fmpy(fmu, ctrl_fmu, step=step, t_stop=t_stop, t_drop=t_drop, exchange=exchange, ctrl_params=cp)
     else:
-        res = run_ssp(fmu, ctrl_fmu, step=step, t_stop=t_stop, ctrl_params=cp)
-    ev = evaluate(res, f_bend1=ff["rotor.freeFree.f1"])
-    ev.update({"master": master, "exchange": exchange if master == "fmpy" else "jacobi (fmpy.ssp)",
+        res = run_ssp(fmu, ctrl_fmu, step=step, t_stop=t_stop, t_drop=t_drop, ctrl_params=cp)
+    ev = evaluate(res, t_drop=t_drop, window=(t_drop - 0.02, t_drop), f_bend1=ff["rotor.freeFree.f1"])
+    ev.update({"master": master, "controller": controller,
+               "exchange": exchange if master == "fmpy" else "jacobi (fmpy.ssp)",
                "communication_step_s": step, "simulated_s": float(res["time"][-1]),
                "wall_s": res["_wall_s"], "wall_per_simulated_s": res["_wall_s"] / float(res["time"][-1]),
                "rotordrop_dostep_share": res["_plant_dostep_s"] / res["_wall_s"],
@@ -412,9 +457,11 @@ def run(master, fmu=DEFAULT_FMU, step=1e-4, exchange="gauss-seidel", t_stop=T_ST
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--master", choices=["fmpy", "ssp"], default="fmpy")
+    ap.add_argument("--controller", choices=CONTROLLERS, default="native")
     ap.add_argument("--exchange", choices=["gauss-seidel", "jacobi"], default="gauss-seidel")
     ap.add_argument("--step", type=float, default=1e-4)
     ap.add_argument("--stop", type=float, default=T_STOP)
+    ap.add_argument("--drop", type=float, default=T_DROP, help="power failure time [s]")
     ap.add_argument("--fmu", default=DEFAULT_FMU)
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--plots", default=None, help="folder for the figures")
@@ -423,9 +470,9 @@ def main():
     if a.build_controller:
         print(build_controller(force=True))
         return
-    res, ev = run(a.master, a.fmu, a.step, a.exchange, a.stop)
+    res, ev = run(a.master, a.fmu, a.step, a.exchange, a.stop, controller=a.controller, t_drop=a.drop)
     if a.plots:
-        plots(res, a.plots, tag=f"_{a.master}")
+        plots(res, a.plots, tag=f"_{a.master}_{a.controller}")
     if a.json:
         print(json.dumps(ev))
     else:

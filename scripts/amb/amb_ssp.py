@@ -1,15 +1,22 @@
 """Writes the SSP (System Structure and Parameterization, SSP 1.0) of the RotorDrop + AMB controller
 coupling: SystemStructure.ssd with both FMUs as components (resources/RotorDrop.fmu,
-resources/AmbController.fmu), their connectors and connections, a system input `powerFail`
-wired to RotorDrop's `drop`, and the scenario parameters as inline ParameterBindings.
+resources/AmbController.fmu), their connectors and connections, and the whole scenario as inline
+ParameterBindings (SSV ParameterSets): RotorDrop's amb.mode = forceInputs and drop.time, the
+controller's feed-forwards and powerFail.time. The SSP needs no input function: the power failure
+is in the parameters of both FMUs.
 
 Connections: RotorDrop amb{1,2}.sensor.{x,y} -> AmbController amb{1,2}.sensor.{x,y};
-AmbController amb{1,2}.F{x,y} -> RotorDrop amb{1,2}.F{x,y}; powerFail -> RotorDrop drop.
-RotorDrop's RB2 and RB1 outputs are declared as (unconnected) output connectors so that
+AmbController amb{1,2}.F{x,y} -> RotorDrop amb{1,2}.F{x,y}. RotorDrop's RB2 and RB1 outputs,
+`dropped`, and the controller's `failed` are declared as (unconnected) output connectors so that
 fmpy.ssp.simulate_ssp records them.
 
-Usage: python scripts/amb_ssp.py OUT.ssp [ROTORDROP_FMU [CONTROLLER_FMU]]  (scripts/amb_cosim.py
-calls write_ssp itself.) The .ssp is generated into build/amb/, not committed.
+`validate(path)` checks SystemStructure.ssd against the SSP 1.0 schema (the XSDs that fmpy ships in
+fmpy/ssp/schema, with lxml). fmpy 0.3.32's simulate_ssp does not apply ParameterBindings: pass
+them as its parameter_set (scripts/amb/amb_cosim.py run_ssp reads them back from the .ssd).
+
+Usage: python scripts/amb/amb_ssp.py [OUT.ssp] [--fmu ROTORDROP_FMU] [--controller CONTROLLER_FMU]
+(scripts/amb/amb_cosim.py calls write_ssp itself.) The .ssp is generated into build/amb/, not committed; the default
+controller is the native AmbController.fmu next to RotorDrop.fmu.
 """
 import os
 import sys
@@ -19,6 +26,19 @@ from xml.sax.saxutils import quoteattr
 SENSORS = ["amb1.sensor.x", "amb1.sensor.y", "amb2.sensor.x", "amb2.sensor.y"]
 FORCES = ["amb1.Fx", "amb1.Fy", "amb2.Fx", "amb2.Fy"]
 PLANT_OUT = ["rb2.rotor.x", "rb2.rotor.y", "rb2.contact.force", "rb1.contact.force"]
+
+
+def validate(ssp):
+    """Problems of the .ssp's SystemStructure.ssd against the SSP 1.0 schema ([] if none)."""
+    import fmpy.ssp
+    from lxml import etree
+    schema_dir = os.path.join(os.path.dirname(fmpy.ssp.__file__), "schema")
+    schema = etree.XMLSchema(file=os.path.join(schema_dir, "SystemStructureDescription.xsd"))
+    with zipfile.ZipFile(ssp) as z:
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+    if schema.validate(root):
+        return []
+    return [f"line {e.line}: {e.message}" for e in schema.error_log]
 
 
 def _param(name, value):
@@ -53,25 +73,22 @@ def _conn(name, kind, typ="Real"):
 
 
 def ssd_text(plant_params, ctrl_params, stop_time=0.075):
-    ctrl_conns = [_conn(s, "input") for s in SENSORS] + [_conn(f, "output") for f in FORCES]
-    plant_conns = ([_conn(f, "input") for f in FORCES] + [_conn("drop", "input", "Boolean")] +
+    ctrl_conns = ([_conn(s, "input") for s in SENSORS] + [_conn(f, "output") for f in FORCES] +
+                  [_conn("failed", "output", "Boolean")])
+    plant_conns = ([_conn(f, "input") for f in FORCES] +
                    [_conn(s, "output") for s in SENSORS] + [_conn(o, "output") for o in PLANT_OUT] +
                    [_conn("dropped", "output", "Boolean")])
     conns = ([("RotorDrop", s, "AmbController", s) for s in SENSORS] +
              [("AmbController", f, "RotorDrop", f) for f in FORCES])
     cx = "\n".join(f'    <ssd:Connection startElement="{a}" startConnector="{b}" endElement="{c}" endConnector="{d}"/>'
                    for a, b, c, d in conns)
-    cx += '\n    <ssd:Connection startConnector="powerFail" endElement="RotorDrop" endConnector="drop"/>'
     nl = "\n"
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
     xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
     xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
     version="1.0" name="RotorDropAmb" generationTool="scripts/amb_ssp.py">
-  <ssd:System name="RotorDropAmb" description="flexible rotor on AMBs (RotorDrop) with a decentralised PID AMB controller; power failure via powerFail">
-    <ssd:Connectors>
-      <ssd:Connector name="powerFail" kind="input"><ssc:Boolean/></ssd:Connector>
-    </ssd:Connectors>
+  <ssd:System name="RotorDropAmb" description="flexible rotor on AMBs (RotorDrop) with a decentralised PID AMB controller; power failure at the controller's powerFail.time and RotorDrop's drop.time">
     <ssd:Elements>
       <ssd:Component name="AmbController" type="application/x-fmu-sharedlibrary" source="resources/AmbController.fmu">
       <ssd:Connectors>
@@ -104,12 +121,32 @@ def write_ssp(out, plant_fmu, ctrl_fmu, plant_params=None, ctrl_params=None, sto
     return out
 
 
-if __name__ == "__main__":
+def main():
+    import argparse
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(os.path.dirname(here))  # scripts/amb/ → the repository
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "build", "amb", "RotorDropAmb.ssp")
-    plant = sys.argv[2] if len(sys.argv) > 2 else os.environ.get("ROTORDROP_FMU", os.path.join(root, "target", "fmu", "RotorDrop.fmu"))
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out", nargs="?", default=os.path.join(root, "build", "amb", "RotorDropAmb.ssp"),
+                    help="the .ssp to write (default: %(default)s)")
+    ap.add_argument("--fmu", default=os.environ.get("ROTORDROP_FMU", os.path.join(root, "target", "fmu", "RotorDrop.fmu")),
+                    help="RotorDrop.fmu (default: %(default)s)")
+    ap.add_argument("--controller", help="the controller FMU (default: AmbController.fmu next to --fmu)")
+    ap.add_argument("--quick", action="store_true", help="the same (writing an SSP is quick); for the tests")
+    a = ap.parse_args()
+    for path in [a.fmu] + ([a.controller] if a.controller else []):
+        if not os.path.isfile(path):
+            sys.exit(f"amb_ssp.py: no FMU at {path} (build it with ./scripts/build_fmu.sh)")
     sys.path.insert(0, here)
     import amb_cosim
-    ctrl = sys.argv[3] if len(sys.argv) > 3 else amb_cosim.build_controller()
-    print(write_ssp(out, plant, ctrl, amb_cosim.PLANT_PARAMS, {}))
+    ctrl = a.controller or amb_cosim.native_controller(a.fmu)
+    ff = amb_cosim.gravity_feed_forward(a.fmu)
+    ctrl_params = {"amb1.feedForwardFy": ff["amb1.feedForwardFy"], "amb2.feedForwardFy": ff["amb2.feedForwardFy"],
+                   "powerFail.time": amb_cosim.T_DROP}
+    path = write_ssp(a.out, a.fmu, ctrl, amb_cosim.ssp_plant_params(), ctrl_params)
+    problems = validate(path)
+    print(path, "validates against SSP 1.0" if not problems else problems)
+    sys.exit(1 if problems else 0)
+
+
+if __name__ == "__main__":
+    main()

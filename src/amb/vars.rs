@@ -6,33 +6,8 @@
 //! either FMU drops into the same master and the same SSP.
 
 use crate::sim::vars::{
-    CalculatedSpec, Default, InputSpec, Kind, OutputSpec, ParamSpec, Vocabulary,
+    real, CalculatedSpec, Default, InputSpec, Kind, OutputSpec, ParamSpec, Vocabulary,
 };
-
-// One argument per column of the table, as in `sim::vars`.
-#[allow(clippy::too_many_arguments)]
-const fn real(
-    vr: u32,
-    name: &'static str,
-    default: f64,
-    unit: &'static str,
-    display_unit: &'static str,
-    min: Option<f64>,
-    max: Option<f64>,
-    description: &'static str,
-) -> ParamSpec {
-    ParamSpec {
-        name,
-        vr,
-        kind: Kind::Real,
-        default: Default::Real(default),
-        unit,
-        display_unit,
-        min,
-        max,
-        description,
-    }
-}
 
 /// The parameters; the defaults are the gains tuned for the calibrated default rotor
 /// (`scripts/amb/amb_controller.py` explains them; `scripts/amb/amb_stability.py` checks the

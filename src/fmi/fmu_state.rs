@@ -100,7 +100,7 @@ impl FmuState {
             )));
         }
         if &bytes[..8] != HEADER_MAGIC {
-            return Err(bad("not a RotorDrop FMU state (wrong magic)".into()));
+            return Err(bad("not an FMU state of this library (wrong magic)".into()));
         }
         let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
         if version != FORMAT_VERSION {

@@ -165,10 +165,11 @@ pub struct ParamSpec {
     pub description: &'static str,
 }
 
-// One argument per column of the table (value reference, name, default, unit, display unit,
-// range, description): a struct literal per row would triple the table's length.
+/// A Real parameter, one argument per column of the table (value reference, name, default,
+/// unit, display unit, range, description): a struct literal per row would triple the table's
+/// length. Also the AMB controller's table's ([`crate::amb::vars`]).
 #[allow(clippy::too_many_arguments)]
-const fn real(
+pub const fn real(
     vr: u32,
     name: &'static str,
     default: f64,

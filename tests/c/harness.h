@@ -1,7 +1,8 @@
 /*
- * harness.h: what the C test harnesses in tests/c (memcheck_harness.c, reload_harness.c) share:
- * the system and FMI 2 headers, STR, the formatting of a log message, the callback functions
- * handed to fmi2Instantiate, dlopen, and the loading of a table of FMI 2 functions with dlsym.
+ * harness.h: what the C programs in tests/c (memcheck_harness.c, reload_harness.c, cosim_master.c)
+ * share: the system and FMI 2 headers, STR, the formatting of a log message, the name of an
+ * fmi2Status, the callback functions handed to fmi2Instantiate, dlopen, and the loading of a table
+ * of FMI 2 functions with dlsym.
  * Include it first, before any system header (it defines _GNU_SOURCE), as "harness.h": the folder
  * of the including .c file is searched first, so no -I is needed for it.
  *
@@ -41,6 +42,19 @@
         vsnprintf((buf), sizeof(buf), (message) ? (message) : (null_text), ap_);                  \
         va_end(ap_);                                                                              \
     } while (0)
+
+/* "fmi2OK", "fmi2Warning", ... for a status; "(unknown status)" for a value outside the enum. */
+static inline const char *harness_status_name(fmi2Status s) {
+    switch (s) {
+    case fmi2OK: return "fmi2OK";
+    case fmi2Warning: return "fmi2Warning";
+    case fmi2Discard: return "fmi2Discard";
+    case fmi2Error: return "fmi2Error";
+    case fmi2Fatal: return "fmi2Fatal";
+    case fmi2Pending: return "fmi2Pending";
+    }
+    return "(unknown status)";
+}
 
 /* The callback functions for fmi2Instantiate: `logger`, calloc and free, no stepFinished (the
  * steps are synchronous), `env` as the component environment (passed back to the logger). */

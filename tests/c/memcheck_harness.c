@@ -75,18 +75,6 @@ static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status
 
 /* ---- checks ---- */
 
-static const char *status_name(fmi2Status s) {
-    switch (s) {
-    case fmi2OK: return "fmi2OK";
-    case fmi2Warning: return "fmi2Warning";
-    case fmi2Discard: return "fmi2Discard";
-    case fmi2Error: return "fmi2Error";
-    case fmi2Fatal: return "fmi2Fatal";
-    case fmi2Pending: return "fmi2Pending";
-    }
-    return "(unknown status)";
-}
-
 static void check(int ok, const char *what, int line) {
     checks++;
     if (!ok) {
@@ -101,8 +89,8 @@ static void expect_status(fmi2Status got, fmi2Status want, const char *call, int
     checks++;
     if (got != want) {
         failures++;
-        printf("FAIL (line %d): %s returned %s, expected %s\n", line, call, status_name(got),
-               status_name(want));
+        printf("FAIL (line %d): %s returned %s, expected %s\n", line, call,
+               harness_status_name(got), harness_status_name(want));
         return;
     }
     /* Every fmi2Error must say why in a log line (status categories are on by default). */

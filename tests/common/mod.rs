@@ -85,10 +85,14 @@ pub fn model_description() -> String {
         .expect("modelDescription/modelDescription.xml")
 }
 
-/// The value reference of `name`, from modelDescription.xml.
+/// The value reference of RotorDrop's `name`, from modelDescription.xml.
 pub fn vr(name: &str) -> u32 {
     static XML: OnceLock<String> = OnceLock::new();
-    let xml = XML.get_or_init(model_description);
+    vr_in(XML.get_or_init(model_description), name)
+}
+
+/// The value reference of `name` in a modelDescription.xml text.
+pub fn vr_in(xml: &str, name: &str) -> u32 {
     let key = format!("<ScalarVariable name=\"{name}\" valueReference=\"");
     let i = xml
         .find(&key)
@@ -97,8 +101,13 @@ pub fn vr(name: &str) -> u32 {
     xml[i..].split('"').next().unwrap().parse().unwrap()
 }
 
+/// RotorDrop's GUID, from modelDescription.xml.
 pub fn guid() -> String {
-    let xml = model_description();
+    guid_in(&model_description())
+}
+
+/// The GUID in a modelDescription.xml text.
+pub fn guid_in(xml: &str) -> String {
     let i = xml.find(" guid=\"").unwrap() + 7;
     xml[i..].split('"').next().unwrap().to_string()
 }

@@ -1,4 +1,5 @@
-"""Shared fixtures: the built FMU (target/fmu/RotorDrop.fmu or $ROTORDROP_FMU)."""
+"""Shared fixtures: the built FMUs (target/fmu/RotorDrop.fmu or $ROTORDROP_FMU, and the native
+AmbController.fmu next to it)."""
 import os
 import pathlib
 
@@ -25,3 +26,17 @@ def md(fmu):
     import fmpy
 
     return fmpy.read_model_description(fmu)
+
+
+@pytest.fixture(scope="session")
+def ctrl_fmu(fmu) -> str:
+    p = pathlib.Path(fmu).parent / "AmbController.fmu"
+    if not p.exists():
+        pytest.fail(f"{p} does not exist: build it with ./scripts/build_fmu.sh")
+    return str(p)
+
+
+@pytest.fixture(scope="session", params=["RotorDrop", "AmbController"])
+def any_fmu(request, fmu, ctrl_fmu) -> str:
+    """Each FMU that fmu-build writes."""
+    return fmu if request.param == "RotorDrop" else ctrl_fmu

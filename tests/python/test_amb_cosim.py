@@ -1,7 +1,9 @@
-"""Issue 6: RotorDrop coupled to the pythonfmu AMB controller FMU (scripts/amb/amb_cosim.py).
+"""Issues 6 and 13: RotorDrop coupled to the AMB controller (scripts/amb/amb_cosim.py): the native
+AmbController.fmu (the default) and the pythonfmu one, under the fmpy master and fmpy.ssp.
 
-FMU from $ROTORDROP_FMU (default target/fmu/RotorDrop.fmu). Each coupled run is 75 ms simulated
-(~0.1-0.2 s wall); the whole file takes a few seconds plus the controller build.
+FMU from $ROTORDROP_FMU (default target/fmu/RotorDrop.fmu), the native controller next to it.
+Each coupled run is 75 ms simulated (~0.05-0.2 s wall); the whole file takes a few seconds plus
+the pythonfmu controller build.
 """
 import math
 import os
@@ -34,12 +36,65 @@ def runs():
         "jacobi": amb_cosim.run("fmpy", FMU, 1e-4, exchange="jacobi"),
         "jacobi50": amb_cosim.run("fmpy", FMU, 5e-5, exchange="jacobi"),
         "ssp": amb_cosim.run("ssp", FMU, 1e-4),
+        "fmpy_python": amb_cosim.run("fmpy", FMU, 1e-4, controller="python"),
+        "ssp_python": amb_cosim.run("ssp", FMU, 1e-4, controller="python"),
     }
 
 
-def test_controller_fmu_validates():
+@pytest.mark.parametrize("controller", amb_cosim.CONTROLLERS)
+def test_controller_fmu_validates(controller):
     from fmpy.validation import validate_fmu
-    assert validate_fmu(amb_cosim.build_controller()) == []
+    assert validate_fmu(amb_cosim.controller_fmu(controller, FMU)) == []
+
+
+@pytest.mark.parametrize("master", ["fmpy", "ssp"])
+def test_native_and_python_controllers_give_the_same_drop(runs, master):
+    """The two controllers agree bit for bit on any input sequence (test_amb_equivalence.py), so
+    the coupled runs do too: the RB2 path and the forces, over levitation and drop. Measured: equal
+    to the last bit; tolerance 1e-12 m (a millionth of the issue's 1 um between masters)."""
+    a, ea = runs[master]
+    b, eb = runs[f"{master}_python"]
+    assert ea["controller"] == "native" and eb["controller"] == "python"
+    d = np.hypot(a["rb2.rotor.x"] - b["rb2.rotor.x"], a["rb2.rotor.y"] - b["rb2.rotor.y"])
+    print(master, "native vs python: max RB2 difference", d.max(), "m")
+    assert d.max() <= 1e-12
+    assert ea["first_contact_after_trigger_s"] == eb["first_contact_after_trigger_s"]
+    for f in ("F.amb1.Fy", "F.amb2.Fy"):
+        assert np.allclose(a[f], b[f], rtol=1e-12, atol=1e-9)
+
+
+def test_ssp_validates_against_the_ssp_1_0_schema_and_carries_the_scenario(tmp_path):
+    """The .ssp of the pair validates against the SSP 1.0 XSDs (fmpy ships them); its bindings hold
+    the whole scenario (no input function needed): RotorDrop's amb.mode and drop.time, the
+    controller's feed-forwards and powerFail.time. A broken SSD is caught (so the check can fail)."""
+    import zipfile
+    import amb_ssp
+    from fmpy.ssp.ssd import read_ssd
+    ff = amb_cosim.gravity_feed_forward(FMU)
+    cp = {"amb1.feedForwardFy": ff["amb1.feedForwardFy"], "amb2.feedForwardFy": ff["amb2.feedForwardFy"],
+          "powerFail.time": amb_cosim.T_DROP}
+    ssp = amb_ssp.write_ssp(str(tmp_path / "pair.ssp"), FMU, amb_cosim.native_controller(FMU),
+                            amb_cosim.ssp_plant_params(), cp)
+    assert amb_ssp.validate(ssp) == []
+    ssd = read_ssd(ssp)
+    bound = {}
+    for comp in ssd.system.elements:
+        for b in comp.parameterBindings:
+            for values in b.parameterValues:
+                for p in values.parameters:
+                    bound[f"{comp.name}.{p.name}"] = float(p.value)
+    assert bound["RotorDrop.drop.time"] == amb_cosim.T_DROP == bound["AmbController.powerFail.time"]
+    assert bound["RotorDrop.amb.mode"] == 2
+    assert bound["AmbController.amb1.feedForwardFy"] + bound["AmbController.amb2.feedForwardFy"] == \
+        pytest.approx(ff["rotor.mass"] * 9.81)
+    broken = tmp_path / "broken.ssp"
+    with zipfile.ZipFile(ssp) as zin, zipfile.ZipFile(broken, "w") as zout:
+        for item in zin.infolist():
+            data = zin.read(item.filename)
+            if item.filename == "SystemStructure.ssd":
+                data = data.replace(b'kind="input"', b'kind="sideways"', 1)
+            zout.writestr(item, data)
+    assert amb_ssp.validate(str(broken)), "a connector kind outside the schema passed"
 
 
 def test_closed_loop_eigenvalues_stable():

@@ -1,4 +1,5 @@
-"""RotorDrop.fmu as fmpy and fmu-manipulation-toolbox see it."""
+"""RotorDrop.fmu (and, where it says so, AmbController.fmu) as fmpy and fmu-manipulation-toolbox
+see them."""
 import math
 import shutil
 import subprocess
@@ -16,8 +17,21 @@ from fmpy.validation import validate_fmu
 SHORT = 2e-3  # s: long enough for the drop to start, short enough for a quick test
 
 
-def test_validate_fmu_reports_no_problems(fmu):
-    assert validate_fmu(fmu) == []
+def test_validate_fmu_reports_no_problems(any_fmu):
+    assert validate_fmu(any_fmu) == []
+
+
+def test_the_controller_fmu_is_a_second_model_of_the_same_library(fmu, ctrl_fmu):
+    import fmpy
+    a, b = fmpy.read_model_description(fmu), fmpy.read_model_description(ctrl_fmu)
+    assert b.coSimulation.modelIdentifier == "AmbController" and b.guid != a.guid
+    za, zb = zipfile.ZipFile(fmu), zipfile.ZipFile(ctrl_fmu)
+    assert za.read("binaries/linux64/RotorDrop.so") == zb.read("binaries/linux64/AmbController.so")
+    # its own variables, none of RotorDrop's (tests/amb_controller.rs: the library serves the
+    # model whose GUID fmi2Instantiate is given)
+    names = {v.name for v in b.modelVariables}
+    assert {"kp", "amb1.sensor.x", "amb1.Fx", "failed", "powerFail"} <= names
+    assert not names & {"rotor.file", "drop"}
 
 
 def test_model_description_declares_the_capabilities_honoured(md):
@@ -183,9 +197,9 @@ def test_fmu_works_extracted_under_a_path_with_a_space_and_non_ascii_characters(
         assert np.all(np.isfinite(r[name].astype(float))), name
 
 
-def test_fmutool_check_passes(fmu):
+def test_fmutool_check_passes(any_fmu):
     exe = shutil.which("fmutool") or str(Path(sys.executable).parent / "fmutool")
-    p = subprocess.run([exe, "-input", fmu, "-check"], capture_output=True, text=True, timeout=300)
+    p = subprocess.run([exe, "-input", any_fmu, "-check"], capture_output=True, text=True, timeout=300)
     text = p.stdout + p.stderr
     print(text)
     assert p.returncode == 0, text
@@ -201,17 +215,20 @@ def test_fmu_build_adds_binaries_built_elsewhere_under_their_platform(tmp_path):
     root = Path(__file__).resolve().parents[2]
     dll = tmp_path / "RotorDrop.dll"
     dll.write_bytes(b"placeholder for a win64 build")
-    out = tmp_path / "multi.fmu"
+    out_dir = tmp_path / "multi"
     p = subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--no-build",
-                        "--add-binary", f"win64={dll}", "--out", str(out)],
+                        "--add-binary", f"win64={dll}", "--out", str(out_dir)],
                        cwd=root, capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stderr
-    names = zipfile.ZipFile(out).namelist()
-    assert "binaries/win64/RotorDrop.dll" in names and "binaries/linux64/RotorDrop.so" in names
-    assert zipfile.ZipFile(out).read("binaries/win64/RotorDrop.dll") == dll.read_bytes()
-    assert set(fmpy.supported_platforms(str(out))) >= {"win64", "linux64"}
+    for model in ("RotorDrop", "AmbController"):
+        out = out_dir / f"{model}.fmu"
+        names = zipfile.ZipFile(out).namelist()
+        assert f"binaries/win64/{model}.dll" in names and f"binaries/linux64/{model}.so" in names
+        assert zipfile.ZipFile(out).read(f"binaries/win64/{model}.dll") == dll.read_bytes()
+        assert set(fmpy.supported_platforms(str(out))) >= {"win64", "linux64"}
+    out = out_dir / "RotorDrop.fmu"
     # A file that cannot be that platform's library is refused with one line naming it.
     bad = subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--no-build",
-                          "--add-binary", f"win64={tmp_path / 'x.so'}", "--out", str(out)],
+                          "--add-binary", f"win64={tmp_path / 'x.so'}", "--out", str(out_dir)],
                          cwd=root, capture_output=True, text=True, timeout=600)
     assert bad.returncode != 0 and "ends in .dll" in bad.stderr

@@ -10,12 +10,12 @@
 - `nm -D`: the library exports the FMI 2.0 co-simulation functions and nothing else.
 
 The harnesses are compiled with the system C compiler (`cc`) against the FMI 2 headers that ship
-in fmi-sys's crate source (found through `cargo metadata`), into a pytest temporary folder.
+in fmi-sys's crate source (found through `cargo metadata`), into a pytest temporary folder
+(tests/python/c_build.py, shared with test_cosim_master.py).
 valgrind is installed by scripts/ensure_deps.sh as root; when it is missing the memcheck tests
 skip, except under CI (environment variable CI set, and not to 0/false/no), where a missing
 valgrind is a failure.
 """
-import json
 import os
 import pathlib
 import re
@@ -27,8 +27,8 @@ import zipfile
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-C_DIR = ROOT / "tests" / "c"
+import c_build
+
 CFLAGS = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-O1", "-g"]
 
 # The 25 common and 9 co-simulation functions of FMI 2.0 (standard §2.1, §4.2).
@@ -120,36 +120,9 @@ def model(fmu_dir) -> dict:
 
 
 @pytest.fixture(scope="session")
-def fmi2_headers() -> pathlib.Path:
-    """The folder of fmi2Functions.h in fmi-sys's crate source (not copied into this repository)."""
-    out = subprocess.run(["cargo", "metadata", "--format-version", "1"], cwd=ROOT,
-                         capture_output=True, text=True, timeout=300)
-    assert out.returncode == 0, f"cargo metadata failed:\n{out.stderr}"
-    pkgs = [p for p in json.loads(out.stdout)["packages"] if p["name"] == "fmi-sys"]
-    assert pkgs, "fmi-sys is not a dependency any more: where do the FMI 2 headers come from?"
-    crate = pathlib.Path(pkgs[0]["manifest_path"]).parent
-    found = sorted(crate.rglob("fmi2Functions.h"))
-    assert found, f"no fmi2Functions.h under {crate}"
-    return found[0].parent
-
-
-@pytest.fixture(scope="session")
-def compile_c(fmi2_headers, tmp_path_factory):
-    out_dir = tmp_path_factory.mktemp("cbin")
-    cc = shutil.which("cc")
-    assert cc, "no C compiler (cc); scripts/ensure_deps.sh installs build-essential"
-    built = {}
-
-    def build(name: str) -> pathlib.Path:
-        if name not in built:
-            exe = out_dir / name
-            cmd = [cc, *CFLAGS, f"-I{fmi2_headers}", "-o", str(exe), str(C_DIR / f"{name}.c"), "-ldl", "-lm"]
-            r = subprocess.run(cmd, capture_output=True, text=True)
-            assert r.returncode == 0, f"{' '.join(cmd)} failed:\n{r.stdout}{r.stderr}"
-            built[name] = exe
-        return built[name]
-
-    return build
+def compile_c(tmp_path_factory):
+    """build(name): tests/c/NAME.c compiled (tests/python/c_build.py)."""
+    return c_build.compiler(tmp_path_factory.mktemp("cbin"), CFLAGS)
 
 
 def under_ci() -> bool:
