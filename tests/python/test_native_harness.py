@@ -1,4 +1,5 @@
-"""The FMU's shared library seen from C (issue 12, items 4, 5, 6 and 7).
+"""The FMUs' shared library seen from C (issue 12, items 4, 5, 6 and 7), for each FMU the build
+writes (RotorDrop.fmu and AmbController.fmu: one library serving two models).
 
 - `tests/c/memcheck_harness.c` drives the FMI 2.0 API (instantiate, steps, FMU state get / set /
   serialize / deserialize / free, wrong calls, reset, two instances, terminate, free, dlclose)
@@ -76,9 +77,10 @@ RELOAD_MAX_GROWTH = 1 << 20
 # ---------------------------------------------------------------- fixtures
 
 @pytest.fixture(scope="module")
-def fmu_dir(fmu, tmp_path_factory) -> pathlib.Path:
+def fmu_dir(any_fmu, tmp_path_factory) -> pathlib.Path:
+    """Each FMU unzipped (RotorDrop's and AmbController's: the same library, another model)."""
     d = tmp_path_factory.mktemp("fmu")
-    with zipfile.ZipFile(fmu) as z:
+    with zipfile.ZipFile(any_fmu) as z:
         z.extractall(d)
     return d
 
