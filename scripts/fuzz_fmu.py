@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""Hostile-input fuzzers for RotorDrop.fmu's raw FMI 2.0 C API (issue 12, item 7).
+"""Hostile-input fuzzers for the raw FMI 2.0 C API of RotorDrop.fmu (the default) and
+AmbController.fmu (issue 12, item 7).
 
-The FMU is unzipped into a temporary folder and its ``binaries/linux64/RotorDrop.so`` is driven
-through ctypes, not through fmpy's wrappers (which hide raw statuses). The work runs in child
+The FMU is unzipped into a temporary folder and its ``binaries/linux64/<modelIdentifier>.so`` is
+driven through ctypes, not through fmpy's wrappers (which hide raw statuses). The work runs in child
 processes (this script re-executed with a hidden ``--child`` option, ``--jobs`` at a time) under
 an address-space limit, so that a crash of the library (a signal, e.g. SIGABRT from a failed
 allocation), a hang or a memory bomb is caught and reported with what reproduces it. After a
@@ -19,21 +20,30 @@ Modes (``--mode``):
     NaN/inf/huge/denormal reals, huge and negative integers, NULL arrays with n > 0, NULL and
     foreign instance and state pointers, strings with odd bytes, communication steps of 0, < 0,
     1e-12, 1e10, 1e300 (with and without a stop time), communication points that do not match,
-    parameters such as ``solver.step`` = 1e-12, ``rotor.file`` = /dev/zero,
-    ../../../etc/passwd, a missing file or a directory, FMU state get/set/free/serialize/
-    deserialize round trips, mutated and garbage states, reset, terminate, free. Steps of valid
-    size are at most 1e-2 s (mostly 1e-5 to 1e-3 s), so that a correct FMU is fast.
+    parameters such as RotorDrop's ``solver.step`` = 1e-12, ``rotor.file`` = /dev/zero,
+    ../../../etc/passwd, a missing file or a directory, or AmbController's ``samplePeriod`` =
+    5e-324 or 1e300, ``currentLimit`` just above ``actuator.biasCurrent``,
+    ``lowpass.frequency`` at or above the Nyquist frequency 1/(2 samplePeriod),
+    ``powerFail.time`` = ±1e300, ``derivative.order`` = 0, 3 or 2**31 - 1 (each model's own,
+    read from its model description), FMU state get/set/free/serialize/deserialize round trips,
+    mutated and garbage states, reset, terminate, free. A type with no variables (AmbController
+    has no String) is still called, with unknown and other types' value references, n = 0 and
+    NULL arrays. Steps of valid size are at most 1e-2 s (mostly 1e-5 to 1e-3 s), so that a
+    correct FMU is fast.
 ``mutate-state``
-    ``--cases`` serialized FMU states (RK4, adaptive or modal RK4; before or after the drop),
-    each mutated (bit flips, byte overwrites, f64 fields set to 1e300/NaN/-0/huge, length fields
-    changed, truncation, extension), then fmi2DeSerializeFMUstate, fmi2SetFMUstate (into the
-    same or a fresh instance) and a few fmi2DoStep(t, 1e-3). Any status is fine; a crash, a hang
+    ``--cases`` serialized FMU states (RotorDrop: RK4, adaptive or modal RK4, before or after
+    the drop; AmbController: the low-pass off or on, derivative.order 1 or 2, before or after
+    its power failure by ``powerFail.time`` or by the input ``powerFail``), each mutated (bit
+    flips, byte overwrites, f64 fields set to 1e300/NaN/-0/huge, length fields changed,
+    truncation, extension), then fmi2DeSerializeFMUstate, fmi2SetFMUstate (into the same or a
+    fresh instance) and a few fmi2DoStep(t, 1e-3). Any status is fine; a crash, a hang
     or a violated invariant is not.
 ``mutate-rotor``
     ``--cases`` rotor files from the FMU's resources folder, mutated JSON-aware (numbers to 0,
     negative, 1e-300, 1e300, NaN; keys deleted or added; sections duplicated; huge arrays; wrong
     types; deep nesting) or byte-wise, set as ``rotor.file`` (absolute path), then initialization
-    (the calculated parameters read in initialization mode) and a few steps.
+    (the calculated parameters read in initialization mode) and a few steps. Only for an FMU
+    with a ``rotor.file`` parameter and rotor files (RotorDrop): on another, a usage error.
 
 A mutation case is seeded by its number and runs ``--cases-per-child`` to a child.
 
@@ -54,26 +64,30 @@ Usage::
     .venv/bin/python scripts/fuzz_fmu.py --calls 100000 --seed 7  # the release soak
     .venv/bin/python scripts/fuzz_fmu.py --mode mutate-state --cases 2000
     .venv/bin/python scripts/fuzz_fmu.py --mode mutate-rotor --cases 1000 --json
+    .venv/bin/python scripts/fuzz_fmu.py --fmu target/fmu/AmbController.fmu --calls 100000
     .venv/bin/python scripts/fuzz_fmu.py --seed 1 --replay 4      # child 4 again, its call log
     .venv/bin/python scripts/fuzz_fmu.py --mode mutate-state --replay 240   # case 240 alone
 
-The report gives the calls made, the status counts per function, the slowest call of each
-function, the calls slower than ``--slow`` (listed, not a failure) and every finding (crash,
-hang, invariant violation) with its child, the last calls before it, the child's stderr (e.g.
-Rust's "memory allocation of ... bytes failed") and the command that replays it: ``--replay K``
-runs child K (or continuation K.P) of the same seed alone in mode calls, case K in the mutate
-modes; a call sequence depends only on the seed and the FMU's answers. The inputs of failed
-mutation cases (state bytes, rotor files) are kept in ``--artifacts`` (default: a new folder
-under /tmp). ``--json`` prints the report as JSON. The exit status is 0 when nothing was found,
-1 on any crash, hang or violation, 2 on a usage error such as a missing FMU.
+The report gives the calls made, the status counts per function, in the mutate modes the cases
+per kind of input (``case_kinds``), the slowest call of each function, the calls slower than
+``--slow`` (listed, not a failure) and every finding (crash, hang, invariant violation) with
+its child, the last calls before it, the child's stderr (e.g. Rust's "memory allocation of ...
+bytes failed") and the command that replays it: ``--replay K`` runs child K (or continuation
+K.P) of the same seed alone in mode calls, case K in the mutate modes; a call sequence depends
+only on the seed and the FMU's answers. The inputs of failed mutation cases (state bytes, rotor
+files) are kept in ``--artifacts`` (default: a new folder under /tmp). ``--json`` prints the
+report as JSON. The exit status is 0 when nothing was found, 1 on any crash, hang or violation,
+2 on a usage error such as a missing FMU or mode mutate-rotor on an FMU without rotor files.
 
 Cost, measured on 2 cores with an FMU that has no findings (commit 354aff8): the default run
 (3000 calls) takes about 1.5 s; the release soak ``--calls 100000`` about 45 s; ``--mode
 mutate-state --cases 1000`` about 30 s and ``--mode mutate-rotor --cases 1000`` about 20 s. For
-a release, run all three (about 2 minutes). Each hang adds ``--timeout`` (default 10 s: one call
-may take that long before its child is killed and the call reported as hung); a slow call that
-returns adds its own time. ``--memory-limit`` (default 4096 MiB) is the children's RLIMIT_AS,
-so that an allocation bomb fails fast instead of swapping.
+a release, run all three (about 2 minutes). On AmbController.fmu (commit c408901), ``--calls
+100000`` takes about 65 s and ``--mode mutate-state --cases 1000`` about 4 s. Each hang adds
+``--timeout`` (default 10 s: one call may take that long before its child is killed and the
+call reported as hung); a slow call that returns adds its own time. ``--memory-limit`` (default
+4096 MiB) is the children's RLIMIT_AS, so that an allocation bomb fails fast instead of
+swapping.
 """
 
 from __future__ import annotations
@@ -206,6 +220,7 @@ class Variable:
     vr: int
     kind: str  # Real, Integer, Enumeration, Boolean, String
     causality: str
+    unit: str = ""
     start: object = None
     min: float | None = None
     max: float | None = None
@@ -239,6 +254,7 @@ class Model:
         for sv in root.find("ModelVariables"):
             e = sv[0]
             v = Variable(sv.get("name"), int(sv.get("valueReference")), e.tag, sv.get("causality"))
+            v.unit = e.get("unit", "")
             conv = float if e.tag == "Real" else int
             if e.get("start") is not None:
                 if e.tag == "Boolean":
@@ -259,6 +275,16 @@ class Model:
         used = {v.vr for v in self.variables}
         self.unknown_vrs = [max(used) + 1, 999, 65535, 2**31, 2**32 - 1]
         self.rotor_files = sorted(p.name for p in self.resources.glob("*.json"))
+        experiment = root.find("DefaultExperiment")
+        step = experiment.get("stepSize") if experiment is not None else None
+        self.step_size = float(step) if step else 1e-3
+
+    def has(self, *names: str) -> bool:
+        """Whether the model has all these variables (most hostile values are per model)."""
+        return all(n in self.by_name for n in names)
+
+    def vr(self, name: str) -> int:
+        return self.by_name[name].vr
 
     def load(self) -> ctypes.CDLL:
         lib = ctypes.CDLL(str(self.library_path))
@@ -287,7 +313,9 @@ HOSTILE_REALS = (
 # fmt: on
 HOSTILE_INTEGERS = (-1, 0, 1, 3, 57, 1000, 65536, 2**31 - 1, -(2**31))
 HOSTILE_BOOLEANS = (2, -1, 255, 2**31 - 1, -(2**31))
-# Variables that decide the cost or the validity of a run get hostile values more often.
+# Variables that decide the cost or the validity of a run get hostile values more often: those
+# of RotorDrop, then those of AmbController (a model gets those it has: `hot_values`).
+# fmt: off
 HOT = {
     "solver.step": (1e-12, 1e-300, 5e-324, 0.0, -1.5e-5, 1.0, 1e300, NAN),
     "solver.tolerance": (0.0, 1e-300, 1e-15, 1.0, 2.0, NAN),
@@ -297,9 +325,47 @@ HOT = {
     "modes.flexible": (0, 1, 3, -2, 56, 58, 1000, 2**31 - 1),
     "solver.method": (0, 4, -1, 2**31 - 1),
     "solver.maxStepsPerCall": (0, -1, 1, 10, 10**7 + 1, 2**31 - 1),
+    "samplePeriod": (
+        1e-7, math.nextafter(1e-7, 0.0), 5e-324, 0.0, -1e-4, 1.0, math.nextafter(1.0, INF), 1e300,
+        NAN,
+    ),
+    "powerFail.time": (
+        0.0, -0.0, 5e-324, 1e-3, 1e300, -1e300, 1.7976931348623157e308, -1.7976931348623157e308,
+        INF, -INF, NAN,
+    ),
+    "powerFail.decayTime": (0.0, 5e-324, 1e-300, 1e3, math.nextafter(1e3, INF), 1e300, -1.0, NAN),
+    "derivativeFilter": (0.0, 5e-324, 1.0, 1e300, -1e-4, NAN),
+    "actuator.ki": (0.0, 5e-324, 1e7, -200.0),
+    "kd": (1e5, 1e300),
+    "derivative.order": (0, 3, -1, 1000, 2**31 - 1, -(2**31)),
 }
-HOT_REAL = ("solver.step", "solver.tolerance", "drop.time", "speed.initial", "contact.stiffness")
-HOT_INTEGER = ("modes.flexible", "solver.method", "solver.maxStepsPerCall")
+HOT_REAL = (
+    "solver.step", "solver.tolerance", "drop.time", "speed.initial", "contact.stiffness",
+    "samplePeriod", "currentLimit", "actuator.biasCurrent", "lowpass.frequency",
+    "powerFail.time", "powerFail.decayTime", "derivativeFilter", "actuator.ki", "kd",
+)
+HOT_INTEGER = ("modes.flexible", "solver.method", "solver.maxStepsPerCall", "derivative.order")
+# fmt: on
+
+
+def hot_values(model: Model) -> dict[str, tuple]:
+    """HOT for the variables this model has, and the hostile values that follow from its own
+    defaults: a current limit just above the bias current (and a bias current just below the
+    limit), low-pass corners at, just below and at twice the Nyquist frequency 1/(2 samplePeriod)
+    of the default sample period and of the smallest and largest."""
+    hot = {name: values for name, values in HOT.items() if name in model.by_name}
+    start = {v.name: v.start for v in model.variables}
+    if model.has("currentLimit", "actuator.biasCurrent"):
+        bias, limit = start["actuator.biasCurrent"], start["currentLimit"]
+        hot["currentLimit"] = (math.nextafter(bias, INF), 2 * bias, 1e4, 0.0, -1.0, 5e-324, NAN)
+        hot["actuator.biasCurrent"] = (math.nextafter(limit, 0.0), 0.0, 1e-300, 1e4, NAN)
+    if model.has("lowpass.frequency", "samplePeriod"):
+        ts = model.by_name["samplePeriod"]
+        nyquist = [0.5 / x for x in (ts.start, ts.min, ts.max) if x]
+        hot["lowpass.frequency"] = tuple(
+            f for fn in nyquist for f in (fn, math.nextafter(fn, 0.0), 2 * fn)
+        ) + (1e6, -1.0, NAN)
+    return hot
 STEPS_HOSTILE = (0.0, -0.0, -1e-3, 1e-12, 5e-324, 1e300, 1e30, 1e10, INF, -INF, NAN)
 ODD_BYTES = b"\xff\xfe\x01\x7f\x80%s%n\\'\""
 
@@ -432,6 +498,7 @@ class Child:
         self.rng = random.Random(f"{spec['seed']}:{spec['mode']}:{spec['child']}")
         self.work = Path(spec["work"])
         self.model = Model(Path(spec["fmu_dir"]))
+        self.hot = hot_values(self.model)
         self.lib = self.model.load()
         self.messages: list[str] = []
         self.log_problems: list[str] = []
@@ -836,12 +903,13 @@ class CallFuzzer(Child):
     def real_value(self, v: Variable | None) -> float:
         rng = self.rng
         r = rng.random()
-        if v is not None and v.name in HOT and r < 0.4:
-            return float(rng.choice(HOT[v.name]))
+        if v is not None and v.name in self.hot and r < 0.4:
+            return float(rng.choice(self.hot[v.name]))
         if v is None or r > 0.75 or not isinstance(v.start, float):
             return rng.choice(HOSTILE_REALS)
-        if v.causality == "input":
-            return rng.uniform(-2000.0, 2000.0)
+        if v.causality == "input":  # a displacement [m] (the controller's sensors) or a force
+            scale = 1e-3 if v.unit == "m" else 2000.0
+            return rng.uniform(-scale, scale)
         x = v.start * 2 ** rng.uniform(-1, 1) if v.start else rng.uniform(0, 1e-3)
         if v.min is not None:
             x = max(x, v.min)
@@ -852,8 +920,8 @@ class CallFuzzer(Child):
     def integer_value(self, v: Variable | None) -> int:
         rng = self.rng
         r = rng.random()
-        if v is not None and v.name in HOT and r < 0.3:
-            return rng.choice(HOT[v.name])
+        if v is not None and v.name in self.hot and r < 0.3:
+            return rng.choice(self.hot[v.name])
         if v is None or r > 0.75:
             return rng.choice(HOSTILE_INTEGERS)
         if v.items:
@@ -872,7 +940,7 @@ class CallFuzzer(Child):
         r = rng.random()
         if r < 0.05:
             return None
-        if v is not None and v.name == "rotor.file" and r < 0.55:
+        if v is not None and v.name == "rotor.file" and self.model.rotor_files and r < 0.55:
             name = rng.choice(self.model.rotor_files)
             return (
                 name.encode() if rng.random() < 0.7 else str(self.model.resources / name).encode()
@@ -892,17 +960,18 @@ class CallFuzzer(Child):
     def pick_variables(self, access: str, setting: bool) -> list[Variable | int]:
         """Variables for a get/set call of `access`: mostly of that type (settable ones when
         setting, often the HOT ones), sometimes of another type, or unknown value references
-        (ints)."""
+        (ints). A model without variables of that type (AmbController has no String) gets the
+        others and unknown ones, and n = 0 now and then."""
         rng = self.rng
         own = self.model.by_access[access]
-        settable = [v for v in own if v.settable]
+        settable = [v for v in own if v.settable] or own
         hot = {"Real": HOT_REAL, "Integer": HOT_INTEGER}.get(access, ()) if setting else ()
-        hot = [h for h in hot if h in self.model.by_name]  # variables of this FMU version
+        hot = [h for h in hot if h in self.hot]  # variables of this model (and FMU version)
         n = rng.choices((0, 1, 2, 4, len(own)), (0.08, 0.6, 0.17, 0.1, 0.05))[0]
         picked = []
         for _ in range(n):
             r = rng.random()
-            if r < 0.8:
+            if r < 0.8 and own:
                 if hot and rng.random() < 0.25:
                     picked.append(self.model.by_name[rng.choice(hot)])
                 else:
@@ -918,7 +987,7 @@ class CallFuzzer(Child):
         with n > 0, never an n larger than an array that is not NULL."""
         picked = self.pick_variables(access, setting)
         r = self.rng.random()
-        if r < 0.1 and not picked:
+        if r < 0.1 and not picked and self.model.by_access[access]:
             picked.append(self.rng.choice(self.model.by_access[access]))
         if r < 0.04:
             return picked, True, False, len(picked)
@@ -1178,6 +1247,7 @@ class CallFuzzer(Child):
     def f_GetDirectionalDerivative(self):
         c, inst = self.component()
         reals = [v.vr for v in self.model.by_access["Real"]]
+        reals = reals if len(reals) >= 2 else reals + self.model.unknown_vrs
         u, z = self.rng.sample(reals, 2), self.rng.sample(reals, 2)
         dz = out_array(c_double, 2, "double")
         self.call(
@@ -1323,6 +1393,8 @@ def state_layout(blob: bytes) -> tuple[list[tuple[int, str]], list[tuple[int, st
                 pos += 4 if tag == 1 else 1
         pos += 1
         f64_array("calculated")
+        # format 3: the structural parameters (u64 each) before the model state
+        pos += 8 * u32("structural.len")
         pos += 1
         f64_array("sim")
     except (struct.error, IndexError):
@@ -1398,43 +1470,104 @@ class Mutator(Child):
                 for f in self.files:
                     f.unlink()
 
-    def start_case(self, case: int, what: str, files: dict[str, bytes]):
-        """Writes the case's input files and tells the parent what the case is."""
+    def start_case(self, case: int, what: str, files: dict[str, bytes], kind: str):
+        """Writes the case's input files and tells the parent what the case is (`kind`: the
+        kind of input, counted in the report's case_kinds)."""
         for name, data in files.items():
             (self.work / name).write_bytes(data)
             self.files.append(self.work / name)
-        self.emit(ev="case", case=case, what=what, files=list(files))
+        self.emit(ev="case", case=case, what=what, files=list(files), kind=kind)
 
     def case(self, case: int):
         raise NotImplementedError
 
 
 class StateMutator(Mutator):
-    """A valid state (after a few steps, before or after the drop), mutated, restored into the
-    same or a fresh instance, and stepped from."""
+    """A valid state (after a few steps; RotorDrop: with each solver, before or after the drop;
+    AmbController: with and without the low-pass, before or after its power failure), mutated,
+    restored into the same or a fresh instance, and stepped from."""
 
-    def case(self, case: int):
+    def __init__(self, spec: dict):
+        super().__init__(spec)
+        if self.model.has("solver.method", "drop.time"):
+            self.prepare = self.prepare_rotordrop
+        elif self.model.has("samplePeriod", "lowpass.frequency", "powerFail.time", "powerFail"):
+            self.prepare = self.prepare_controller
+        else:
+            self.prepare = self.prepare_any
+
+    def prepare_rotordrop(self, inst: Instance) -> str | None:
+        """Parameters, initialization and steps of a RotorDrop case; returns the kind of state
+        (None: initialization failed)."""
         rng = self.rng
         method = rng.choice((1, 1, 2, 3))
         before_drop = rng.random() < 0.5
+        self.set_values(inst, "Integer", [(self.model.vr("solver.method"), method)])
+        if before_drop:
+            self.set_values(inst, "Real", [(self.model.vr("drop.time"), 0.05)])
+        if not self.initialize(inst):
+            return None
+        for _ in range(rng.randint(1, 4) if before_drop else rng.randint(8, 25)):
+            self.do_step(inst, inst.t, 1e-3)
+        return f"solver.method={method}, {'before' if before_drop else 'after'} the drop"
+
+    def prepare_controller(self, inst: Instance) -> str | None:
+        """An AmbController case: the low-pass off or on (up to near its Nyquist frequency),
+        derivative.order 1 or 2, a decaying or instant power failure by powerFail.time or by
+        the input powerFail at a sample (or a timed one still pending, or none), then samples
+        of random sensor displacements (some of them saturate)."""
+        rng, m = self.rng, self.model
+        ts = m.by_name["samplePeriod"].start
+        lowpass = rng.choice((0.0, 0.0, 0.0, 300.0, 1500.0, 0.45 / ts))
+        order = rng.choice((1, 2))
+        decay = rng.choice((0.0, 5 * ts))
+        steps = rng.randint(3, 30)
+        fail_at = rng.randint(1, steps - 1)  # the sample at which the power fails
+        how = rng.choice(("none", "pending", "time", "input"))
+        fail_time = {"pending": (steps + 5) * ts, "time": fail_at * ts}.get(how, -1.0)
+        params = {"lowpass.frequency": lowpass, "powerFail.decayTime": decay}
+        params["powerFail.time"] = fail_time
+        self.set_values(inst, "Real", [(m.vr(k), x) for k, x in params.items()])
+        self.set_values(inst, "Integer", [(m.vr("derivative.order"), order)])
+        if not self.initialize(inst):
+            return None
+        sensors = [v.vr for v in m.by_access["Real"] if v.causality == "input"]
+        flags = [v.vr for v in m.by_access["Boolean"] if v.causality == "output"]
+        for k in range(steps):
+            self.set_values(inst, "Real", [(vr, rng.uniform(-1e-3, 1e-3)) for vr in sensors])
+            if how == "input" and k == fail_at:
+                self.set_values(inst, "Boolean", [(m.vr("powerFail"), 1)])
+            self.do_step(inst, inst.t, ts)
+            self.get_values("Boolean", inst.c, inst, flags, len(flags))
+        st, failed = self.get_values("Boolean", inst.c, inst, [m.vr("failed")], 1)
+        when = "after" if st == OK and failed[0] == 1 else "before"
+        detail = f"order {order}, power failure {how} (decay {decay:g} s)"
+        return f"low-pass {'on' if lowpass else 'off'}, {when} the power failure; {detail}"
+
+    def prepare_any(self, inst: Instance) -> str | None:
+        """Another model: its defaults, a few steps of its default step size."""
+        if not self.initialize(inst):
+            return None
+        for _ in range(self.rng.randint(1, 10)):
+            self.do_step(inst, inst.t, self.model.step_size)
+        return "defaults"
+
+    def case(self, case: int):
+        rng = self.rng
         inst = self.instantiate()
         if inst is None:
             return
-        self.set_values(inst, "Integer", [(self.model.by_name["solver.method"].vr, method)])
-        if before_drop:
-            self.set_values(inst, "Real", [(self.model.by_name["drop.time"].vr, 0.05)])
-        if not self.initialize(inst):
+        kind = self.prepare(inst)
+        if kind is None:
             return
-        for _ in range(rng.randint(1, 4) if before_drop else rng.randint(8, 25)):
-            self.do_step(inst, inst.t, 1e-3)
         state = self.get_state(inst)
         blob = self.serialize(inst, state) if state is not None else None
         if blob is None:
             return
         mutated, desc = mutate_state(rng, blob)
-        drop = "before" if before_drop else "after"
-        what = f"solver.method={method}, {drop} the drop, t={inst.t:.3g}: " + "; ".join(desc)
-        self.start_case(case, what, {f"state_{case}.bin": mutated, f"state_{case}.orig.bin": blob})
+        what = f"{kind}, t={inst.t:.3g}: " + "; ".join(desc)
+        files = {f"state_{case}.bin": mutated, f"state_{case}.orig.bin": blob}
+        self.start_case(case, what, files, kind=kind.partition(";")[0])
         target = inst if rng.random() < 0.6 else self.instantiate()
         if target is None:
             return
@@ -1560,13 +1693,12 @@ class RotorMutator(Mutator):
         source = self.rng.choice(self.model.rotor_files)
         data, desc = mutate_rotor(self.rng, (self.model.resources / source).read_text())
         path = self.work / f"rotor_{case}.json"
-        self.start_case(
-            case, f"{source} ({len(data)} bytes): " + "; ".join(desc), {path.name: data}
-        )
+        what = f"{source} ({len(data)} bytes): " + "; ".join(desc)
+        self.start_case(case, what, {path.name: data}, kind=source)
         inst = self.instantiate()
         if inst is None:
             return
-        self.set_values(inst, "String", [(self.model.by_name["rotor.file"].vr, str(path).encode())])
+        self.set_values(inst, "String", [(self.model.vr("rotor.file"), str(path).encode())])
         self.call("fmi2SetupExperiment", inst.c, 0, 0.0, 0.0, 0, 0.0, inst=inst)
         if self.simple("fmi2EnterInitializationMode", inst) == OK:
             inst.mode = "init"
@@ -1592,6 +1724,7 @@ class ChildResult:
     calls: list[dict] = field(default_factory=list)
     violations: list[dict] = field(default_factory=list)
     case: dict | None = None  # mutate modes: the case being run last
+    kinds: Counter = field(default_factory=Counter)  # mutate modes: the kinds of input made
     stderr: str = ""
 
     @property
@@ -1653,6 +1786,8 @@ def run_child(spec: dict, timeout: float) -> ChildResult:
                 res.violations.append({**rec, "case": res.case})
             elif ev == "case":
                 res.case = rec
+                if rec.get("kind"):
+                    res.kinds[rec["kind"]] += 1
             done = done or ev == "done"
     sel.close()
     proc.stdout.close()
@@ -1758,11 +1893,22 @@ def signature(f: dict) -> tuple:
     return f["kind"], f["function"], strip(detail)
 
 
+class UsageError(Exception):
+    """A run that cannot start (exit status 2, the message on one line)."""
+
+
 def run(args: argparse.Namespace) -> dict:
     fmu = Path(args.fmu).resolve()
+    if not fmu.is_file():
+        raise UsageError(f"{args.fmu} does not exist: build it with ./scripts/build_fmu.sh")
     tmp = Path(tempfile.mkdtemp(prefix="rotordrop-fuzz-work-"))
     try:
-        unpack_fmu(fmu, tmp / "fmu")
+        model = unpack_fmu(fmu, tmp / "fmu")
+        if args.mode == "mutate-rotor" and not (model.has("rotor.file") and model.rotor_files):
+            raise UsageError(
+                f"--mode mutate-rotor needs an FMU with a rotor.file parameter and rotor files "
+                f"in its resources; {fmu.name} has none (use --mode calls or mutate-state)"
+            )
         work = tmp / "work"
         work.mkdir()
         common = {
@@ -1838,6 +1984,8 @@ def run(args: argparse.Namespace) -> dict:
         "findings": findings,
         "artifacts": str(artifacts) if artifacts else None,
     }
+    if args.mode != "calls":
+        report["case_kinds"] = dict(sorted(sum((r.kinds for r in results), Counter()).items()))
     if args.replay is not None:
         report["call_log"] = [call_text(c) for r in results for c in r.calls]
     return report
@@ -1849,6 +1997,10 @@ def print_report(rep: dict):
         f"{rep['calls']} calls in {rep['wall_seconds']} s ({rep['jobs']} jobs): "
         f"{rep['crashes']} crashes, {rep['hangs']} hangs, {rep['violations']} violations"
     )
+    if rep.get("case_kinds"):
+        print("\ncases per kind of input:")
+        for kind, n in rep["case_kinds"].items():
+            print(f"  {n:6d}  {kind}")
     print("\nstatus counts per function [slowest call]:")
     for fn, c in rep["status_counts"].items():
         counts = ", ".join(f"{k} {v}" for k, v in sorted(c.items()))
@@ -1919,13 +2071,11 @@ def main(argv=None) -> int:
     sizes = (args.calls, args.calls_per_instance, args.cases, args.cases_per_child, args.jobs)
     if min(sizes) < 1 or args.timeout <= 0:
         ap.error("the sizes, --jobs and --timeout must be positive")
-    if not Path(args.fmu).is_file():
-        print(
-            f"fuzz_fmu: {args.fmu} does not exist: build it with ./scripts/build_fmu.sh",
-            file=sys.stderr,
-        )
+    try:
+        rep = run(args)
+    except UsageError as e:
+        print(f"fuzz_fmu: {e}", file=sys.stderr)
         return 2
-    rep = run(args)
     if args.json:
         print(json.dumps(rep, indent=1))
     else:

@@ -3,25 +3,31 @@
 
 mod common;
 
-use rotordrop::fmi::model_description::model_description_of;
+use rotordrop::fmi::model_description::description_of;
 use rotordrop::fmi::models::KINDS;
 
 #[test]
 fn committed_model_descriptions_are_current() {
-    for kind in KINDS {
-        let path = common::root().join(kind.description_file);
+    let flavours = KINDS
+        .iter()
+        .flat_map(|k| std::iter::once(k.fmi2()).chain(k.fmi3()));
+    let mut n = 0;
+    for f in flavours {
+        let path = common::root().join(f.description_file());
         let committed = std::fs::read_to_string(&path).unwrap_or_default();
         assert!(
-            committed == model_description_of(kind),
+            committed == description_of(f),
             "{} is stale: regenerate it with\n    cargo run -p fmu-build -- --write-model-description\nand commit it",
             path.display()
         );
-        assert!(committed.contains(&format!("guid=\"{}\"", kind.guid())));
+        assert!(committed.contains(&format!("=\"{}\"", f.token())));
+        n += 1;
     }
+    assert_eq!(n, 3, "RotorDrop (FMI 2 and 3) and AmbController");
 }
 
 #[test]
-fn library_exports_all_34_fmi2_functions_and_no_other_fmi2_symbol() {
+fn library_exports_the_34_fmi2_and_the_75_fmi3_functions_and_no_other_fmi_symbol() {
     let lib = common::library_path();
     let out = std::process::Command::new("nm")
         .args(["-D", "--defined-only"])
@@ -43,4 +49,24 @@ fn library_exports_all_34_fmi2_functions_and_no_other_fmi2_symbol() {
         );
     }
     assert_eq!(exported.len(), 34, "unexpected fmi2 symbols: {exported:?}");
+    let exported3: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .filter(|s| s.starts_with("fmi3"))
+        .collect();
+    let expected3 = rotordrop::fmi::fmi3_functions();
+    // fmi3Functions.h declares 75 functions; all are exported, unsupported ones answer fmi3Error.
+    assert_eq!(expected3.len(), 75);
+    for f in &expected3 {
+        assert!(
+            exported3.contains(f),
+            "{f} not exported by {}",
+            lib.display()
+        );
+    }
+    assert_eq!(
+        exported3.len(),
+        75,
+        "unexpected fmi3 symbols: {exported3:?}"
+    );
 }

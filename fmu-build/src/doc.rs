@@ -1,7 +1,7 @@
 //! `documentation/index.html` of each FMU: what the model is, how to run it, and the variables,
 //! generated from the same table as its modelDescription.xml.
 
-use rotordrop::fmi::model::ModelKind;
+use rotordrop::fmi::model::{Flavour, ModelKind, Version};
 use rotordrop::fmi::model_description::{escape, real};
 use rotordrop::fmi::variables::{Causality, FmiType, Start};
 
@@ -12,6 +12,7 @@ fn start_text(v: &rotordrop::fmi::variables::Variable) -> String {
         }
         (Some(Start::Real(x)), _) => real(*x),
         (Some(Start::Integer(i)), _) => i.to_string(),
+        (Some(Start::UInt64(i)), _) => i.to_string(),
         (Some(Start::Boolean(b)), _) => b.to_string(),
         (Some(Start::String(s)), _) => s.to_string(),
         (None, _) => String::new(),
@@ -19,11 +20,23 @@ fn start_text(v: &rotordrop::fmi::variables::Variable) -> String {
 }
 
 /// What the page says about the model before its variables (HTML).
-fn intro(kind: &ModelKind) -> String {
+fn intro(kind: &ModelKind, version: Version) -> String {
     let [_, stop, step] = kind.default_experiment;
     if kind.identifier() == "RotorDrop" {
-        return format!(
-            r#"<p>An FMI 2.0 co-simulation FMU of a flexible rotor levitated by active magnetic bearings (AMBs)
+        let fmi3 = if version == Version::Fmi3 {
+            r#"<p>This is the FMI 3.0 FMU of RotorDrop (RotorDrop.fmu is the FMI 2.0 one): the same model,
+variables and value references, plus the whole deflection line as the arrays
+<code>rotor.nodes.x</code> and <code>rotor.nodes.y</code> over the <code>rotor.nodeCount</code> FE
+nodes at <code>rotor.nodes.z</code>. <code>rotor.nodeCount</code> is a structural parameter: for
+another rotor file or mesh set it (in Configuration Mode) to the node count, which the FMU checks.
+No event mode, clocks or intermediate update.</p>
+"#
+        } else {
+            ""
+        };
+        return fmi3.to_string()
+            + &format!(
+                r#"<p>An FMI 2.0 co-simulation FMU of a flexible rotor levitated by active magnetic bearings (AMBs)
 that drops onto its retainer ball bearings when the AMBs fail, after Kärkkäinen, Sopanen and
 Mikkola, <i>Dynamic simulation of a flexible rotor during drop on retainer bearings</i>,
 J. Sound Vib. 306 (2007) 601–617. The rotor is a Timoshenko-beam finite-element model reduced to
@@ -43,9 +56,9 @@ result = fmpy.simulate_fmu('RotorDrop.fmu', stop_time={stop}, output_interval={s
                            start_values={{'friction.mu': 0.1}},
                            output=['rb2.rotor.x', 'rb2.rotor.y', 'rb2.contact.force'])
 print(result['rb2.contact.force'].max())</pre>"#,
-            stop = real(stop),
-            step = real(step)
-        );
+                stop = real(stop),
+                step = real(step)
+            );
     }
     format!(
         r#"<p>A decentralised sampled PID controller for RotorDrop's two active magnetic bearings, as an
@@ -65,22 +78,32 @@ the step. Default communication step {step} s, the sample period.</p>"#,
     )
 }
 
-pub fn index_html(kind: &ModelKind) -> String {
+pub fn index_html(flavour: Flavour) -> String {
+    let kind = flavour.kind;
     let mut rows = String::new();
     for group in [
+        Causality::StructuralParameter,
         Causality::Parameter,
         Causality::CalculatedParameter,
         Causality::Input,
         Causality::Output,
+        Causality::Independent,
     ] {
+        if !flavour.variables().iter().any(|v| v.causality == group) {
+            continue;
+        }
         rows.push_str(&format!(
             "<tr><th colspan=\"6\" class=\"group\">{}</th></tr>\n",
             group.as_str()
         ));
-        for v in kind.variables().iter().filter(|v| v.causality == group) {
-            let ty = match v.ty {
-                FmiType::Enumeration(t) => t.name.to_string(),
-                t => t.element().to_string(),
+        for v in flavour.variables().iter().filter(|v| v.causality == group) {
+            let ty = match (v.ty, flavour.version) {
+                (FmiType::Enumeration(t), _) => t.name.to_string(),
+                (t, Version::Fmi2) => t.element().to_string(),
+                (t, Version::Fmi3) => match v.dimension {
+                    Some(_) => format!("{}[]", t.element3()),
+                    None => t.element3().to_string(),
+                },
             };
             let unit = if v.display_unit.is_empty() {
                 v.unit.to_string()
@@ -146,8 +169,8 @@ Calculated parameters can be read in initialization mode, before any simulation.
 </body>
 </html>
 "#,
-        id = escape(kind.identifier()),
-        intro = intro(kind),
-        guid = escape(kind.guid()),
+        id = escape(flavour.identifier()),
+        intro = intro(kind, flavour.version),
+        guid = escape(flavour.token()),
     )
 }

@@ -1,5 +1,6 @@
-//! Packages `target/fmu/RotorDrop.fmu` and `target/fmu/AmbController.fmu`, one per model of
-//! `rotordrop::fmi::models::KINDS`.
+//! Packages `target/fmu/RotorDrop.fmu` and `target/fmu/AmbController.fmu` (FMI 2.0), one per
+//! model of `rotordrop::fmi::models::KINDS`, and `target/fmu/RotorDrop3.fmu` (FMI 3.0,
+//! `binaries/x86_64-linux/RotorDrop3.so`), all from the one library.
 //!
 //! `cargo run -p fmu-build --release` builds the release cdylib (`cargo build --release --lib -p
 //! rotordrop`), checks that it resolves all 34 fmi2 functions, and writes each archive with
@@ -25,8 +26,8 @@ mod zip;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use rotordrop::fmi::model::ModelKind;
-use rotordrop::fmi::model_description::model_description_of;
+use rotordrop::fmi::model::{Flavour, Version};
+use rotordrop::fmi::model_description::description_of;
 use rotordrop::fmi::models::KINDS;
 use rotordrop::fmi::FMI2_CS_FUNCTIONS;
 
@@ -153,10 +154,30 @@ fn added_binaries(args: &[String], native: &str) -> Result<Vec<(String, PathBuf)
     Ok(out)
 }
 
-/// The archive paths of the binaries of model `id`: the native one and the added ones, sorted by
-/// platform.
+/// FMI 3.0's platform tuple (§2.5.1.1) for an FMI 2.0 platform folder name.
+fn platform_tuple(platform: &str) -> &'static str {
+    match platform {
+        "linux64" => "x86_64-linux",
+        "linux32" => "x86-linux",
+        "win64" => "x86_64-windows",
+        "win32" => "x86-windows",
+        _ => "x86_64-darwin",
+    }
+}
+
+/// Every FMU the build writes: each model in FMI 2, and in FMI 3 where it has one.
+fn flavours() -> Vec<Flavour> {
+    KINDS
+        .iter()
+        .flat_map(|k| std::iter::once(k.fmi2()).chain(k.fmi3()))
+        .collect()
+}
+
+/// The archive paths of the binaries of model `id` in FMI `version`: the native one and the
+/// added ones, sorted by platform (FMI 2 folders `linux64`…, FMI 3 platform tuples).
 fn binary_entries(
     id: &str,
+    version: Version,
     native: (&str, Vec<u8>),
     added: Vec<(String, Vec<u8>)>,
 ) -> Result<Vec<(String, Vec<u8>)>, String> {
@@ -166,7 +187,11 @@ fn binary_entries(
     all.into_iter()
         .map(|(platform, data)| {
             let ext = platform_extension(&platform)?;
-            Ok((format!("binaries/{platform}/{id}.{ext}"), data))
+            let folder = match version {
+                Version::Fmi2 => platform.as_str(),
+                Version::Fmi3 => platform_tuple(&platform),
+            };
+            Ok((format!("binaries/{folder}/{id}.{ext}"), data))
         })
         .collect()
 }
@@ -175,11 +200,10 @@ fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let root = workspace_root();
     if args.iter().any(|a| a == "--write-model-description") {
-        for kind in KINDS {
-            let p = root.join(kind.description_file);
+        for f in flavours() {
+            let p = root.join(f.description_file());
             std::fs::create_dir_all(p.parent().unwrap()).map_err(|e| e.to_string())?;
-            std::fs::write(&p, model_description_of(kind))
-                .map_err(|e| format!("{}: {e}", p.display()))?;
+            std::fs::write(&p, description_of(f)).map_err(|e| format!("{}: {e}", p.display()))?;
             println!("wrote {}", p.display());
         }
         return Ok(());
@@ -209,24 +233,30 @@ fn run() -> Result<(), String> {
         None => target.join("fmu"),
     };
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    for kind in KINDS {
-        let binaries = binary_entries(kind.identifier(), (platform, so.clone()), extra.clone())?;
-        package(&root, kind, &binaries, &out_dir)?;
+    for f in flavours() {
+        let binaries = binary_entries(
+            f.identifier(),
+            f.version,
+            (platform, so.clone()),
+            extra.clone(),
+        )?;
+        package(&root, f, &binaries, &out_dir)?;
     }
     Ok(())
 }
 
-/// Writes `OUT_DIR/<modelIdentifier>.fmu` of one model.
+/// Writes `OUT_DIR/<modelIdentifier>.fmu` of one FMU.
 fn package(
     root: &Path,
-    kind: &ModelKind,
+    flavour: Flavour,
     binaries: &[(String, Vec<u8>)],
     out_dir: &Path,
 ) -> Result<(), String> {
+    let kind = flavour.kind;
     let mut z = zip::ZipWriter::default();
     z.file(
         "modelDescription.xml",
-        model_description_of(kind).as_bytes(),
+        description_of(flavour).as_bytes(),
         false,
     );
     z.dir("binaries/");
@@ -259,13 +289,13 @@ fn package(
     z.dir("documentation/");
     z.file(
         "documentation/index.html",
-        doc::index_html(kind).as_bytes(),
+        doc::index_html(flavour).as_bytes(),
         false,
     );
     // Written beside and renamed into place: a reader of the FMU (a test, a master loading its
     // library) never sees a half-written archive.
-    let out = out_dir.join(format!("{}.fmu", kind.identifier()));
-    let partial = out_dir.join(format!(".{}.fmu.partial", kind.identifier()));
+    let out = out_dir.join(format!("{}.fmu", flavour.identifier()));
+    let partial = out_dir.join(format!(".{}.fmu.partial", flavour.identifier()));
     std::fs::write(&partial, z.finish()).map_err(|e| format!("{}: {e}", partial.display()))?;
     std::fs::rename(&partial, &out).map_err(|e| format!("{}: {e}", out.display()))?;
     let platforms: Vec<&str> = binaries
@@ -312,6 +342,7 @@ mod tests {
         assert_eq!(added.len(), 2);
         let entries = binary_entries(
             "RotorDrop",
+            Version::Fmi2,
             ("linux64", vec![1]),
             added.into_iter().map(|(p, _)| (p, vec![2])).collect(),
         )

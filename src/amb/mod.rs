@@ -500,6 +500,19 @@ impl Controller {
         for a in &mut arrays {
             a.copy_from_slice(take(CHANNELS));
         }
+        // The currents (held, and held at the failure) never exceed the limit: the sample
+        // clamps them and the decay only shrinks them.
+        let limit = self.settings.limit;
+        for (what, a) in [
+            ("current", &arrays[0]),
+            ("current at the failure", &arrays[2]),
+        ] {
+            if let Some(i) = a.iter().find(|i| i.abs() > limit * (1.0 + 1e-12)) {
+                return Err(format!(
+                    "controller state: {what} {i:?} A is beyond currentLimit = {limit:?} A"
+                ));
+            }
+        }
         let base = k;
         let saturated = flag(base, "saturated")?;
         let failed = flag(base + 1, "failed")?;

@@ -172,7 +172,17 @@ fn the_saved_state_restores_exactly_and_bad_ones_are_refused() {
     let oa = run(&mut a, 1e-4, 20, |_| 2e-6);
     let ob = run(&mut b, 1e-4, 20, |_| 2e-6);
     assert_eq!(oa, ob);
-    for (i, bad) in [(0, -1.0), (1, 1e9), (1, 0.5), (2, 2.0), (5, f64::NAN)] {
+    // 27: the first held current; 35: the first current held at the failure (a current no
+    // sample can give: beyond the 5 A limit).
+    for (i, bad) in [
+        (0, -1.0),
+        (1, 1e9),
+        (1, 0.5),
+        (2, 2.0),
+        (5, f64::NAN),
+        (27, 6.0),
+        (35, 1e300),
+    ] {
         let mut s = saved.clone();
         s[i] = bad;
         let before = b.save_state();

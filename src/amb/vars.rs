@@ -187,4 +187,7 @@ pub static VOCABULARY: Vocabulary = Vocabulary {
     even: &[],
     outputs_discrete: true,
     value_references_file: "modelDescription/AmbController/value_references.tsv",
+    structural: &[],
+    arrays: &[],
+    time_vr: 33,
 };

@@ -225,7 +225,11 @@ unsafe fn state_ref<'a>(c: fmi2Component, s: fmi2FMUstate) -> FmiResult<&'a mut 
 
 /// Stores `new` at `*slot`: into the state already there if it is a live one of this instance
 /// (FMI 2.0 §2.1.8: a non-NULL `*FMUstate` is a state to reuse), else as a new state.
-unsafe fn store_state(c: fmi2Component, slot: *mut fmi2FMUstate, new: FmuState) -> FmiResult {
+pub(super) unsafe fn store_state(
+    c: fmi2Component,
+    slot: *mut fmi2FMUstate,
+    new: FmuState,
+) -> FmiResult {
     let slot = unsafe { out(slot, "FMUstate")? };
     match unsafe { registry::state(c, *slot) } {
         Ok(old) => *old = new,
@@ -257,7 +261,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate
 }
 
 /// Frees `*s` (NULL: nothing to do) and sets it to NULL.
-unsafe fn free_state(c: fmi2Component, s: *mut fmi2FMUstate) -> FmiResult {
+pub(super) unsafe fn free_state(c: fmi2Component, s: *mut fmi2FMUstate) -> FmiResult {
     let slot = unsafe { out(s, "FMUstate")? };
     if slot.is_null() {
         return Ok(());
@@ -274,7 +278,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     guard(c, Func::SerializedFMUstateSize, |i| unsafe {
-        put(size, "size", state_ref(c, s)?.serialize(i.kind()).len())
+        put(size, "size", state_ref(c, s)?.serialize(i.flavour()).len())
     })
 }
 
@@ -286,7 +290,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     guard(c, Func::SerializeFMUstate, |i| {
-        write_serialized(unsafe { state_ref(c, s)? }.serialize(i.kind()), unsafe {
+        write_serialized(unsafe { state_ref(c, s)? }.serialize(i.flavour()), unsafe {
             slice_mut(bytes as *mut u8, size, "serializedState")?
         })
     })
@@ -294,7 +298,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 
 /// Copies `data` into the start of `buf`, which must be at least as large (size checked before
 /// writing; the header carries the length, so trailing bytes are harmless).
-fn write_serialized(data: Vec<u8>, buf: &mut [u8]) -> FmiResult {
+pub(super) fn write_serialized(data: Vec<u8>, buf: &mut [u8]) -> FmiResult {
     if buf.len() < data.len() {
         return Err(FmiError::usage(format!(
             "size is {} bytes, the state needs {} (fmi2SerializedFMUstateSize)",
@@ -318,7 +322,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         // copy, never a read of what the pointer held on entry.
         let state = FmuState::deserialize(
             slice(bytes as *const u8, size, "serializedState")?,
-            i.kind(),
+            i.flavour(),
         )?;
         let slot = out(s, "FMUstate")?;
         *slot = registry::add_state(c, state)

@@ -8,7 +8,8 @@
 //! magic "RDFMUST\0" | format version u32 LE | payload length u64 LE | payload
 //! payload: GUID string | mode u8 | start f64 | stop opt f64 | tolerance opt f64 |
 //!          last successful time f64 | terminated u8 | last step status u32 |
-//!          inputs [f64] | parameters [tagged value] | calculated opt [f64] | model opt [f64]
+//!          inputs [f64] | parameters [tagged value] | calculated opt [f64] |
+//!          structural [u64] | model opt [f64]
 //! ```
 //! with strings and arrays prefixed by their u32 length, all little-endian. Deserialization
 //! checks the magic, the version, the length against the buffer size, the GUID, each parameter
@@ -19,14 +20,15 @@
 
 use super::guard::{FmiError, FmiResult};
 use super::instance::Values;
-use super::model::ModelKind;
+use super::model::Flavour;
 use super::state::Mode;
 use crate::sim::vars::{ParamValues, Value};
 
 const HEADER_MAGIC: &[u8; 8] = b"RDFMUST\0";
 /// Version of the serialized format; bump on any layout change. 2: the simulation state ends
-/// with the drop-severity metrics (`Severity::save`).
-pub const FORMAT_VERSION: u32 = 2;
+/// with the drop-severity metrics (`Severity::save`). 3: the FMU's GUID or FMI 3 token, and
+/// the structural parameters after the calculated ones.
+pub const FORMAT_VERSION: u32 = 3;
 const HEADER_LEN: usize = 8 + 4 + 8;
 
 /// A copy of an instance's values.
@@ -43,10 +45,11 @@ impl FmuState {
         Self { mode, values, sim }
     }
 
-    /// The serialized bytes of a state of a `kind` instance.
-    pub fn serialize(&self, kind: &ModelKind) -> Vec<u8> {
+    /// The serialized bytes of a state of an instance of `flavour`.
+    pub fn serialize(&self, flavour: Flavour) -> Vec<u8> {
+        let kind = flavour.kind;
         let mut p = Writer::default();
-        p.string(kind.guid());
+        p.string(flavour.token());
         p.u8(self.mode as u8);
         let v = &self.values;
         p.f64(v.start_time);
@@ -79,6 +82,10 @@ impl FmuState {
             }
         }
         p.opt_f64s(v.calculated.as_deref());
+        p.u32(v.structural.len() as u32);
+        for &x in &v.structural {
+            p.u64(x);
+        }
         p.opt_f64s(self.sim.as_deref());
         let payload = p.0;
         let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
@@ -89,8 +96,9 @@ impl FmuState {
         out
     }
 
-    /// Reads a serialized state for a `kind` instance, checking everything.
-    pub fn deserialize(bytes: &[u8], kind: &ModelKind) -> FmiResult<FmuState> {
+    /// Reads a serialized state for an instance of `flavour`, checking everything.
+    pub fn deserialize(bytes: &[u8], flavour: Flavour) -> FmiResult<FmuState> {
+        let kind = flavour.kind;
         let vocab = kind.vocabulary;
         let bad = |m: String| FmiError::usage(format!("serialized FMU state rejected: {m}"));
         if bytes.len() < HEADER_LEN {
@@ -123,11 +131,11 @@ impl FmuState {
         };
         let parse = |r: &mut Reader| -> Result<FmuState, String> {
             let g = r.string()?;
-            if g != kind.guid() {
+            if g != flavour.token() {
                 return Err(format!(
                     "written by a model with GUID {g}, this is {} {}",
-                    kind.identifier(),
-                    kind.guid()
+                    flavour.identifier(),
+                    flavour.token()
                 ));
             }
             let mode = Mode::from_u8(r.u8()?).ok_or("unknown mode")?;
@@ -197,6 +205,23 @@ impl FmuState {
             {
                 return Err("calculated parameters of the wrong length".into());
             }
+            let n = r.u32()? as usize;
+            if n != vocab.structural.len() {
+                return Err(format!(
+                    "{n} structural parameters, the model has {}",
+                    vocab.structural.len()
+                ));
+            }
+            for (i, spec) in vocab.structural.iter().enumerate() {
+                let x = r.u64()?;
+                if !(spec.min..=spec.max).contains(&x) {
+                    return Err(format!(
+                        "structural parameter '{}' = {x} is out of range",
+                        spec.name
+                    ));
+                }
+                v.structural[i] = x;
+            }
             let sim = r.opt_f64s()?;
             if r.pos != r.b.len() {
                 return Err(format!("{} trailing bytes", r.b.len() - r.pos));
@@ -224,6 +249,9 @@ impl Writer {
         self.0.push(x);
     }
     fn u32(&mut self, x: u32) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn u64(&mut self, x: u64) {
         self.0.extend_from_slice(&x.to_le_bytes());
     }
     fn f64(&mut self, x: f64) {
@@ -271,6 +299,11 @@ impl Reader<'_> {
     fn u32(&mut self) -> Result<u32, String> {
         Ok(u32::from_le_bytes(
             self.take(4)?.try_into().expect("4 bytes"),
+        ))
+    }
+    fn u64(&mut self) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
         ))
     }
     fn f64(&mut self) -> Result<f64, String> {
@@ -321,38 +354,39 @@ mod tests {
     fn serialization_round_trips_to_an_equal_state() {
         let s = sample();
         assert_eq!(
-            FmuState::deserialize(&s.serialize(&ROTORDROP), &ROTORDROP).unwrap(),
+            FmuState::deserialize(&s.serialize(ROTORDROP.fmi2()), ROTORDROP.fmi2()).unwrap(),
             s
         );
         // A state of one model is not one of the other's.
-        let e = FmuState::deserialize(&s.serialize(&ROTORDROP), &AMB_CONTROLLER).unwrap_err();
+        let e = FmuState::deserialize(&s.serialize(ROTORDROP.fmi2()), AMB_CONTROLLER.fmi2())
+            .unwrap_err();
         assert!(e.message.contains("GUID"), "{}", e.message);
     }
 
     #[test]
     fn wrong_sizes_versions_and_magic_are_rejected() {
-        let b = sample().serialize(&ROTORDROP);
-        assert!(FmuState::deserialize(&b[..b.len() - 1], &ROTORDROP).is_err());
+        let b = sample().serialize(ROTORDROP.fmi2());
+        assert!(FmuState::deserialize(&b[..b.len() - 1], ROTORDROP.fmi2()).is_err());
         // A larger buffer than the state is fine (the header carries the length) ...
         let mut longer = b.clone();
         longer.push(0);
         assert_eq!(
-            FmuState::deserialize(&longer, &ROTORDROP).unwrap(),
+            FmuState::deserialize(&longer, ROTORDROP.fmi2()).unwrap(),
             sample()
         );
         // ... but a header claiming more than the buffer holds is not.
         let mut claims_more = b.clone();
         claims_more[12] = claims_more[12].wrapping_add(1);
-        assert!(FmuState::deserialize(&claims_more, &ROTORDROP).is_err());
+        assert!(FmuState::deserialize(&claims_more, ROTORDROP.fmi2()).is_err());
         let mut v2 = b.clone();
         v2[8] = (FORMAT_VERSION + 1) as u8;
-        assert!(FmuState::deserialize(&v2, &ROTORDROP)
+        assert!(FmuState::deserialize(&v2, ROTORDROP.fmi2())
             .unwrap_err()
             .message
             .contains("version"));
         let mut m = b.clone();
         m[0] = b'X';
-        assert!(FmuState::deserialize(&m, &ROTORDROP).is_err());
-        assert!(FmuState::deserialize(&[], &ROTORDROP).is_err());
+        assert!(FmuState::deserialize(&m, ROTORDROP.fmi2()).is_err());
+        assert!(FmuState::deserialize(&[], ROTORDROP.fmi2()).is_err());
     }
 }

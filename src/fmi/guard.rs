@@ -11,9 +11,9 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use fmi_sys::fmi2::*;
 
-use super::instance::Instance;
+use super::instance::{Callback, Instance};
 use super::registry;
-use super::state::{Func, Mode};
+use super::state::{Call, Mode};
 use super::Category;
 
 /// Why a call did not return `fmi2OK`. The message names the cause; the guard prefixes the
@@ -68,7 +68,7 @@ fn panic_message(payload: &(dyn Any + Send)) -> String {
 }
 
 /// Logs `e` and applies its mode change; returns its status.
-fn report(inst: &mut Instance, func: Func, e: FmiError) -> fmi2Status {
+fn report(inst: &mut Instance, func: impl Call, e: FmiError) -> fmi2Status {
     let category = match e.status {
         fmi2Status_fmi2Discard => Category::StatusDiscard,
         fmi2Status_fmi2Warning => Category::StatusWarning,
@@ -87,10 +87,12 @@ fn report(inst: &mut Instance, func: Func, e: FmiError) -> fmi2Status {
 }
 
 /// Runs `f` on the instance behind `c` if `func` is allowed in its mode; every failure is
-/// logged and mapped to its status here, panics included (→ `fmi2Error`, error mode).
+/// logged and mapped to its status here, panics included (→ `fmi2Error`, error mode). FMI 2
+/// and FMI 3 functions alike (`fmi3Status` has `fmi2Status`'s type and values 0..4; an
+/// `fmi3Instance` is the same opaque handle).
 pub fn guard(
     c: fmi2Component,
-    func: Func,
+    func: impl Call,
     f: impl FnOnce(&mut Instance) -> FmiResult,
 ) -> fmi2Status {
     // SAFETY: looked up in the registry of live instances before any use: a NULL, freed or
@@ -108,7 +110,11 @@ pub fn guard(
 }
 
 /// The body of [`guard`] on an entered instance.
-fn run(inst: &mut Instance, func: Func, f: impl FnOnce(&mut Instance) -> FmiResult) -> fmi2Status {
+fn run(
+    inst: &mut Instance,
+    func: impl Call,
+    f: impl FnOnce(&mut Instance) -> FmiResult,
+) -> fmi2Status {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         inst.log(fmi2Status_fmi2OK, Category::Calls, func.name());
         if !func.allowed_in(inst.mode) {
@@ -152,32 +158,37 @@ pub unsafe fn instantiate(
     let name = unsafe { opt_str(name) };
     let guid = unsafe { opt_str(guid) };
     let resource = unsafe { opt_str(resource_location) };
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
+    let callback = Callback::Fmi2(functions.logger, functions.componentEnvironment);
+    instantiate_with(callback, name, "fmi2Instantiate", || {
         Instance::instantiate(name, fmu_type, guid, resource, &functions, logging_on != 0)
-    }));
+    })
+}
+
+/// Registers the instance `make` returns; NULL with a reason logged through `callback` on any
+/// failure, panics included (`call` names the C function in the log).
+pub fn instantiate_with(
+    callback: Callback,
+    name: Option<&str>,
+    call: &str,
+    make: impl FnOnce() -> Result<Box<Instance>, String>,
+) -> fmi2Component {
+    let outcome = catch_unwind(AssertUnwindSafe(make));
+    let fail = |message: String| {
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            Instance::log_without_instance(callback, name, &format!("{call}: {message}"))
+        }));
+        std::ptr::null_mut()
+    };
     match outcome {
         Ok(Ok(inst)) => match registry::add_instance(inst) {
             Some(c) => c,
-            None => {
-                Instance::log_without_instance(&functions, name, "fmi2Instantiate: out of handles");
-                std::ptr::null_mut()
-            }
+            None => fail("out of handles".into()),
         },
-        Ok(Err(reason)) => {
-            Instance::log_without_instance(&functions, name, &format!("fmi2Instantiate: {reason}"));
-            std::ptr::null_mut()
-        }
-        Err(payload) => {
-            Instance::log_without_instance(
-                &functions,
-                name,
-                &format!(
-                    "fmi2Instantiate: internal error (panic caught): {}",
-                    panic_message(&*payload)
-                ),
-            );
-            std::ptr::null_mut()
-        }
+        Ok(Err(reason)) => fail(reason),
+        Err(payload) => fail(format!(
+            "internal error (panic caught): {}",
+            panic_message(&*payload)
+        )),
     }
 }
 

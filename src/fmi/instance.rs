@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use fmi_sys::fmi2::*;
 
 use super::guard::{FmiError, FmiResult};
-use super::model::{Model, ModelKind, StepError};
+use super::model::{Flavour, Model, ModelKind, StepError, Version};
 use super::models::{self, ROTORDROP};
 use super::state::Mode;
 use super::variables::{Access, Causality, Source, Variable};
@@ -31,16 +31,35 @@ const _: fn() = || {
     assert_send::<ParamValues>();
 };
 
-/// The logger callback with what it needs, copied from `fmi2CallbackFunctions`.
+/// The importer's log callback: FMI 2's printf-style logger or FMI 3's plain-message one.
+#[derive(Clone, Copy)]
+pub enum Callback {
+    Fmi2(fmi2CallbackLogger, fmi2ComponentEnvironment),
+    Fmi3(
+        fmi_sys::fmi3::fmi3LogMessageCallback,
+        fmi_sys::fmi3::fmi3InstanceEnvironment,
+    ),
+}
+
+/// The logger callback with what it needs, copied from `fmi2CallbackFunctions` or from the
+/// arguments of `fmi3InstantiateCoSimulation`.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
-    environment: fmi2ComponentEnvironment,
+    callback: Callback,
     name: CString,
     enabled: [bool; N_CATEGORIES],
 }
 
 impl Logger {
-    fn new(functions: &fmi2CallbackFunctions, name: &str, logging_on: bool) -> Self {
+    /// FMI 2's logger of `fmi2CallbackFunctions`.
+    pub fn fmi2(functions: &fmi2CallbackFunctions, name: &str, logging_on: bool) -> Self {
+        Self::new(
+            Callback::Fmi2(functions.logger, functions.componentEnvironment),
+            name,
+            logging_on,
+        )
+    }
+
+    pub fn new(callback: Callback, name: &str, logging_on: bool) -> Self {
         let mut enabled = [logging_on; N_CATEGORIES];
         // Warnings, discards and errors are reported unless a category list switches them off
         // explicitly: a discarded step or a near-unstable step size must say why even when the
@@ -50,31 +69,33 @@ impl Logger {
         enabled[Category::StatusError as usize] = true;
         enabled[Category::StatusFatal as usize] = true;
         Self {
-            callback: functions.logger,
-            environment: functions.componentEnvironment,
+            callback,
             name: c_string(name),
             enabled,
         }
     }
 
-    fn log(&self, status: fmi2Status, category: Category, message: &str) {
+    pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
         if !self.enabled[category as usize] {
             return;
         }
-        if let Some(cb) = self.callback {
-            let msg = c_string(message);
-            let cat = c_string(category.name());
+        let msg = c_string(message);
+        let cat = c_string(category.name());
+        match self.callback {
             // SAFETY: the importer's logger, called printf-style with "%s" and one string.
-            unsafe {
+            Callback::Fmi2(Some(cb), env) => unsafe {
                 cb(
-                    self.environment,
+                    env,
                     self.name.as_ptr(),
                     status,
                     cat.as_ptr(),
                     c"%s".as_ptr(),
                     msg.as_ptr(),
                 )
-            };
+            },
+            // SAFETY: the importer's logMessage: a plain message, no format (FMI 3.0 §2.3.1).
+            Callback::Fmi3(Some(cb), env) => unsafe { cb(env, status, cat.as_ptr(), msg.as_ptr()) },
+            Callback::Fmi2(None, _) | Callback::Fmi3(None, _) => {}
         }
     }
 }
@@ -97,6 +118,8 @@ pub struct Values {
     pub last_successful_time: f64,
     pub terminated: bool,
     pub last_step_status: fmi2Status,
+    /// FMI 3 structural parameters, indexed like the vocabulary's `structural`.
+    pub structural: Vec<u64>,
 }
 
 /// RotorDrop's values after instantiation.
@@ -119,6 +142,12 @@ impl Values {
             last_successful_time: 0.0,
             terminated: false,
             last_step_status: fmi2Status_fmi2OK,
+            structural: kind
+                .vocabulary
+                .structural
+                .iter()
+                .map(|p| p.default)
+                .collect(),
         }
     }
 }
@@ -127,6 +156,8 @@ impl Values {
 pub struct Instance {
     /// The model, chosen by GUID at instantiation.
     kind: &'static ModelKind,
+    /// The FMI version of the FMU it was instantiated from.
+    version: Version,
     logger: Logger,
     resource_dir: Option<PathBuf>,
     pub(crate) mode: Mode,
@@ -146,6 +177,14 @@ impl Instance {
         self.kind
     }
 
+    /// The model in the FMI version of this instance.
+    pub fn flavour(&self) -> Flavour {
+        Flavour {
+            kind: self.kind,
+            version: self.version,
+        }
+    }
+
     /// Logs through the importer's logger if the category is enabled.
     pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
         self.logger.log(status, category, message);
@@ -156,12 +195,8 @@ impl Instance {
     }
 
     /// Logs an instantiation failure (before an instance exists).
-    pub fn log_without_instance(
-        functions: &fmi2CallbackFunctions,
-        name: Option<&str>,
-        message: &str,
-    ) {
-        Logger::new(functions, name.unwrap_or("(null)"), false).log(
+    pub fn log_without_instance(callback: Callback, name: Option<&str>, message: &str) {
+        Logger::new(callback, name.unwrap_or("(null)"), false).log(
             fmi2Status_fmi2Error,
             Category::StatusError,
             message,
@@ -178,47 +213,83 @@ impl Instance {
         functions: &fmi2CallbackFunctions,
         logging_on: bool,
     ) -> Result<Box<Instance>, String> {
-        let Some(name) = name.filter(|n| !n.is_empty()) else {
-            return Err("instanceName is NULL or empty".into());
-        };
-        let kind = match fmu_guid {
-            None => return Err("fmuGUID is NULL".into()),
-            Some(g) => models::by_guid(g).ok_or_else(|| {
-                let known: Vec<String> = models::KINDS
-                    .iter()
-                    .map(|k| format!("{} '{}'", k.identifier(), k.guid()))
-                    .collect();
-                format!(
-                    "GUID '{g}' matches none of this binary's models ({}): modelDescription.xml and binary from different builds?",
-                    known.join(", ")
-                )
-            })?,
-        };
+        let name = instance_name(name)?;
+        let flavour = by_token(Version::Fmi2, fmu_guid)?;
         if fmu_type != fmi2Type_fmi2CoSimulation {
             return Err(format!(
                 "fmuType {fmu_type} is not supported: {} is a co-simulation FMU only (fmi2CoSimulation = 1)",
-                kind.identifier()
+                flavour.identifier()
             ));
         }
         // An unusable resource location is a warning, not a failure: the instance runs with
         // the built-in rotor files (and an absolute rotor.file), and the log says so.
-        let (resource_dir, resource_warning) = match resource_location {
-            None | Some("") => (None, None),
-            Some(u) => match uri::file_uri_to_path(u) {
-                Ok(p) if p.is_dir() => (Some(p), None),
-                Ok(p) => (
-                    None,
-                    Some(format!(
-                        "resource location '{u}' is not a folder ({} does not exist or is not a directory)",
-                        p.display()
-                    )),
-                ),
-                Err(e) => (None, Some(e)),
-            },
+        let resources = match resource_location {
+            None | Some("") => Ok(None),
+            Some(u) => {
+                uri::file_uri_to_path(u).map(|p| Some((p, format!("resource location '{u}'"))))
+            }
+        };
+        Ok(Self::create(
+            flavour,
+            Logger::fmi2(functions, name, logging_on),
+            resources,
+        ))
+    }
+
+    /// `fmi3InstantiateCoSimulation`: checks the token and the resource path (an absolute native
+    /// path, not a URI); event mode and early return are not offered (`hasEventMode="false"`).
+    #[allow(clippy::too_many_arguments)]
+    pub fn instantiate3(
+        name: Option<&str>,
+        token: Option<&str>,
+        resource_path: Option<&str>,
+        logging_on: bool,
+        event_mode_used: bool,
+        callback: Callback,
+    ) -> Result<Box<Instance>, String> {
+        let name = instance_name(name)?;
+        let flavour = by_token(Version::Fmi3, token)?;
+        if event_mode_used {
+            return Err(format!(
+                "eventModeUsed = true, but {} has no event mode (hasEventMode=\"false\")",
+                flavour.identifier()
+            ));
+        }
+        let resources = Ok(match resource_path {
+            None | Some("") => None,
+            Some(p) => Some((PathBuf::from(p), format!("resource path '{p}'"))),
+        });
+        Ok(Self::create(
+            flavour,
+            Logger::new(callback, name, logging_on),
+            resources,
+        ))
+    }
+
+    /// A new instance; `resources` is the resources folder and how the importer named it (or
+    /// why its name could not be read), checked here.
+    fn create(
+        flavour: Flavour,
+        logger: Logger,
+        resources: Result<Option<(PathBuf, String)>, String>,
+    ) -> Box<Instance> {
+        let kind = flavour.kind;
+        let (resource_dir, resource_warning) = match resources {
+            Ok(None) => (None, None),
+            Ok(Some((p, _))) if p.is_dir() => (Some(p), None),
+            Ok(Some((p, what))) => (
+                None,
+                Some(format!(
+                    "{what} is not a folder ({} does not exist or is not a directory)",
+                    p.display()
+                )),
+            ),
+            Err(e) => (None, Some(e)),
         };
         let inst = Box::new(Instance {
             kind,
-            logger: Logger::new(functions, name, logging_on),
+            version: flavour.version,
+            logger,
             resource_dir,
             mode: Mode::Instantiated,
             values: Values::new(kind),
@@ -235,11 +306,15 @@ impl Instance {
                 .unwrap_or_else(|| "(none given)".into())
         ));
         if let Some(w) = resource_warning {
+            let call = match flavour.version {
+                Version::Fmi2 => "fmi2Instantiate",
+                Version::Fmi3 => "fmi3InstantiateCoSimulation",
+            };
             inst.log(
                 fmi2Status_fmi2Warning,
                 Category::StatusWarning,
                 &format!(
-                    "fmi2Instantiate: {w}: no resources folder{}",
+                    "{call}: {w}: no resources folder{}",
                     if kind.resource_folder.is_some() {
                         "; rotor.file must be a built-in rotor name or an absolute path"
                     } else {
@@ -248,7 +323,7 @@ impl Instance {
                 ),
             );
         }
-        Ok(inst)
+        inst
     }
 
     /// `fmi2SetDebugLogging`.
@@ -335,6 +410,52 @@ impl Instance {
         Ok(())
     }
 
+    /// `fmi3EnterInitializationMode`: FMI 2's fmi2SetupExperiment and
+    /// fmi2EnterInitializationMode in one call.
+    pub fn enter_initialization_mode3(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> FmiResult {
+        self.setup_experiment(tolerance, start, stop)?;
+        self.enter_initialization_mode()
+    }
+
+    /// `fmi3EnterConfigurationMode` (from Instantiated: structural parameters may be set).
+    pub fn enter_configuration_mode(&mut self) -> FmiResult {
+        self.mode = Mode::ConfigurationMode;
+        Ok(())
+    }
+
+    /// `fmi3ExitConfigurationMode`: back to Instantiated.
+    pub fn exit_configuration_mode(&mut self) -> FmiResult {
+        self.mode = Mode::Instantiated;
+        Ok(())
+    }
+
+    /// The inputs output `vr` depends on within a communication point
+    /// (`fmi3GetVariableDependencies`: the `<ModelStructure>` dependencies).
+    pub fn dependencies(&self, vr: u32) -> FmiResult<Vec<&'static Variable>> {
+        let v = self
+            .flavour()
+            .by_value_reference(vr)
+            .ok_or_else(|| FmiError::usage(format!("unknown value reference {vr}")))?;
+        if v.causality != Causality::Output {
+            return Err(FmiError::usage(format!(
+                "'{}' is {} {}: dependencies are given for outputs",
+                v.name,
+                article(v.causality.as_str()),
+                v.causality.as_str()
+            )));
+        }
+        Ok(super::model_description::feedthrough_inputs(
+            self.kind,
+            self.flavour().variables(),
+            v.name,
+        ))
+    }
+
     /// `fmi2Terminate`.
     pub fn terminate(&mut self) -> FmiResult {
         self.mode = Mode::Terminated;
@@ -383,6 +504,10 @@ impl Instance {
         }
         self.sim = Some(sim);
         self.invalidate_outputs();
+        if let Err(e) = self.check_structural() {
+            self.sim = None;
+            return Err(e);
+        }
         Ok(())
     }
 
@@ -435,20 +560,23 @@ impl Instance {
 
     fn lookup(&self, vr: u32, access: Access) -> FmiResult<&'static Variable> {
         let v = self
-            .kind
+            .flavour()
             .by_value_reference(vr)
             .ok_or_else(|| FmiError::usage(format!("unknown value reference {vr}")))?;
-        if v.ty.access() != access {
+        if v.ty.access(self.version) != access {
+            let ty = match self.version {
+                Version::Fmi2 => v.ty.element(),
+                Version::Fmi3 => v.ty.element3(),
+            };
             return Err(FmiError::usage(format!(
-                "value reference {vr} ('{}') is of type {}, not {access:?}",
-                v.name,
-                v.ty.element()
+                "value reference {vr} ('{}') is of type {ty}, not {access:?}",
+                v.name
             )));
         }
         Ok(v)
     }
 
-    /// The value of a Real variable (finite, or an error naming it).
+    /// The value of a scalar Real variable (finite, or an error naming it).
     fn real_value(&mut self, v: &Variable) -> FmiResult<f64> {
         let x = match v.source {
             Source::Parameter(i) => match self.values.params.value(i) {
@@ -458,6 +586,13 @@ impl Instance {
             Source::Calculated(i) => self.calculated()?[i],
             Source::Input(i) => self.values.inputs[i],
             Source::Output(i) => self.outputs()?[i],
+            Source::Time => self.time(),
+            Source::Array(_) | Source::Structural(_) => {
+                return Err(FmiError::failed(format!(
+                    "'{}' is not a scalar Real",
+                    v.name
+                )))
+            }
         };
         if !x.is_finite() {
             return Err(FmiError::failed(format!(
@@ -468,53 +603,126 @@ impl Instance {
         Ok(x)
     }
 
-    /// `fmi2GetReal`.
+    /// The length of array variable `v` (its structural parameter's value); 1 for a scalar.
+    fn length(&self, v: &Variable) -> usize {
+        match v.source {
+            Source::Array(i) => {
+                let dim = self.kind.vocabulary.arrays[i].dimension;
+                self.values.structural[dim] as usize
+            }
+            _ => 1,
+        }
+    }
+
+    /// `fmi2GetReal`; FMI 3's `fmi3GetFloat64`, where `out` holds all elements of the arrays
+    /// among `vrs` (each in its length) and its length must be their total.
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> FmiResult {
-        for (k, &vr) in vrs.iter().enumerate() {
+        let mut k = 0;
+        for &vr in vrs {
             let v = self.lookup(vr, Access::Real)?;
-            out[k] = self.real_value(v)?;
+            let n = self.length(v);
+            let total = out.len();
+            let slot = out.get_mut(k..k + n).ok_or_else(|| {
+                FmiError::usage(format!(
+                    "nValues = {total} is too small for the variables asked for ('{}' has {n} values)",
+                    v.name
+                ))
+            })?;
+            match v.source {
+                Source::Array(i) => {
+                    self.ensure_sim()?;
+                    self.check_structural()?;
+                    if let Some(sim) = &self.sim {
+                        sim.array(i, slot);
+                    }
+                    if let Some(x) = slot.iter().find(|x| !x.is_finite()) {
+                        return Err(FmiError::failed(format!("'{}' holds {x}", v.name)));
+                    }
+                }
+                _ => slot[0] = self.real_value(v)?,
+            }
+            k += n;
+        }
+        if k != out.len() {
+            return Err(FmiError::usage(format!(
+                "nValues = {} but the variables asked for have {k} values",
+                out.len()
+            )));
         }
         Ok(())
     }
 
-    /// `fmi2GetInteger` (Integer and Enumeration variables).
+    /// The value of an Integer or Enumeration variable (FMI 3: Int32 or Int64).
+    fn integer_value(&self, v: &Variable) -> FmiResult<i32> {
+        match v.source_value(&self.values) {
+            Some(Value::Integer(i)) => Ok(*i),
+            _ => Err(FmiError::failed(format!(
+                "'{}' has no Integer value",
+                v.name
+            ))),
+        }
+    }
+
+    /// `fmi2GetInteger` (Integer and Enumeration variables), `fmi3GetInt32` (Int32).
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> FmiResult {
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = self.lookup(vr, Access::Integer)?;
-            out[k] = match v.source_value(&self.values) {
-                Some(Value::Integer(i)) => *i,
-                _ => {
-                    return Err(FmiError::failed(format!(
-                        "'{}' has no Integer value",
-                        v.name
-                    )))
-                }
+            out[k] = self.integer_value(self.lookup(vr, Access::Integer)?)?;
+        }
+        Ok(())
+    }
+
+    /// `fmi3GetInt64`: enumerations.
+    pub fn get_int64(&mut self, vrs: &[u32], out: &mut [i64]) -> FmiResult {
+        for (k, &vr) in vrs.iter().enumerate() {
+            out[k] = self.integer_value(self.lookup(vr, Access::Int64)?)? as i64;
+        }
+        Ok(())
+    }
+
+    /// `fmi3GetUInt64`: structural parameters.
+    pub fn get_uint64(&mut self, vrs: &[u32], out: &mut [u64]) -> FmiResult {
+        for (k, &vr) in vrs.iter().enumerate() {
+            let v = self.lookup(vr, Access::UInt64)?;
+            out[k] = match v.source {
+                Source::Structural(i) => self.values.structural[i],
+                _ => return Err(FmiError::failed(format!("'{}' is not UInt64", v.name))),
             };
         }
         Ok(())
+    }
+
+    /// The value of a Boolean variable.
+    fn boolean_value(&mut self, vr: u32) -> FmiResult<bool> {
+        let v = self.lookup(vr, Access::Boolean)?;
+        Ok(match v.source {
+            Source::Parameter(i) => match self.values.params.value(i) {
+                Value::Boolean(b) => *b,
+                other => return Err(FmiError::failed(format!("'{}' holds {other:?}", v.name))),
+            },
+            Source::Input(i) => self.values.inputs[i] != 0.0,
+            Source::Output(i) => self.outputs()?[i] != 0.0,
+            _ => return Err(FmiError::failed(format!("'{}' is not Boolean", v.name))),
+        })
     }
 
     /// `fmi2GetBoolean`.
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [fmi2Boolean]) -> FmiResult {
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = self.lookup(vr, Access::Boolean)?;
-            let b = match v.source {
-                Source::Parameter(i) => match self.values.params.value(i) {
-                    Value::Boolean(b) => *b,
-                    other => return Err(FmiError::failed(format!("'{}' holds {other:?}", v.name))),
-                },
-                Source::Input(i) => self.values.inputs[i] != 0.0,
-                Source::Output(i) => self.outputs()?[i] != 0.0,
-                Source::Calculated(_) => {
-                    return Err(FmiError::failed(format!("'{}' is not Boolean", v.name)))
-                }
-            };
-            out[k] = b as fmi2Boolean;
+            out[k] = self.boolean_value(vr)? as fmi2Boolean;
         }
         Ok(())
     }
 
-    /// `fmi2GetString`: the pointers stay valid until the next fmi2GetString on this instance.
+    /// `fmi3GetBoolean` (a C `bool`).
+    pub fn get_bool(&mut self, vrs: &[u32], out: &mut [bool]) -> FmiResult {
+        for (k, &vr) in vrs.iter().enumerate() {
+            out[k] = self.boolean_value(vr)?;
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetString`, `fmi3GetString`: the pointers stay valid until the next get of a String
+    /// on this instance.
     pub fn get_string(&mut self, vrs: &[u32], out: &mut [fmi2String]) -> FmiResult {
         let mut strings = Vec::with_capacity(vrs.len());
         for &vr in vrs {
@@ -536,19 +744,23 @@ impl Instance {
         Ok(())
     }
 
-    /// May `v` be set in the current mode? (FMI 2.0 §2.2.7: fixed parameters before
-    /// initialization ends, inputs also at communication points, calculated parameters and
-    /// outputs never.)
+    /// May `v` be set in the current mode? (FMI 2.0 §2.2.7, FMI 3.0 §2.3.4: fixed parameters
+    /// before initialization ends, structural parameters in Instantiated and Configuration
+    /// Mode, inputs also at communication points; calculated parameters, outputs and the
+    /// independent variable never.)
     fn check_settable(&self, v: &Variable) -> FmiResult {
         let ok = match v.causality {
             Causality::Parameter => {
                 matches!(self.mode, Mode::Instantiated | Mode::InitializationMode)
             }
+            Causality::StructuralParameter => {
+                matches!(self.mode, Mode::Instantiated | Mode::ConfigurationMode)
+            }
             Causality::Input => matches!(
                 self.mode,
                 Mode::Instantiated | Mode::InitializationMode | Mode::StepComplete
             ),
-            Causality::CalculatedParameter | Causality::Output => {
+            Causality::CalculatedParameter | Causality::Output | Causality::Independent => {
                 return Err(FmiError::usage(format!(
                     "'{}' is {} {} and cannot be set",
                     v.name,
@@ -603,9 +815,7 @@ impl Instance {
                     inputs[i] = x;
                     touched_inputs.push(i);
                 }
-                Source::Calculated(_) | Source::Output(_) => {
-                    unreachable!("checked by check_settable")
-                }
+                _ => unreachable!("checked by check_settable and lookup"),
             }
         }
         if let Some(p) = params {
@@ -628,7 +838,7 @@ impl Instance {
         Ok(())
     }
 
-    /// `fmi2SetReal`.
+    /// `fmi2SetReal`, `fmi3SetFloat64` (no array is settable: `values` has one per vr).
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
         let items = vrs
             .iter()
@@ -638,7 +848,7 @@ impl Instance {
         self.set_values(Access::Real, items)
     }
 
-    /// `fmi2SetInteger`.
+    /// `fmi2SetInteger`, `fmi3SetInt32`.
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
         let items = vrs
             .iter()
@@ -646,6 +856,43 @@ impl Instance {
             .map(|(&vr, &x)| (vr, Value::Integer(x)))
             .collect();
         self.set_values(Access::Integer, items)
+    }
+
+    /// `fmi3SetInt64`: enumerations (an item index out of i32 is out of range anyway).
+    pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> FmiResult {
+        let mut items = Vec::with_capacity(vrs.len());
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let i = i32::try_from(x).map_err(|_| {
+                FmiError::usage(format!("value {x} for value reference {vr} is not an item"))
+            })?;
+            items.push((vr, Value::Integer(i)));
+        }
+        self.set_values(Access::Int64, items)
+    }
+
+    /// `fmi3SetUInt64`: structural parameters, checked against their range, all or nothing.
+    pub fn set_uint64(&mut self, vrs: &[u32], values: &[u64]) -> FmiResult {
+        let mut structural = self.values.structural.clone();
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = self.lookup(vr, Access::UInt64)?;
+            self.check_settable(v)?;
+            let Source::Structural(i) = v.source else {
+                return Err(FmiError::failed(format!("'{}' is not UInt64", v.name)));
+            };
+            let spec = &self.kind.vocabulary.structural[i];
+            if !(spec.min..=spec.max).contains(&x) {
+                return Err(FmiError::usage(format!(
+                    "'{}' = {x} is not in [{}, {}]",
+                    spec.name, spec.min, spec.max
+                )));
+            }
+            structural[i] = x;
+        }
+        if structural != self.values.structural {
+            self.values.structural = structural;
+            self.invalidate_model();
+        }
+        Ok(())
     }
 
     /// `fmi2SetBoolean`.
@@ -658,7 +905,17 @@ impl Instance {
         self.set_values(Access::Boolean, items)
     }
 
-    /// `fmi2SetString` (`None`: a NULL string, rejected).
+    /// `fmi3SetBoolean` (a C `bool`).
+    pub fn set_bool(&mut self, vrs: &[u32], values: &[bool]) -> FmiResult {
+        let items = vrs
+            .iter()
+            .zip(values)
+            .map(|(&vr, &x)| (vr, Value::Boolean(x)))
+            .collect();
+        self.set_values(Access::Boolean, items)
+    }
+
+    /// `fmi2SetString`, `fmi3SetString` (`None`: a NULL string, rejected).
     pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> FmiResult {
         let mut items = Vec::with_capacity(vrs.len());
         for (&vr, s) in vrs.iter().zip(values) {
@@ -668,6 +925,27 @@ impl Instance {
             items.push((vr, Value::String(s.to_string())));
         }
         self.set_values(Access::String, items)
+    }
+
+    /// FMI 3: the structural parameters must describe the built model (the arrays' lengths).
+    fn check_structural(&self) -> FmiResult {
+        if self.version != Version::Fmi3 {
+            return Ok(());
+        }
+        let Some(sim) = &self.sim else {
+            return Ok(());
+        };
+        for (i, actual) in sim.structural().into_iter().enumerate() {
+            let set = self.values.structural[i];
+            if set != actual {
+                let spec = &self.kind.vocabulary.structural[i];
+                return Err(FmiError::usage(format!(
+                    "structural parameter '{}' = {set}, but the model built from the parameters has {actual}: set '{}' to {actual} (in Instantiated or Configuration Mode)",
+                    spec.name, spec.name
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// Current time of the model [s].
@@ -851,6 +1129,40 @@ impl Variable {
             _ => None,
         }
     }
+}
+
+/// A non-empty instance name.
+fn instance_name(name: Option<&str>) -> Result<&str, String> {
+    name.filter(|n| !n.is_empty())
+        .ok_or_else(|| "instanceName is NULL or empty".to_string())
+}
+
+/// The FMU of `version` whose GUID (FMI 3: instantiation token) is `token`.
+fn by_token(version: Version, token: Option<&str>) -> Result<Flavour, String> {
+    let what = match version {
+        Version::Fmi2 => "GUID",
+        Version::Fmi3 => "instantiationToken",
+    };
+    let token = token.ok_or_else(|| format!("{what} is NULL"))?;
+    let flavours = || {
+        models::KINDS.iter().filter_map(move |k| match version {
+            Version::Fmi2 => Some(k.fmi2()),
+            Version::Fmi3 => k.fmi3(),
+        })
+    };
+    flavours().find(|f| f.token() == token).ok_or_else(|| {
+        let known: Vec<String> = flavours()
+            .map(|f| format!("{} '{}'", f.identifier(), f.token()))
+            .collect();
+        format!(
+            "{what} '{token}' matches none of this binary's FMI {} models ({}): modelDescription.xml and binary from different builds?",
+            match version {
+                Version::Fmi2 => 2,
+                Version::Fmi3 => 3,
+            },
+            known.join(", ")
+        )
+    })
 }
 
 /// "a" or "an" before `word` (by its first letter: the causality names need no more).

@@ -20,6 +20,7 @@
 //! heap), so that unloading the library leaves nothing behind.
 
 mod export;
+mod export3;
 #[cfg(test)]
 mod fault_tests;
 pub mod fmu_state;
@@ -70,6 +71,23 @@ pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
 ];
+
+/// The FMI 3.0 functions that take no instance; with [`state::Func3::ALL`] they are all of
+/// `fmi3Functions.h`.
+pub const FMI3_FUNCTIONS_WITHOUT_INSTANCE: [&str; 5] = [
+    "fmi3GetVersion",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3FreeInstance",
+];
+
+/// Every FMI 3.0 function the library exports.
+pub fn fmi3_functions() -> Vec<&'static str> {
+    let mut v: Vec<&str> = FMI3_FUNCTIONS_WITHOUT_INSTANCE.to_vec();
+    v.extend(state::Func3::ALL.iter().map(|f| f.name()));
+    v
+}
 
 /// RotorDrop's `modelIdentifier`: the name of the shared library in `binaries/linux64/` and of
 /// the FMU. The same library is also `AmbController` ([`models`]).

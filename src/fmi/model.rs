@@ -49,6 +49,13 @@ pub trait Model: Send {
     fn outputs(&self, out: &mut [f64]);
     /// Advances to `tau` [s after the start], exactly.
     fn step_elapsed_to(&mut self, tau: f64) -> Result<(), StepError>;
+    /// Array variable `index` of the vocabulary's `arrays` into `out` (its length is the
+    /// model's structural value, checked by the caller against [`Model::structural`]).
+    fn array(&self, _index: usize, _out: &mut [f64]) {}
+    /// The values the vocabulary's structural parameters must have for this model.
+    fn structural(&self) -> Vec<u64> {
+        Vec::new()
+    }
     /// The latching event the model reports (RotorDrop: the drop), if it has one: whether it
     /// has happened.
     fn latched(&self) -> bool {
@@ -65,6 +72,26 @@ pub trait Model: Send {
 /// FMU's resources folder, if there is one.
 pub type BuildFn = fn(&ParamValues, Option<&Path>, f64) -> Result<Box<dyn Model>, String>;
 
+/// The FMI version an FMU (and an instance) speaks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Version {
+    Fmi2,
+    Fmi3,
+}
+
+/// What a model's FMI 3 FMU adds to its kind: its own identifier, variable table (the FMI 2
+/// one plus the structural parameters and arrays of the vocabulary) and instantiation token.
+pub struct Fmi3Tables {
+    /// The FMI 3 `modelIdentifier` (its own, so that a tool can load both FMUs side by side).
+    pub identifier: &'static str,
+    /// The committed copy of its modelDescription.xml.
+    pub description_file: &'static str,
+    pub variables: fn() -> &'static [Variable],
+    pub by_value_reference: fn(u32) -> Option<&'static Variable>,
+    /// The `instantiationToken`: a hash of the FMI 3 model description.
+    pub token: fn() -> &'static str,
+}
+
 /// A model as the FMI layer knows it before one is built.
 pub struct ModelKind {
     pub vocabulary: &'static Vocabulary,
@@ -75,6 +102,8 @@ pub struct ModelKind {
     /// Outputs that depend on inputs within a communication point (direct feedthrough), each
     /// with the inputs it depends on. Every other output depends on no input.
     pub feedthrough: &'static [(&'static str, &'static [&'static str])],
+    /// The FMI 3 FMU of this model, if it has one.
+    pub fmi3: Option<Fmi3Tables>,
     /// What is logged when [`Model::latched`] becomes true in a step.
     pub latch_event: &'static str,
     /// The committed copy of its modelDescription.xml, from the workspace root (a test checks it
@@ -99,7 +128,68 @@ pub struct ModelKind {
     pub apply_tolerance: fn(&mut ParamValues, f64) -> Result<String, String>,
 }
 
+/// A model in one FMI version: what an FMU is, and what an instance serves.
+#[derive(Clone, Copy)]
+pub struct Flavour {
+    pub kind: &'static ModelKind,
+    pub version: Version,
+}
+
+impl Flavour {
+    /// The FMU's `modelIdentifier`.
+    pub fn identifier(self) -> &'static str {
+        match (self.version, &self.kind.fmi3) {
+            (Version::Fmi3, Some(t)) => t.identifier,
+            _ => self.kind.identifier(),
+        }
+    }
+    pub fn variables(self) -> &'static [Variable] {
+        match (self.version, &self.kind.fmi3) {
+            (Version::Fmi3, Some(t)) => (t.variables)(),
+            _ => self.kind.variables(),
+        }
+    }
+    pub fn by_value_reference(self, vr: u32) -> Option<&'static Variable> {
+        match (self.version, &self.kind.fmi3) {
+            (Version::Fmi3, Some(t)) => (t.by_value_reference)(vr),
+            _ => self.kind.by_value_reference(vr),
+        }
+    }
+    pub fn by_name(self, name: &str) -> Option<&'static Variable> {
+        self.variables().iter().find(|v| v.name == name)
+    }
+    /// The FMI 2 GUID or the FMI 3 instantiation token.
+    pub fn token(self) -> &'static str {
+        match (self.version, &self.kind.fmi3) {
+            (Version::Fmi3, Some(t)) => (t.token)(),
+            _ => self.kind.guid(),
+        }
+    }
+    /// The committed copy of this FMU's modelDescription.xml.
+    pub fn description_file(self) -> &'static str {
+        match (self.version, &self.kind.fmi3) {
+            (Version::Fmi3, Some(t)) => t.description_file,
+            _ => self.kind.description_file,
+        }
+    }
+}
+
 impl ModelKind {
+    /// The model in FMI 2.
+    pub fn fmi2(&'static self) -> Flavour {
+        Flavour {
+            kind: self,
+            version: Version::Fmi2,
+        }
+    }
+    /// The model in FMI 3, if it has an FMI 3 FMU.
+    pub fn fmi3(&'static self) -> Option<Flavour> {
+        self.fmi3.as_ref().map(|_| Flavour {
+            kind: self,
+            version: Version::Fmi3,
+        })
+    }
+
     /// The FMI `modelIdentifier` (the shared library's and the FMU's name).
     pub fn identifier(&self) -> &'static str {
         self.vocabulary.name
@@ -118,45 +208,24 @@ impl ModelKind {
     }
 }
 
-/// Defines, in the calling module, `variables()`, `by_value_reference(vr)` and `guid()` for a
-/// vocabulary and its kind: the variable table, a lookup by value reference and the GUID, each
-/// built once per process into static storage (fixed-size arrays, not the heap, so that
-/// unloading the library leaves nothing behind).
+/// Defines, in the calling module, `variables()`, `by_value_reference(vr)` and `guid()` of one
+/// FMU (a vocabulary in one FMI version): the variable table, a lookup by value reference and the
+/// GUID (FMI 3: the instantiation token), each built once per process into static storage
+/// (fixed-size arrays, not the heap, so that unloading the library leaves nothing behind).
 macro_rules! model_statics {
-    ($vocab:path, $kind:path) => {
-        const N_VARIABLES: usize = $vocab.parameters.len()
-            + $vocab.calculated.len()
-            + $vocab.inputs.len()
-            + $vocab.outputs.len();
+    ($vocab:path, $version:expr, $flavour:expr) => {
+        const N_VARIABLES: usize = $crate::fmi::variables::variable_count(&$vocab, $version);
 
         /// One more than the largest value reference (the lookup table's length).
-        const VR_TABLE_LEN: usize = {
-            let v = &$vocab;
-            let mut max = 0;
-            macro_rules! scan {
-                ($t:expr) => {
-                    let mut i = 0;
-                    while i < $t.len() {
-                        if $t[i].vr > max {
-                            max = $t[i].vr;
-                        }
-                        i += 1;
-                    }
-                };
-            }
-            scan!(v.parameters);
-            scan!(v.calculated);
-            scan!(v.inputs);
-            scan!(v.outputs);
-            max as usize + 1
-        };
+        const VR_TABLE_LEN: usize =
+            $crate::fmi::variables::max_value_reference(&$vocab) as usize + 1;
 
-        /// The variable table of this model.
+        /// The variable table of this FMU.
         pub fn variables() -> &'static [$crate::fmi::variables::Variable] {
             static TABLE: std::sync::OnceLock<[$crate::fmi::variables::Variable; N_VARIABLES]> =
                 std::sync::OnceLock::new();
             TABLE.get_or_init(|| {
-                $crate::fmi::variables::build(&$vocab)
+                $crate::fmi::variables::build_for(&$vocab, $version)
                     .try_into()
                     .unwrap_or_else(|v: Vec<_>| {
                         unreachable!("{} variables, N_VARIABLES = {N_VARIABLES}", v.len())
@@ -182,11 +251,11 @@ macro_rules! model_statics {
             }
         }
 
-        /// The GUID of this model.
+        /// The GUID (FMI 3: the instantiation token) of this FMU.
         pub fn guid() -> &'static str {
             static GUID: std::sync::OnceLock<[u8; $crate::fmi::model_description::GUID_LEN]> =
                 std::sync::OnceLock::new();
-            let bytes = GUID.get_or_init(|| $crate::fmi::model_description::compute_guid(&$kind));
+            let bytes = GUID.get_or_init(|| $crate::fmi::model_description::compute_guid($flavour));
             std::str::from_utf8(bytes).unwrap_or_default()
         }
     };

@@ -14,7 +14,7 @@
 
 use std::fmt::Write;
 
-use super::model::ModelKind;
+use super::model::{Flavour, ModelKind, Version};
 use super::models::ROTORDROP;
 use super::variables::{
     display_unit, Causality, FmiType, Initial, Start, Variable, DISPLAY_UNITS, UNITS,
@@ -98,6 +98,9 @@ fn variable_xml(out: &mut String, v: &Variable) {
         Some(Start::Integer(i)) => {
             let _ = write!(out, " start=\"{i}\"");
         }
+        Some(Start::UInt64(i)) => {
+            let _ = write!(out, " start=\"{i}\"");
+        }
         Some(Start::Boolean(b)) => {
             let _ = write!(out, " start=\"{b}\"");
         }
@@ -109,25 +112,17 @@ fn variable_xml(out: &mut String, v: &Variable) {
     out.push_str("/>\n    </ScalarVariable>\n");
 }
 
-/// The full modelDescription.xml text of `kind` with the given GUID.
-fn generate_with_guid(kind: &ModelKind, guid: &str) -> String {
-    let vars = kind.variables();
-    let id = kind.identifier();
-    let mut out = String::new();
-    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(
-        out,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{id}\" guid=\"{guid}\" description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
-        escape(kind.description),
-        env!("CARGO_PKG_VERSION"),
-        env!("CARGO_PKG_VERSION"),
-    );
-    let _ = writeln!(
-        out,
-        "  <CoSimulation modelIdentifier=\"{id}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>"
-    );
+/// The full modelDescription.xml text of an FMU with the given GUID (FMI 3: token).
+fn generate_with_guid(flavour: Flavour, guid: &str) -> String {
+    match flavour.version {
+        Version::Fmi2 => generate2(flavour.kind, guid),
+        Version::Fmi3 => generate3(flavour, guid),
+    }
+}
 
-    // Units: those used, in the order of UNITS; display units used under each.
+/// The `<UnitDefinitions>` of the units `vars` use, in the order of [`UNITS`], with the display
+/// units used under each (FMI 2 and FMI 3 write them alike).
+fn unit_definitions(out: &mut String, vars: &[Variable]) {
     out.push_str("  <UnitDefinitions>\n");
     for u in UNITS {
         if !vars.iter().any(|v| v.unit == u.name) {
@@ -170,6 +165,68 @@ fn generate_with_guid(kind: &ModelKind, guid: &str) -> String {
         out.push_str("    </Unit>\n");
     }
     out.push_str("  </UnitDefinitions>\n");
+}
+
+/// `<LogCategories>` and `<DefaultExperiment>` (the same in FMI 2 and FMI 3).
+fn categories_and_experiment(out: &mut String, kind: &ModelKind) {
+    out.push_str("  <LogCategories>\n");
+    for (name, desc) in LOG_CATEGORIES {
+        let _ = writeln!(
+            out,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(desc)
+        );
+    }
+    out.push_str("  </LogCategories>\n");
+    let [start, stop, step] = kind.default_experiment;
+    let _ = writeln!(
+        out,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        real(start),
+        real(stop),
+        real(step)
+    );
+}
+
+/// The inputs an output depends on within a communication point (direct feedthrough), as the
+/// variables themselves; every output not in `kind.feedthrough` depends on none.
+pub fn feedthrough_inputs(
+    kind: &ModelKind,
+    vars: &'static [Variable],
+    output: &str,
+) -> Vec<&'static Variable> {
+    match kind.feedthrough.iter().find(|(o, _)| *o == output) {
+        None => Vec::new(),
+        Some((_, inputs)) => inputs
+            .iter()
+            .map(|name| {
+                vars.iter()
+                    .find(|v| v.causality == Causality::Input && v.name == *name)
+                    .unwrap_or_else(|| panic!("feedthrough input '{name}' is not an input"))
+            })
+            .collect(),
+    }
+}
+
+/// FMI 2.0's modelDescription.xml.
+fn generate2(kind: &ModelKind, guid: &str) -> String {
+    let vars = kind.variables();
+    let id = kind.identifier();
+    let mut out = String::new();
+    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        out,
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{id}\" guid=\"{guid}\" description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
+        escape(kind.description),
+        env!("CARGO_PKG_VERSION"),
+        env!("CARGO_PKG_VERSION"),
+    );
+    let _ = writeln!(
+        out,
+        "  <CoSimulation modelIdentifier=\"{id}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>"
+    );
+
+    unit_definitions(&mut out, vars);
 
     let enum_types = kind.vocabulary.enum_types;
     if !enum_types.is_empty() {
@@ -193,24 +250,7 @@ fn generate_with_guid(kind: &ModelKind, guid: &str) -> String {
         out.push_str("  </TypeDefinitions>\n");
     }
 
-    out.push_str("  <LogCategories>\n");
-    for (name, desc) in LOG_CATEGORIES {
-        let _ = writeln!(
-            out,
-            "    <Category name=\"{name}\" description=\"{}\"/>",
-            escape(desc)
-        );
-    }
-    out.push_str("  </LogCategories>\n");
-
-    let [start, stop, step] = kind.default_experiment;
-    let _ = writeln!(
-        out,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
-        real(start),
-        real(stop),
-        real(step)
-    );
+    categories_and_experiment(&mut out, kind);
 
     out.push_str("  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {
@@ -223,33 +263,25 @@ fn generate_with_guid(kind: &ModelKind, guid: &str) -> String {
     // communication point (RotorDrop: `dropped` follows `drop`); every other output changes
     // only through fmi2DoStep, so it depends on no input (dependencies="": without the
     // attribute a master would see an algebraic loop through the coupled FMU).
-    let index_of = |name: &str| {
-        vars.iter()
-            .find(|v| v.causality == Causality::Input && v.name == name)
-            .map(|v| v.index().to_string())
-            .unwrap_or_else(|| panic!("{id}: feedthrough input '{name}' is not an input"))
-    };
     out.push_str("  <ModelStructure>\n    <Outputs>\n");
     for v in outputs(kind) {
-        match kind.feedthrough.iter().find(|(o, _)| *o == v.name) {
-            Some((_, inputs)) => {
-                let deps: Vec<String> = inputs.iter().map(|i| index_of(i)).collect();
-                let kinds = vec!["dependent"; deps.len()];
-                let _ = writeln!(
-                    out,
-                    "      <Unknown index=\"{}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>",
-                    v.index(),
-                    deps.join(" "),
-                    kinds.join(" ")
-                );
-            }
-            None => {
-                let _ = writeln!(
-                    out,
-                    "      <Unknown index=\"{}\" dependencies=\"\"/>",
-                    v.index()
-                );
-            }
+        let deps = feedthrough_inputs(kind, vars, v.name);
+        if deps.is_empty() {
+            let _ = writeln!(
+                out,
+                "      <Unknown index=\"{}\" dependencies=\"\"/>",
+                v.index()
+            );
+        } else {
+            let idx: Vec<String> = deps.iter().map(|d| d.index().to_string()).collect();
+            let kinds = vec!["dependent"; idx.len()];
+            let _ = writeln!(
+                out,
+                "      <Unknown index=\"{}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>",
+                v.index(),
+                idx.join(" "),
+                kinds.join(" ")
+            );
         }
     }
     out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
@@ -257,6 +289,159 @@ fn generate_with_guid(kind: &ModelKind, guid: &str) -> String {
         let _ = writeln!(out, "      <Unknown index=\"{}\"/>", v.index());
     }
     out.push_str("    </InitialUnknowns>\n  </ModelStructure>\n");
+    out.push_str("</fmiModelDescription>\n");
+    out
+}
+
+/// One variable of an FMI 3 model description: the element of its FMI 3 type, the common
+/// attributes, and a `<Dimension>` for an array or a `<Start>` for a String.
+fn variable_xml3(out: &mut String, v: &Variable) {
+    let _ = write!(
+        out,
+        "    <{} name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
+        v.ty.element3(),
+        escape(v.name),
+        v.value_reference,
+        escape(v.description),
+        v.causality.as_str(),
+        v.variability.as_str()
+    );
+    if let Some(initial) = v.initial {
+        let _ = write!(out, " initial=\"{}\"", initial.as_str());
+    }
+    if let FmiType::Enumeration(ty) = v.ty {
+        let _ = write!(out, " declaredType=\"{}\"", escape(ty.name));
+    }
+    if !v.unit.is_empty() {
+        let _ = write!(out, " unit=\"{}\"", escape(v.unit));
+    }
+    if !v.display_unit.is_empty() {
+        let _ = write!(out, " displayUnit=\"{}\"", escape(v.display_unit));
+    }
+    let bound = |x: f64| match v.ty {
+        FmiType::Integer | FmiType::UInt64 => format!("{}", x as i64),
+        _ => real(x),
+    };
+    if let Some(min) = v.min {
+        let _ = write!(out, " min=\"{}\"", bound(min));
+    }
+    if let Some(max) = v.max {
+        let _ = write!(out, " max=\"{}\"", bound(max));
+    }
+    match &v.start {
+        Some(Start::Real(x)) => {
+            let _ = write!(out, " start=\"{}\"", real(*x));
+        }
+        Some(Start::Integer(i)) => {
+            let _ = write!(out, " start=\"{i}\"");
+        }
+        Some(Start::UInt64(i)) => {
+            let _ = write!(out, " start=\"{i}\"");
+        }
+        Some(Start::Boolean(b)) => {
+            let _ = write!(out, " start=\"{b}\"");
+        }
+        Some(Start::String(_)) | None => {}
+    }
+    match (&v.start, v.dimension) {
+        (Some(Start::String(s)), _) => {
+            let _ = writeln!(
+                out,
+                ">\n      <Start value=\"{}\"/>\n    </String>",
+                escape(s)
+            );
+        }
+        (_, Some(d)) => {
+            let _ = writeln!(
+                out,
+                ">\n      <Dimension valueReference=\"{d}\"/>\n    </{}>",
+                v.ty.element3()
+            );
+        }
+        _ => out.push_str("/>\n"),
+    }
+}
+
+/// FMI 3.0's modelDescription.xml: the same variables as FMI 2's (names, value references,
+/// units, starts, causality, variability), in FMI 3's type names, plus the structural
+/// parameters, arrays and the independent variable `time` that FMI 3 has and FMI 2 has not.
+fn generate3(flavour: Flavour, token: &str) -> String {
+    let kind = flavour.kind;
+    let vars = flavour.variables();
+    let id = flavour.identifier();
+    let mut out = String::new();
+    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        out,
+        "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{}\" instantiationToken=\"{token}\" description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" variableNamingConvention=\"structured\">",
+        kind.identifier(),
+        escape(kind.description),
+        env!("CARGO_PKG_VERSION"),
+        env!("CARGO_PKG_VERSION"),
+    );
+    // No event mode, no intermediate update, no early return, no clocks (README: FMI 3).
+    let _ = writeln!(
+        out,
+        "  <CoSimulation modelIdentifier=\"{id}\" needsExecutionTool=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"false\" providesAdjointDerivatives=\"false\" providesPerElementDependencies=\"false\" canHandleVariableCommunicationStepSize=\"true\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\" mightReturnEarlyFromDoStep=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\" hasEventMode=\"false\" providesEvaluateDiscreteStates=\"false\"/>"
+    );
+    unit_definitions(&mut out, vars);
+    let enum_types = kind.vocabulary.enum_types;
+    if !enum_types.is_empty() {
+        out.push_str("  <TypeDefinitions>\n");
+        for ty in enum_types {
+            let _ = writeln!(out, "    <EnumerationType name=\"{}\">", escape(ty.name));
+            for (i, (name, desc)) in ty.items.iter().enumerate() {
+                let _ = writeln!(
+                    out,
+                    "      <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
+                    escape(name),
+                    i + 1,
+                    escape(desc)
+                );
+            }
+            out.push_str("    </EnumerationType>\n");
+        }
+        out.push_str("  </TypeDefinitions>\n");
+    }
+    categories_and_experiment(&mut out, kind);
+    out.push_str("  <ModelVariables>\n");
+    for v in vars {
+        variable_xml3(&mut out, v);
+    }
+    out.push_str("  </ModelVariables>\n");
+    out.push_str("  <ModelStructure>\n");
+    for v in vars.iter().filter(|v| v.causality == Causality::Output) {
+        let deps = feedthrough_inputs(kind, vars, v.name);
+        if deps.is_empty() {
+            let _ = writeln!(
+                out,
+                "    <Output valueReference=\"{}\" dependencies=\"\"/>",
+                v.value_reference
+            );
+        } else {
+            let vrs: Vec<String> = deps.iter().map(|d| d.value_reference.to_string()).collect();
+            let kinds = vec!["dependent"; vrs.len()];
+            let _ = writeln!(
+                out,
+                "    <Output valueReference=\"{}\" dependencies=\"{}\" dependenciesKind=\"{}\"/>",
+                v.value_reference,
+                vrs.join(" "),
+                kinds.join(" ")
+            );
+        }
+    }
+    for v in vars.iter().filter(|v| match v.causality {
+        Causality::Output => v.initial == Some(Initial::Calculated),
+        Causality::CalculatedParameter => true,
+        _ => false,
+    }) {
+        let _ = writeln!(
+            out,
+            "    <InitialUnknown valueReference=\"{}\"/>",
+            v.value_reference
+        );
+    }
+    out.push_str("  </ModelStructure>\n");
     out.push_str("</fmiModelDescription>\n");
     out
 }
@@ -297,11 +482,11 @@ fn fnv1a_128(bytes: &[u8]) -> u128 {
     h
 }
 
-/// The GUID of `kind`: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from the hash of its
-/// description generated with an empty GUID (each model keeps it in static storage, see
+/// The GUID (FMI 3: instantiation token) of an FMU: `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`
+/// from the hash of its description generated with an empty GUID (each model keeps it in static storage, see
 /// [`super::model::model_statics`]).
-pub fn compute_guid(kind: &ModelKind) -> [u8; GUID_LEN] {
-    let h = fnv1a_128(generate_with_guid(kind, "").as_bytes());
+pub fn compute_guid(flavour: Flavour) -> [u8; GUID_LEN] {
+    let h = fnv1a_128(generate_with_guid(flavour, "").as_bytes());
     let x = format!("{h:032x}");
     let text = format!(
         "{{{}-{}-{}-{}-{}}}",
@@ -324,10 +509,15 @@ pub fn guid() -> &'static str {
     ROTORDROP.guid()
 }
 
-/// The modelDescription.xml text of `kind` (what `fmu-build` writes and the committed file
-/// must equal).
-pub fn model_description_of(kind: &ModelKind) -> String {
-    generate_with_guid(kind, kind.guid())
+/// The modelDescription.xml text of `kind`'s FMI 2 FMU (what `fmu-build` writes and the
+/// committed file must equal).
+pub fn model_description_of(kind: &'static ModelKind) -> String {
+    description_of(kind.fmi2())
+}
+
+/// The modelDescription.xml text of an FMU.
+pub fn description_of(flavour: Flavour) -> String {
+    generate_with_guid(flavour, flavour.token())
 }
 
 /// RotorDrop's modelDescription.xml text.

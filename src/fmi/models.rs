@@ -7,7 +7,7 @@
 //! own `modelIdentifier`; `fmi2Instantiate` picks the model by the GUID the importer passes, so
 //! an importer that loads both FMUs (two `dlopen`s of two files) gets two independent copies.
 
-use super::model::{model_statics, Model, ModelKind, StepError};
+use super::model::{model_statics, Fmi3Tables, Model, ModelKind, StepError, Version};
 use super::model_description::{DEFAULT_START_TIME, DEFAULT_STEP_SIZE, DEFAULT_STOP_TIME};
 use crate::amb::{self, Controller};
 use crate::sim::vars::{self, ParamValues, Value, INPUTS};
@@ -21,14 +21,31 @@ pub fn by_guid(guid: &str) -> Option<&'static ModelKind> {
     KINDS.iter().copied().find(|k| k.guid() == guid)
 }
 
-/// RotorDrop's variable table and GUID.
+/// RotorDrop's variable table and GUID (FMI 2).
 pub mod rotordrop {
-    super::model_statics!(crate::sim::vars::VOCABULARY, super::ROTORDROP);
+    super::model_statics!(
+        crate::sim::vars::VOCABULARY,
+        super::Version::Fmi2,
+        super::ROTORDROP.fmi2()
+    );
+}
+
+/// RotorDrop's FMI 3 variable table and instantiation token.
+pub mod rotordrop3 {
+    super::model_statics!(
+        crate::sim::vars::VOCABULARY,
+        super::Version::Fmi3,
+        super::ROTORDROP.fmi3().expect("RotorDrop has an FMI 3 FMU")
+    );
 }
 
 /// The AMB controller's variable table and GUID.
 pub mod amb_controller {
-    super::model_statics!(crate::amb::vars::VOCABULARY, super::AMB_CONTROLLER);
+    super::model_statics!(
+        crate::amb::vars::VOCABULARY,
+        super::Version::Fmi2,
+        super::AMB_CONTROLLER.fmi2()
+    );
 }
 
 pub static ROTORDROP: ModelKind = ModelKind {
@@ -38,6 +55,13 @@ pub static ROTORDROP: ModelKind = ModelKind {
     feedthrough: &[("dropped", &["drop"])],
     latch_event: "drop: the AMBs failed",
     description_file: "modelDescription/modelDescription.xml",
+    fmi3: Some(Fmi3Tables {
+        identifier: "RotorDrop3",
+        description_file: "modelDescription/fmi3/modelDescription.xml",
+        variables: rotordrop3::variables,
+        by_value_reference: rotordrop3::by_value_reference,
+        token: rotordrop3::guid,
+    }),
     resource_folder: Some("resources/rotors"),
     variables: rotordrop::variables,
     by_value_reference: rotordrop::by_value_reference,
@@ -115,6 +139,12 @@ impl Model for Simulation {
     fn latched(&self) -> bool {
         self.dropped()
     }
+    fn array(&self, index: usize, out: &mut [f64]) {
+        Simulation::node_array(self, index, out)
+    }
+    fn structural(&self) -> Vec<u64> {
+        vec![self.model().node_z.len() as u64]
+    }
     fn save_state(&self) -> Vec<f64> {
         Simulation::save_state(self)
     }
@@ -130,6 +160,7 @@ pub static AMB_CONTROLLER: ModelKind = ModelKind {
     feedthrough: &[],
     latch_event: "power failure: the controller's command is off",
     description_file: "modelDescription/AmbController/modelDescription.xml",
+    fmi3: None,
     resource_folder: None,
     variables: amb_controller::variables,
     by_value_reference: amb_controller::by_value_reference,

@@ -13,6 +13,7 @@
 //! `sim::vars`). All parameters are `fixed`: the model is built from them at
 //! `fmi2ExitInitializationMode` and `Simulation` has no way to change one during a run.
 
+use super::model::Version;
 use super::models::rotordrop;
 use crate::sim::vars::{self, EnumType, Kind, Vocabulary};
 
@@ -24,6 +25,8 @@ pub enum FmiType {
     Boolean,
     String,
     Enumeration(&'static EnumType),
+    /// An unsigned size (FMI 3 `UInt64`: the structural parameters).
+    UInt64,
 }
 
 impl FmiType {
@@ -35,15 +38,31 @@ impl FmiType {
             FmiType::Boolean => "Boolean",
             FmiType::String => "String",
             FmiType::Enumeration(_) => "Enumeration",
+            FmiType::UInt64 => "UInt64",
         }
     }
-    /// The `fmi2Get/Set…` family that accesses this type.
-    pub fn access(self) -> Access {
+    /// The FMI 3 element name (`Float64`, `Int32`, …).
+    pub fn element3(self) -> &'static str {
+        match self {
+            FmiType::Real => "Float64",
+            FmiType::Integer => "Int32",
+            FmiType::Boolean => "Boolean",
+            FmiType::String => "String",
+            FmiType::Enumeration(_) => "Enumeration",
+            FmiType::UInt64 => "UInt64",
+        }
+    }
+    /// The `fmi2Get/Set…` (or `fmi3Get/Set…`) family that accesses this type: FMI 2 reads
+    /// enumerations as Integers, FMI 3 as Int64.
+    pub fn access(self, version: Version) -> Access {
         match self {
             FmiType::Real => Access::Real,
-            FmiType::Integer | FmiType::Enumeration(_) => Access::Integer,
+            FmiType::Integer => Access::Integer,
+            FmiType::Enumeration(_) if version == Version::Fmi3 => Access::Int64,
+            FmiType::Enumeration(_) => Access::Integer,
             FmiType::Boolean => Access::Boolean,
             FmiType::String => Access::String,
+            FmiType::UInt64 => Access::UInt64,
         }
     }
 }
@@ -55,6 +74,10 @@ pub enum Access {
     Integer,
     Boolean,
     String,
+    /// FMI 3 `fmi3Get/SetInt64` (enumerations).
+    Int64,
+    /// FMI 3 `fmi3Get/SetUInt64` (structural parameters).
+    UInt64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,11 +86,17 @@ pub enum Causality {
     CalculatedParameter,
     Input,
     Output,
+    /// FMI 3 only.
+    StructuralParameter,
+    /// FMI 3 only: the independent variable (time).
+    Independent,
 }
 
 impl Causality {
     pub fn as_str(self) -> &'static str {
         match self {
+            Causality::StructuralParameter => "structuralParameter",
+            Causality::Independent => "independent",
             Causality::Parameter => "parameter",
             Causality::CalculatedParameter => "calculatedParameter",
             Causality::Input => "input",
@@ -116,6 +145,12 @@ pub enum Source {
     Calculated(usize),
     Input(usize),
     Output(usize),
+    /// FMI 3: a structural parameter (index into the vocabulary's `structural`).
+    Structural(usize),
+    /// FMI 3: an array (index into the vocabulary's `arrays`).
+    Array(usize),
+    /// FMI 3: the independent variable.
+    Time,
 }
 
 /// A start value as written to modelDescription.xml.
@@ -125,6 +160,7 @@ pub enum Start {
     Integer(i32),
     Boolean(bool),
     String(&'static str),
+    UInt64(u64),
 }
 
 /// One row of the variable table.
@@ -148,6 +184,8 @@ pub struct Variable {
     pub max: Option<f64>,
     pub description: &'static str,
     pub source: Source,
+    /// FMI 3 arrays: the value reference of the structural parameter that gives the length.
+    pub dimension: Option<u32>,
 }
 
 impl Variable {
@@ -157,8 +195,122 @@ impl Variable {
     }
 }
 
-/// The variable table of a vocabulary: parameters, calculated parameters, inputs, outputs, each
-/// in its table's order.
+/// Number of variables of a vocabulary's FMU: every parameter, calculated parameter, input and
+/// output; FMI 3 also the structural parameters and the arrays.
+pub const fn variable_count(vocab: &Vocabulary, version: Version) -> usize {
+    let n =
+        vocab.parameters.len() + vocab.calculated.len() + vocab.inputs.len() + vocab.outputs.len();
+    match version {
+        Version::Fmi2 => n,
+        Version::Fmi3 => n + vocab.structural.len() + vocab.arrays.len() + 1,
+    }
+}
+
+/// The largest value reference of a vocabulary, over all its tables (`const`: loops, as
+/// `Iterator` is not const).
+pub const fn max_value_reference(v: &Vocabulary) -> u32 {
+    let mut max = 0;
+    macro_rules! scan {
+        ($t:expr) => {
+            let mut i = 0;
+            while i < $t.len() {
+                if $t[i].vr > max {
+                    max = $t[i].vr;
+                }
+                i += 1;
+            }
+        };
+    }
+    scan!(v.parameters);
+    scan!(v.calculated);
+    scan!(v.inputs);
+    scan!(v.outputs);
+    scan!(v.structural);
+    scan!(v.arrays);
+    if v.time_vr > max {
+        max = v.time_vr;
+    }
+    max
+}
+
+/// The variable table of a vocabulary's FMU in `version`: FMI 2's, and for FMI 3 the structural
+/// parameters and arrays after it (the same value references, names and attributes for every
+/// variable the two share).
+pub fn build_for(vocab: &Vocabulary, version: Version) -> Vec<Variable> {
+    let mut v = build(vocab);
+    if version == Version::Fmi2 {
+        return v;
+    }
+    for (i, p) in vocab.structural.iter().enumerate() {
+        v.push(Variable {
+            name: p.name,
+            value_reference: p.vr,
+            position: v.len(),
+            ty: FmiType::UInt64,
+            causality: Causality::StructuralParameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Some(Start::UInt64(p.default)),
+            unit: "",
+            display_unit: "",
+            min: Some(p.min as f64),
+            max: Some(p.max as f64),
+            description: p.description,
+            source: Source::Structural(i),
+            dimension: None,
+        });
+    }
+    for (i, a) in vocab.arrays.iter().enumerate() {
+        v.push(Variable {
+            name: a.name,
+            value_reference: a.vr,
+            position: v.len(),
+            ty: FmiType::Real,
+            causality: if a.calculated {
+                Causality::CalculatedParameter
+            } else {
+                Causality::Output
+            },
+            variability: if a.calculated {
+                Variability::Fixed
+            } else if vocab.outputs_discrete {
+                Variability::Discrete
+            } else {
+                Variability::Continuous
+            },
+            initial: Some(Initial::Calculated),
+            start: None,
+            unit: a.unit,
+            display_unit: a.display_unit,
+            min: None,
+            max: None,
+            description: a.description,
+            source: Source::Array(i),
+            dimension: Some(vocab.structural[a.dimension].vr),
+        });
+    }
+    v.push(Variable {
+        name: "time",
+        value_reference: vocab.time_vr,
+        position: v.len(),
+        ty: FmiType::Real,
+        causality: Causality::Independent,
+        variability: Variability::Continuous,
+        initial: None,
+        start: None,
+        unit: "s",
+        display_unit: "",
+        min: None,
+        max: None,
+        description: "simulation time",
+        source: Source::Time,
+        dimension: None,
+    });
+    v
+}
+
+/// The FMI 2 variable table of a vocabulary: parameters, calculated parameters, inputs,
+/// outputs, each in its table's order.
 pub fn build(vocab: &Vocabulary) -> Vec<Variable> {
     let mut v: Vec<Variable> = Vec::new();
     let mut push = |mut var: Variable| {
@@ -202,6 +354,7 @@ pub fn build(vocab: &Vocabulary) -> Vec<Variable> {
             max: if numeric { p.max } else { None },
             description: p.description,
             source: Source::Parameter(i),
+            dimension: None,
         });
     }
     for (i, c) in vocab.calculated.iter().enumerate() {
@@ -220,6 +373,7 @@ pub fn build(vocab: &Vocabulary) -> Vec<Variable> {
             max: None,
             description: c.description,
             source: Source::Calculated(i),
+            dimension: None,
         });
     }
     for (i, s) in vocab.inputs.iter().enumerate() {
@@ -247,6 +401,7 @@ pub fn build(vocab: &Vocabulary) -> Vec<Variable> {
             max: None,
             description: s.description,
             source: Source::Input(i),
+            dimension: None,
         });
     }
     for (i, s) in vocab.outputs.iter().enumerate() {
@@ -272,6 +427,7 @@ pub fn build(vocab: &Vocabulary) -> Vec<Variable> {
             max: None,
             description: s.description,
             source: Source::Output(i),
+            dimension: None,
         });
     }
     v
@@ -485,9 +641,12 @@ mod tests {
 
     use crate::fmi::models::KINDS;
 
-    /// Every variable of every model.
+    /// Every variable of every FMU (each model in FMI 2, and in FMI 3 where it has one).
     fn all() -> impl Iterator<Item = &'static Variable> {
-        KINDS.iter().flat_map(|k| k.variables())
+        KINDS
+            .iter()
+            .flat_map(|k| std::iter::once(k.fmi2()).chain(k.fmi3()))
+            .flat_map(|f| f.variables())
     }
 
     #[test]
@@ -557,12 +716,14 @@ mod tests {
         }
     }
 
-    fn released_value_references_of(k: &crate::fmi::model::ModelKind) {
-        // modelDescription/value_references.tsv (committed; one per model): every released
-        // name keeps its number; a variable not listed there is new and must take a number
+    fn released_value_references_of(kind: &'static crate::fmi::model::ModelKind) {
+        // modelDescription/value_references.tsv (committed; one per model, shared by its FMI 2
+        // and FMI 3 FMUs): every released name keeps its number in the largest table (FMI 3's,
+        // a superset of FMI 2's); a variable not listed there is new and must take a number
         // above all listed ones (then add it to the file).
+        let k = kind.fmi3().unwrap_or(kind.fmi2());
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join(k.vocabulary.value_references_file);
+            .join(kind.vocabulary.value_references_file);
         let text =
             std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let mut listed = std::collections::HashMap::new();

@@ -336,6 +336,10 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
     for c in model.damping.iter_mut() {
         *c *= damping_scale;
     }
+    model.node_z = rotor_model.nodes.clone();
+    model.node_rows = (0..rotor_model.node_count())
+        .flat_map(|i| modal.row(i))
+        .collect();
     let housing_mass = params.real("housing.mass");
     if housing_mass <= 0.0 {
         return Err(SimError::Model(format!(

@@ -416,6 +416,29 @@ impl Simulation {
         self.calculated.clone()
     }
 
+    /// The whole-rotor arrays of [`vars::ARRAYS`] over the FE nodes: 0 the node positions
+    /// [m], 1 and 2 the displacements along X and Y [m] now (from the kept modes, as the
+    /// station outputs). `out` has one value per node (fewer: the first nodes; more: the rest
+    /// untouched).
+    pub fn node_array(&self, index: usize, out: &mut [f64]) {
+        let m = &self.model;
+        let n = m.n;
+        match index {
+            0 => {
+                for (o, z) in out.iter_mut().zip(&m.node_z) {
+                    *o = *z;
+                }
+            }
+            1 | 2 => {
+                let q = &self.y[(index - 1) * n..index * n];
+                for (o, row) in out.iter_mut().zip(m.node_rows.chunks_exact(n.max(1))) {
+                    *o = row.iter().zip(q).map(|(a, b)| a * b).sum();
+                }
+            }
+            _ => {}
+        }
+    }
+
     /// Length of [`Simulation::save_state`]'s vector.
     pub fn saved_state_len(&self) -> usize {
         self.y.len() + 11 + INTERNAL_STATE_LEN + Severity::SAVED_LEN

@@ -125,6 +125,11 @@ pub struct DropModel {
     /// Drop severity since the drop, updated at accepted states only ([`OdeSystem::accept`]).
     pub metrics: Severity,
     pub metric_settings: MetricSettings,
+    /// Axial position of each FE node [m] (the rotor model's mesh).
+    pub node_z: Vec<f64>,
+    /// Translation mode-shape rows of every node, node after node (`n` values each): the
+    /// displacement of node i is `node_rows[i n .. (i+1) n] · q` in each plane.
+    pub node_rows: Vec<f64>,
     /// Scratch: while set, the right-hand side keeps its bearing snapshots in `recorded` (for
     /// the next [`OdeSystem::accept`]), and the time they belong to.
     recording: bool,
@@ -178,6 +183,8 @@ impl DropModel {
             planes: [(0, 2 * n), (n, 3 * n)],
             metrics: Severity::default(),
             metric_settings: MetricSettings::default(),
+            node_z: Vec::new(),
+            node_rows: Vec::new(),
             recording: false,
             recorded: [BearingSnapshot::default(); 2],
             recorded_time: f64::NAN,

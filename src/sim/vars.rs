@@ -718,6 +718,76 @@ pub static CALCULATED: &[CalculatedSpec] = &[
     },
 ];
 
+/// A structural parameter: an unsigned size that array variables take their length from (FMI 3
+/// `causality="structuralParameter"`; FMI 2 has no arrays and no structural parameters).
+#[derive(Debug)]
+pub struct StructuralSpec {
+    pub name: &'static str,
+    /// FMI value reference (fixed once released).
+    pub vr: u32,
+    /// The start value: what the default parameters give (a test checks it).
+    pub default: u64,
+    pub min: u64,
+    pub max: u64,
+    pub description: &'static str,
+}
+
+/// A Real array over the elements a structural parameter counts (FMI 3 array variables).
+#[derive(Debug)]
+pub struct ArraySpec {
+    pub name: &'static str,
+    /// FMI value reference (fixed once released).
+    pub vr: u32,
+    /// Index into the vocabulary's `structural` of the parameter that gives the length.
+    pub dimension: usize,
+    /// A property of the model known once it is built (a calculated parameter), not an output.
+    pub calculated: bool,
+    pub unit: &'static str,
+    pub display_unit: &'static str,
+    pub description: &'static str,
+}
+
+/// RotorDrop's structural parameters (FMI 3 only).
+pub static STRUCTURAL: &[StructuralSpec] = &[StructuralSpec {
+    name: "rotor.nodeCount",
+    vr: 166,
+    default: 15,
+    min: 2,
+    max: crate::rotor::description::MAX_NODES as u64,
+    description: "number of finite-element nodes of the rotor (the length of the rotor.nodes.* arrays); must equal the mesh that rotor.file and mesh.max_element_length give (15 for the default rotor): the model checks it when it is built and names the right value",
+}];
+
+/// RotorDrop's array variables (FMI 3 only), each over the FE nodes.
+pub static ARRAYS: &[ArraySpec] = &[
+    ArraySpec {
+        name: "rotor.nodes.z",
+        vr: 167,
+        dimension: 0,
+        calculated: true,
+        unit: "m",
+        display_unit: "mm",
+        description: "axial position of each finite-element node of the rotor, from its left end",
+    },
+    ArraySpec {
+        name: "rotor.nodes.x",
+        vr: 168,
+        dimension: 0,
+        calculated: false,
+        unit: "m",
+        display_unit: "um",
+        description: "rotor displacement along X at each finite-element node (the whole deflection line, from the kept modes)",
+    },
+    ArraySpec {
+        name: "rotor.nodes.y",
+        vr: 169,
+        dimension: 0,
+        calculated: false,
+        unit: "m",
+        display_unit: "um",
+        description: "rotor displacement along Y (up) at each finite-element node",
+    },
+];
+
 /// An error in a parameter name or value; the message names the parameter.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamError(pub String);
@@ -752,6 +822,11 @@ pub struct Vocabulary {
     pub outputs_discrete: bool,
     /// The committed registry of released value references (see [`VALUE_REFERENCES_FILE`]).
     pub value_references_file: &'static str,
+    /// Structural parameters and array variables: FMI 3 only.
+    pub structural: &'static [StructuralSpec],
+    pub arrays: &'static [ArraySpec],
+    /// The value reference of FMI 3's independent variable `time`.
+    pub time_vr: u32,
 }
 
 impl fmt::Debug for Vocabulary {
@@ -786,6 +861,9 @@ pub static VOCABULARY: Vocabulary = Vocabulary {
     even: EVEN,
     outputs_discrete: false,
     value_references_file: VALUE_REFERENCES_FILE,
+    structural: STRUCTURAL,
+    arrays: ARRAYS,
+    time_vr: 170,
 };
 
 /// Index of a RotorDrop parameter by name.

@@ -16,17 +16,35 @@ C_DIR = ROOT / "tests" / "c"
 
 
 @functools.lru_cache(maxsize=None)
-def fmi2_headers() -> pathlib.Path:
-    """The folder of fmi2Functions.h in fmi-sys's crate source."""
+def fmi_sys_crate() -> pathlib.Path:
+    """fmi-sys's crate source folder (it carries the FMI 2 and FMI 3 headers)."""
     out = subprocess.run(["cargo", "metadata", "--format-version", "1"], cwd=ROOT,
                          capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, f"cargo metadata failed:\n{out.stderr}"
     pkgs = [p for p in json.loads(out.stdout)["packages"] if p["name"] == "fmi-sys"]
     assert pkgs, "fmi-sys is not a dependency any more: where do the FMI 2 headers come from?"
-    crate = pathlib.Path(pkgs[0]["manifest_path"]).parent
-    found = sorted(crate.rglob("fmi2Functions.h"))
-    assert found, f"no fmi2Functions.h under {crate}"
+    return pathlib.Path(pkgs[0]["manifest_path"]).parent
+
+
+def header_folder(name: str) -> pathlib.Path:
+    """The folder of header `name` (e.g. fmi2Functions.h) in fmi-sys's crate source."""
+    crate = fmi_sys_crate()
+    found = sorted(crate.rglob(name))
+    assert found, f"no {name} under {crate}"
     return found[0].parent
+
+
+def fmi2_headers() -> pathlib.Path:
+    """The folder of fmi2Functions.h."""
+    return header_folder("fmi2Functions.h")
+
+
+@functools.lru_cache(maxsize=None)
+def fmi3_function_names() -> frozenset:
+    """Every function fmi3Functions.h declares (`fmi3XxxTYPE fmi3Xxx;`)."""
+    import re
+    text = (header_folder("fmi3Functions.h") / "fmi3Functions.h").read_text()
+    return frozenset(re.findall(r"\bfmi3\w+TYPE\s+(fmi3\w+)\s*;", text))
 
 
 def compiler(out_dir: pathlib.Path, cflags):

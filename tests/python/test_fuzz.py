@@ -1,5 +1,6 @@
-"""Hostile-input fuzzing of RotorDrop.fmu's raw C API (issue 12, item 7): scripts/fuzz_fmu.py in
-each mode with fixed seeds and budgets small enough for CI, demanding no crash, hang or
+"""Hostile-input fuzzing of the raw C API of RotorDrop.fmu and AmbController.fmu (issue 12, item
+7): scripts/fuzz_fmu.py in each mode that the FMU has (AmbController has no rotor file, so no
+mode mutate-rotor) with fixed seeds and budgets small enough for CI, demanding no crash, hang or
 violated invariant; and the fuzzer's own self-tests, which show that a crash, a hang and a
 violation are reported (so that the fuzz tests can fail).
 
@@ -16,6 +17,16 @@ import pytest
 
 SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "fuzz_fmu.py"
 TIMEOUT = 30
+# Mode mutate-state per FMU: the cases (about 10 s for RotorDrop's, 1 s for AmbController's on
+# 2 cores) and the kinds of state that they must include.
+STATE_CASES = {"RotorDrop": 600, "AmbController": 200}
+WHEN = ("before", "after")
+STATE_KINDS = {
+    "RotorDrop": {f"solver.method={m}, {w} the drop" for m in (1, 2, 3) for w in WHEN},
+    "AmbController": {
+        f"low-pass {on}, {w} the power failure" for on in ("off", "on") for w in WHEN
+    },
+}
 
 
 def fuzz(fmu, *args, timeout=TIMEOUT):
@@ -51,8 +62,8 @@ def assert_clean(rc, rep):
 
 
 @pytest.mark.parametrize("seed", [1, 2])
-def test_random_call_sequences_never_crash_hang_or_break_an_invariant(fmu, seed):
-    rc, rep = fuzz(fmu, "--calls", "1500", "--calls-per-instance", "150", "--seed", str(seed))
+def test_random_call_sequences_never_crash_hang_or_break_an_invariant(any_fmu, seed):
+    rc, rep = fuzz(any_fmu, "--calls", "1500", "--calls-per-instance", "150", "--seed", str(seed))
     assert_clean(rc, rep)
     assert rep["calls"] >= 1500
     # Every one of the 34 functions was called, and the sequences got past initialization.
@@ -60,10 +71,16 @@ def test_random_call_sequences_never_crash_hang_or_break_an_invariant(fmu, seed)
     assert rep["status_counts"]["fmi2DoStep"].get("OK", 0) > 50
 
 
-def test_mutated_serialized_states_never_crash_or_hang(fmu):
-    rc, rep = fuzz(fmu, "--mode", "mutate-state", "--cases", "600", "--seed", "1")
+def test_mutated_serialized_states_never_crash_or_hang(any_fmu, ctrl_fmu):
+    model = "AmbController" if any_fmu == ctrl_fmu else "RotorDrop"  # any name $ROTORDROP_FMU has
+    cases = str(STATE_CASES[model])
+    rc, rep = fuzz(any_fmu, "--mode", "mutate-state", "--cases", cases, "--seed", "1")
     assert_clean(rc, rep)
     assert rep["status_counts"]["fmi2SetFMUstate"].get("OK", 0) > 0  # some restores succeed
+    assert rep["status_counts"]["fmi2DoStep"].get("OK", 0) > 0
+    # States of each kind were serialized and mutated (AmbController: with and without the
+    # low-pass, before and after its power failure).
+    assert set(rep["case_kinds"]) == STATE_KINDS[model], rep["case_kinds"]
 
 
 def test_mutated_rotor_files_never_crash_hang_or_exhaust_memory(fmu):
@@ -91,11 +108,20 @@ def test_the_fuzzer_reports_a_crash_a_hang_and_a_violation(fmu, kind, expected):
     assert rep["calls"] >= 20
 
 
+def usage_error(*args) -> str:
+    """Runs the fuzzer, which must refuse to start: exit status 2, one line on stderr, no
+    report. Returns that line."""
+    p = subprocess.run([sys.executable, str(SCRIPT), *args], capture_output=True, text=True)
+    assert (p.returncode, p.stdout) == (2, ""), p
+    assert len(p.stderr.strip().splitlines()) == 1, p.stderr
+    return p.stderr
+
+
 def test_a_missing_fmu_is_a_usage_error(tmp_path):
-    p = subprocess.run(
-        [sys.executable, str(SCRIPT), "--fmu", str(tmp_path / "none.fmu")],
-        capture_output=True,
-        text=True,
-    )
-    assert p.returncode == 2
-    assert "does not exist" in p.stderr and "none.fmu" in p.stderr
+    err = usage_error("--fmu", str(tmp_path / "none.fmu"))
+    assert "does not exist" in err and "none.fmu" in err
+
+
+def test_mutate_rotor_on_an_fmu_without_rotor_files_is_a_usage_error(ctrl_fmu):
+    err = usage_error("--fmu", ctrl_fmu, "--mode", "mutate-rotor", "--json")
+    assert "rotor.file" in err and "AmbController.fmu" in err

@@ -8,7 +8,8 @@ writes (RotorDrop.fmu and AmbController.fmu: one library serving two models).
   refused, without reading freed memory.
 - `tests/c/reload_harness.c` loads and unloads the library 1 000 times: resident memory is flat,
   and the library really leaves the process at each dlclose.
-- `nm -D`: the library exports the FMI 2.0 co-simulation functions and nothing else.
+- `nm -D`: the library exports the FMI 2.0 co-simulation functions and the FMI 3.0 functions
+  and nothing else.
 
 The harnesses are compiled with the system C compiler (`cc`) against the FMI 2 headers that ship
 in fmi-sys's crate source (found through `cargo metadata`), into a pytest temporary folder
@@ -291,10 +292,12 @@ def test_reload_1000_times_keeps_resident_memory_flat(compile_c, so, model):
     )
 
 
-def test_library_exports_only_the_fmi2_functions(so):
+def test_library_exports_only_the_fmi_functions(so):
     """Issue 12 item 6: every defined dynamic symbol is one of the 34 FMI 2.0 co-simulation
-    functions (fmi-sys's `callback_log`, Rust symbols, ... must not leak out), and all 34 are
-    functions in the text section."""
+    functions or one of the functions fmi3Functions.h declares (fmi-sys's `callback_log`, Rust
+    symbols, ... must not leak out), and all of them are functions in the text section."""
+    expected = FMI2_CS_FUNCTIONS | c_build.fmi3_function_names()
+    assert len(c_build.fmi3_function_names()) == 75
     nm = shutil.which("nm")
     assert nm, "nm is missing; scripts/ensure_deps.sh installs binutils"
     r = subprocess.run([nm, "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True)
@@ -307,10 +310,10 @@ def test_library_exports_only_the_fmi2_functions(so):
             # (e.g. `ROTORDROP_1.0`); they are no code or data.
             if kind != "A":
                 syms[name.split("@")[0]] = kind
-    stray = sorted(f"{n} ({k})" for n, k in syms.items() if n not in FMI2_CS_FUNCTIONS)
-    missing = sorted(FMI2_CS_FUNCTIONS - syms.keys())
-    not_text = sorted(f"{n} ({syms[n]})" for n in FMI2_CS_FUNCTIONS & syms.keys() if syms[n] != "T")
+    stray = sorted(f"{n} ({k})" for n, k in syms.items() if n not in expected)
+    missing = sorted(expected - syms.keys())
+    not_text = sorted(f"{n} ({syms[n]})" for n in expected & syms.keys() if syms[n] != "T")
     assert not stray and not missing and not not_text, (
-        f"exported besides the FMI 2.0 functions: {stray}; missing: {missing}; not in the text "
-        f"section: {not_text}"
+        f"exported besides the FMI 2.0 and 3.0 functions: {stray}; missing: {missing}; not in "
+        f"the text section: {not_text}"
     )
