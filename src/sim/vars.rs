@@ -754,7 +754,7 @@ pub static STRUCTURAL: &[StructuralSpec] = &[StructuralSpec {
     default: 15,
     min: 2,
     max: crate::rotor::description::MAX_NODES as u64,
-    description: "number of finite-element nodes of the rotor (the length of the rotor.nodes.* arrays); must equal the mesh that rotor.file and mesh.max_element_length give (15 for the default rotor): the model checks it when it is built and names the right value",
+    description: "number of finite-element nodes of the rotor (the length of the rotor.nodes.* arrays); must equal the mesh of rotor.file (its shaft sections refined to the file's mesh.max_element_length: 15 for the default rotor): the model checks it when it is built and names the right value",
 }];
 
 /// RotorDrop's array variables (FMI 3 only), each over the FE nodes.

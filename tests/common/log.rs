@@ -45,13 +45,7 @@ unsafe extern "C" fn record_log(
     format: fmi2String,
     message: *const c_char,
 ) {
-    let s = |p: *const c_char| {
-        if p.is_null() {
-            "<NULL>".to_string()
-        } else {
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        }
-    };
+    let s = |p| unsafe { text(p) };
     let log = unsafe { &*(env as *const Log) };
     let format = s(format);
     let message = if format == "%s" {
@@ -99,5 +93,34 @@ pub fn callbacks_with(logger: Logger, env: *mut c_void) -> fmi2CallbackFunctions
         freeMemory: None,
         stepFinished: None,
         componentEnvironment: env,
+    }
+}
+
+/// The FMI 3 `logMessage` callback (no format string: the message itself), recording into the
+/// [`Log`] passed as `instanceEnvironment`; the format is recorded as "" .
+pub unsafe extern "C" fn record_log3(
+    env: fmi_sys::fmi3::fmi3InstanceEnvironment,
+    status: fmi_sys::fmi3::fmi3Status,
+    category: fmi_sys::fmi3::fmi3String,
+    message: fmi_sys::fmi3::fmi3String,
+) {
+    let log = unsafe { &*(env as *const Log) };
+    log.0.lock().unwrap().push(LogLine {
+        status,
+        category: unsafe { text(category) },
+        format: String::new(),
+        message: unsafe { text(message) },
+    });
+}
+
+/// A C string argument of a logger call as text ("<NULL>" for NULL).
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
+unsafe fn text(p: *const c_char) -> String {
+    if p.is_null() {
+        "<NULL>".to_string()
+    } else {
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
     }
 }

@@ -40,3 +40,18 @@ def ctrl_fmu(fmu) -> str:
 def any_fmu(request, fmu, ctrl_fmu) -> str:
     """Each FMU that fmu-build writes."""
     return fmu if request.param == "RotorDrop" else ctrl_fmu
+
+
+def fmutool_check(fmu_path: str, fmi_version: str) -> str:
+    """fmu-manipulation-toolbox's check of an FMU: asserts it passes against FMI `fmi_version`
+    ("2.0" or "3.0"); returns the report."""
+    import shutil
+    import subprocess
+    import sys
+    exe = shutil.which("fmutool") or str(pathlib.Path(sys.executable).parent / "fmutool")
+    p = subprocess.run([exe, "-input", fmu_path, "-check"], capture_output=True, text=True, timeout=300)
+    text = p.stdout + p.stderr
+    assert p.returncode == 0, text
+    assert f"compliant with FMI-{fmi_version}" in text, text
+    assert "No semantic error" in text and "ERROR" not in text, text
+    return text

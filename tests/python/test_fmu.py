@@ -13,6 +13,8 @@ from fmpy import simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
+from conftest import fmutool_check
+
 
 SHORT = 2e-3  # s: long enough for the drop to start, short enough for a quick test
 
@@ -198,14 +200,7 @@ def test_fmu_works_extracted_under_a_path_with_a_space_and_non_ascii_characters(
 
 
 def test_fmutool_check_passes(any_fmu):
-    exe = shutil.which("fmutool") or str(Path(sys.executable).parent / "fmutool")
-    p = subprocess.run([exe, "-input", any_fmu, "-check"], capture_output=True, text=True, timeout=300)
-    text = p.stdout + p.stderr
-    print(text)
-    assert p.returncode == 0, text
-    assert "compliant with FMI-2.0" in text
-    assert "No semantic error" in text
-    assert "ERROR" not in text
+    print(fmutool_check(any_fmu, "2.0"))
 
 
 def test_fmu_build_adds_binaries_built_elsewhere_under_their_platform(tmp_path):
