@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{a59f84cd-e89c-c53a-f675-6fddf6403a76}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{e0850150-26f8-ff6c-7955-93b3a60217f0}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -282,559 +282,676 @@
       <Real unit="Pa" displayUnit="MPa" min="1e8" max="2e10" start="4.2e9"/>
     </ScalarVariable>
     <!-- index 40 -->
+    <ScalarVariable name="machine.file" valueReference="197" description="machine description (JSON): per retainer bearing its deep-groove ball bearing (Table 2 data), housing and air gap, and defaults for any parameter (e.g. rotor.file, speed.initial); a file name in the FMU&apos;s resources folder or an absolute path. A parameter that is set wins over the file; rb1./rb2. parameters win over the shared ones" causality="parameter" variability="fixed" initial="exact">
+      <String start="machine_paper.json"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="rb1.bearing.clearanceClass" valueReference="171" description="retainer bearing 1 only: its radial clearance class (see bearing.clearanceClass); set, it and rb1.bearing.clearance win over bearing.clearance* and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ClearanceClass" start="1"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="rb1.bearing.clearance" valueReference="172" description="retainer bearing 1 only: diametral clearance when its clearance class is &apos;value&apos; (see bearing.clearance); set, it wins over bearing.clearance and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="rb1.bearing.damping" valueReference="173" description="retainer bearing 1 only: bearing damping Cb on the relative ring velocity (see bearing.damping); set, it wins over bearing.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="250"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="rb1.bearing.f0" valueReference="174" description="retainer bearing 1 only: viscous friction factor f0 of Eq. (15) (see bearing.f0); set, it wins over bearing.f0 and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="rb1.bearing.CT" valueReference="175" description="retainer bearing 1 only: load friction factor C_T of Eq. (16) (see bearing.CT); set, it wins over bearing.CT and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.0003"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="rb1.bearing.density" valueReference="176" description="retainer bearing 1 only: density of the rings and balls (see bearing.density); set, it wins over bearing.density and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1" max="30000" start="7800"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="rb1.bearing.ringShoulderHeight" valueReference="177" description="retainer bearing 1 only: height of the inner ring&apos;s shoulders above the groove bottom (see bearing.ringShoulderHeight); set, it wins over bearing.ringShoulderHeight and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="rb1.bearing.cageMass" valueReference="178" description="retainer bearing 1 only: cage mass (see bearing.cageMass); set, it wins over bearing.cageMass and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="g" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="rb1.support.stiffness" valueReference="179" description="retainer bearing 1 only: housing support stiffness, both directions (see support.stiffness); set, it wins over support.stiffness and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="3e8"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="rb1.support.damping" valueReference="180" description="retainer bearing 1 only: housing support damping, both directions (see support.damping); set, it wins over support.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="5000"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="rb1.housing.mass" valueReference="181" description="retainer bearing 1 only: housing mass, both directions (see housing.mass); set, it wins over housing.mass and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="5"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="rb1.contact.airGap" valueReference="182" description="retainer bearing 1 only: radial air gap between journal and inner ring (see contact.airGap); set, it wins over contact.airGap and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="0.0003"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="rb1.bearing.seals" valueReference="183" description="retainer bearing 1 only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="rb2.bearing.clearanceClass" valueReference="184" description="retainer bearing 2 only: its radial clearance class (see bearing.clearanceClass); set, it and rb2.bearing.clearance win over bearing.clearance* and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ClearanceClass" start="1"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="rb2.bearing.clearance" valueReference="185" description="retainer bearing 2 only: diametral clearance when its clearance class is &apos;value&apos; (see bearing.clearance); set, it wins over bearing.clearance and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="rb2.bearing.damping" valueReference="186" description="retainer bearing 2 only: bearing damping Cb on the relative ring velocity (see bearing.damping); set, it wins over bearing.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="250"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="rb2.bearing.f0" valueReference="187" description="retainer bearing 2 only: viscous friction factor f0 of Eq. (15) (see bearing.f0); set, it wins over bearing.f0 and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="rb2.bearing.CT" valueReference="188" description="retainer bearing 2 only: load friction factor C_T of Eq. (16) (see bearing.CT); set, it wins over bearing.CT and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.0003"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="rb2.bearing.density" valueReference="189" description="retainer bearing 2 only: density of the rings and balls (see bearing.density); set, it wins over bearing.density and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1" max="30000" start="7800"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="rb2.bearing.ringShoulderHeight" valueReference="190" description="retainer bearing 2 only: height of the inner ring&apos;s shoulders above the groove bottom (see bearing.ringShoulderHeight); set, it wins over bearing.ringShoulderHeight and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="rb2.bearing.cageMass" valueReference="191" description="retainer bearing 2 only: cage mass (see bearing.cageMass); set, it wins over bearing.cageMass and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="g" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="rb2.support.stiffness" valueReference="192" description="retainer bearing 2 only: housing support stiffness, both directions (see support.stiffness); set, it wins over support.stiffness and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="3e8"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="rb2.support.damping" valueReference="193" description="retainer bearing 2 only: housing support damping, both directions (see support.damping); set, it wins over support.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="5000"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="rb2.housing.mass" valueReference="194" description="retainer bearing 2 only: housing mass, both directions (see housing.mass); set, it wins over housing.mass and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="5"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="rb2.contact.airGap" valueReference="195" description="retainer bearing 2 only: radial air gap between journal and inner ring (see contact.airGap); set, it wins over contact.airGap and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="0.0003"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="rb2.bearing.seals" valueReference="196" description="retainer bearing 2 only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
     <ScalarVariable name="lubricant.film" valueReference="30" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 68 -->
     <ScalarVariable name="lubricant.viscosity" valueReference="31" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2/s" displayUnit="cSt" min="0" start="2.5e-5"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 69 -->
     <ScalarVariable name="lubricant.density" valueReference="32" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0" start="870"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 70 -->
     <ScalarVariable name="lubricant.pressureViscosity" valueReference="33" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/Pa" min="0" start="2e-8"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 71 -->
     <ScalarVariable name="lubricant.filmLoadFloor" valueReference="109" description="load added to each ball&apos;s dry Hertz load in the film formula, so that W^-0.067 stays finite for unloaded balls" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1e-6" max="10000" start="1"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 72 -->
     <ScalarVariable name="lubricant.filmSpeedRegularisation" valueReference="110" description="entrainment speed over which the film is regularised through zero speed, u_eff = sqrt(u^2 + u_reg^2) - u_reg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-9" max="10" start="0.01"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 73 -->
     <ScalarVariable name="aero.deceleration" valueReference="34" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="0.1"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 74 -->
     <ScalarVariable name="gravity" valueReference="35" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 75 -->
     <ScalarVariable name="metrics.rollingSlip" valueReference="111" description="the inner ring rolls once |rotor surface speed - ring surface speed| is below this fraction of the rotor surface speed (rbK.innerRing.timeToRolling)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 76 -->
     <ScalarVariable name="metrics.whirlEccentricity" valueReference="112" description="the journal&apos;s precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise); a pass closer ends a backward run" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 77 -->
     <ScalarVariable name="metrics.whirlRevolutions" valueReference="113" description="backward run of the journal&apos;s precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward without crossing the centre region)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 78 -->
     <ScalarVariable name="solver.method" valueReference="36" description="time integration method" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 79 -->
     <ScalarVariable name="solver.step" valueReference="37" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="us" min="1e-9" max="1" start="1.5e-5"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 80 -->
     <ScalarVariable name="solver.tolerance" valueReference="38" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="1e-6"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 81 -->
     <ScalarVariable name="solver.maxStepsPerCall" valueReference="165" description="most integration steps one fmi2DoStep may take: a communication step that needs more steps of solver.step is refused before any work (fmi2Error, the instance unchanged); the adaptive method also stops where the budget runs out (fmi2Discard, consistent at the last successful time)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="10000000" start="1000000"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 82 -->
     <ScalarVariable name="rotor.mass" valueReference="39" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 83 -->
     <ScalarVariable name="rotor.Ip" valueReference="40" description="rotor polar moment of inertia (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 84 -->
     <ScalarVariable name="rotor.Id" valueReference="41" description="rotor diametral moment of inertia about the centre of mass (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 85 -->
     <ScalarVariable name="rotor.centerOfMass" valueReference="42" description="axial position of the rotor&apos;s centre of mass from the shaft start (z = 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 86 -->
     <ScalarVariable name="rotor.freeFree.f1" valueReference="43" description="1st free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 87 -->
     <ScalarVariable name="rotor.freeFree.f2" valueReference="44" description="2nd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 88 -->
     <ScalarVariable name="rotor.freeFree.f3" valueReference="45" description="3rd free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 89 -->
     <ScalarVariable name="rotor.freeFree.f4" valueReference="46" description="4th free-free bending frequency (Table 3)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 90 -->
     <ScalarVariable name="rotor.freeFree.f5" valueReference="47" description="5th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 91 -->
     <ScalarVariable name="rotor.freeFree.f6" valueReference="48" description="6th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 92 -->
     <ScalarVariable name="rotor.freeFree.f7" valueReference="49" description="7th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 93 -->
     <ScalarVariable name="rotor.freeFree.f8" valueReference="50" description="8th free-free bending frequency" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 94 -->
     <ScalarVariable name="modes.highestFrequency" valueReference="51" description="natural frequency of the highest retained flexible mode (sets the explicit step limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 95 -->
     <ScalarVariable name="rb1.innerRing.combinedInertia" valueReference="114" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 1 (Eq. 18) as used: from the geometry, or rb1.innerRing.inertia when set" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 96 -->
     <ScalarVariable name="rb2.innerRing.combinedInertia" valueReference="115" description="combined inertia J_bb,c of inner ring, balls and cage of retainer bearing 2 (Eq. 18) as used" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 97 -->
     <ScalarVariable name="rb1.ball.staticLimitLoad" valueReference="116" description="ball load at which the more stressed race of retainer bearing 1 reaches bearing.staticPressureLimit (static safety factor 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 98 -->
     <ScalarVariable name="rb2.ball.staticLimitLoad" valueReference="117" description="ball load at which the more stressed race of retainer bearing 2 reaches bearing.staticPressureLimit (static safety factor 1)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="amb1.Fx" valueReference="52" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
-    </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="amb1.Fy" valueReference="53" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
-    </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="amb2.Fx" valueReference="54" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
-    </ScalarVariable>
-    <!-- index 75 -->
-    <ScalarVariable name="amb2.Fy" valueReference="55" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
-    </ScalarVariable>
-    <!-- index 76 -->
-    <ScalarVariable name="drop" valueReference="56" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 77 -->
-    <ScalarVariable name="rb1.rotor.x" valueReference="57" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 78 -->
-    <ScalarVariable name="rb1.rotor.y" valueReference="58" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 79 -->
-    <ScalarVariable name="rb1.rotor.vx" valueReference="59" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 80 -->
-    <ScalarVariable name="rb1.rotor.vy" valueReference="60" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 81 -->
-    <ScalarVariable name="rb2.rotor.x" valueReference="61" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 82 -->
-    <ScalarVariable name="rb2.rotor.y" valueReference="62" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 83 -->
-    <ScalarVariable name="rb2.rotor.vx" valueReference="63" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 84 -->
-    <ScalarVariable name="rb2.rotor.vy" valueReference="64" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 85 -->
-    <ScalarVariable name="amb1.sensor.x" valueReference="65" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 86 -->
-    <ScalarVariable name="amb1.sensor.y" valueReference="66" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="amb1.sensor.vx" valueReference="67" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 88 -->
-    <ScalarVariable name="amb1.sensor.vy" valueReference="68" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 89 -->
-    <ScalarVariable name="amb2.sensor.x" valueReference="69" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 90 -->
-    <ScalarVariable name="amb2.sensor.y" valueReference="70" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 91 -->
-    <ScalarVariable name="amb2.sensor.vx" valueReference="71" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="amb2.sensor.vy" valueReference="72" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="amb1.rotor.x" valueReference="73" description="rotor displacement along X at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="amb1.rotor.y" valueReference="74" description="rotor displacement along Y at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="amb2.rotor.x" valueReference="75" description="rotor displacement along X at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="amb2.rotor.y" valueReference="76" description="rotor displacement along Y at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="rb1.housing.x" valueReference="77" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
-    <!-- index 98 -->
-    <ScalarVariable name="rb1.housing.y" valueReference="78" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
-    </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="rb2.housing.x" valueReference="79" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.bearing.bore" valueReference="198" description="bore d_i of retainer bearing 1 in use (the machine file&apos;s)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="rb2.housing.y" valueReference="80" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.bearing.C0" valueReference="199" description="static load rating C0 of retainer bearing 1 in use (Table 2, the machine file&apos;s)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="rb1.innerRing.x" valueReference="81" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.bearing.Ktot" valueReference="200" description="total ball stiffness K_tot of retainer bearing 1, Eq. (5), in N/m^1.5" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m^n"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="rb1.innerRing.y" valueReference="82" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.contact.airGapInUse" valueReference="201" description="radial air gap at retainer bearing 1 in use (rb1.contact.airGap, contact.airGap or the machine file)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="rb2.innerRing.x" valueReference="83" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.housing.stiffnessY" valueReference="202" description="vertical support stiffness of the housing of retainer bearing 1 in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="rb2.innerRing.y" valueReference="84" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="um"/>
+    <ScalarVariable name="rb1.housing.massY" valueReference="203" description="vertical housing mass of retainer bearing 1 in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="rb1.innerRing.speed" valueReference="85" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="rb2.bearing.bore" valueReference="204" description="bore d_i of retainer bearing 2 in use (the machine file&apos;s)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="rb2.innerRing.speed" valueReference="86" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="rb2.bearing.C0" valueReference="205" description="static load rating C0 of retainer bearing 2 in use (Table 2, the machine file&apos;s)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="rotor.speed" valueReference="87" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="rb2.bearing.Ktot" valueReference="206" description="total ball stiffness K_tot of retainer bearing 2, Eq. (5), in N/m^1.5" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m^n"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="rotor.angle" valueReference="88" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 109 -->
-    <ScalarVariable name="rb1.contact.force" valueReference="89" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <!-- index 110 -->
-    <ScalarVariable name="rb1.contact.Fx" valueReference="90" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <!-- index 111 -->
-    <ScalarVariable name="rb1.contact.Fy" valueReference="91" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <!-- index 112 -->
-    <ScalarVariable name="rb1.contact.penetration" valueReference="92" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.airGapInUse" valueReference="207" description="radial air gap at retainer bearing 2 in use (rb2.contact.airGap, contact.airGap or the machine file)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="rb2.housing.stiffnessY" valueReference="208" description="vertical support stiffness of the housing of retainer bearing 2 in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="rb2.housing.massY" valueReference="209" description="vertical housing mass of retainer bearing 2 in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="amb1.Fx" valueReference="52" description="AMB1 force on the rotor along X (acts until the drop when amb.mode = forceInputs)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="amb1.Fy" valueReference="53" description="AMB1 force on the rotor along Y (up)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="93" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="amb2.Fx" valueReference="54" description="AMB2 force on the rotor along X" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="rb2.contact.force" valueReference="94" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="amb2.Fy" valueReference="55" description="AMB2 force on the rotor along Y (up)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="rb2.contact.Fx" valueReference="95" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="drop" valueReference="56" description="AMB failure trigger: when true the AMBs fail (latching)" causality="input" variability="discrete">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="rb2.contact.Fy" valueReference="96" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="rb1.rotor.x" valueReference="57" description="rotor displacement along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="rb2.contact.penetration" valueReference="97" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.y" valueReference="58" description="rotor displacement along Y (up) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="98" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.rotor.vx" valueReference="59" description="rotor velocity along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="dropped" valueReference="99" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="rb1.rotor.vy" valueReference="60" description="rotor velocity along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="rb1.ball.maxLoad" valueReference="118" description="largest ball load now (Eq. 4) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="rb2.rotor.x" valueReference="61" description="rotor displacement along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="rb1.ball.peakLoad" valueReference="119" description="largest ball load since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="rb2.rotor.y" valueReference="62" description="rotor displacement along Y (up) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="rb1.race.inner.pressure" valueReference="120" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper&apos;s fits of Eqs. (7) and (10) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="MPa"/>
+    <ScalarVariable name="rb2.rotor.vx" valueReference="63" description="rotor velocity along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="rb1.race.inner.peakPressure" valueReference="121" description="largest Hertz contact pressure at the inner race since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="MPa"/>
+    <ScalarVariable name="rb2.rotor.vy" valueReference="64" description="rotor velocity along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="rb1.race.outer.pressure" valueReference="122" description="largest Hertz contact pressure at the outer race now at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="MPa"/>
+    <ScalarVariable name="amb1.sensor.x" valueReference="65" description="rotor displacement along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="rb1.race.outer.peakPressure" valueReference="123" description="largest Hertz contact pressure at the outer race since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="MPa"/>
+    <ScalarVariable name="amb1.sensor.y" valueReference="66" description="rotor displacement along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="rb1.staticSafety" valueReference="124" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="amb1.sensor.vx" valueReference="67" description="rotor velocity along X at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="rb1.minStaticSafety" valueReference="125" description="smallest static safety factor since the drop (see staticSafety) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="amb1.sensor.vy" valueReference="68" description="rotor velocity along Y at the AMB1 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="rb1.contact.frictionPower" valueReference="126" description="power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="amb2.sensor.x" valueReference="69" description="rotor displacement along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="rb1.contact.frictionEnergy" valueReference="127" description="energy dissipated by the rotor-ring friction since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J" displayUnit="kJ"/>
+    <ScalarVariable name="amb2.sensor.y" valueReference="70" description="rotor displacement along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="rb1.bearing.frictionPower" valueReference="128" description="power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
+    <ScalarVariable name="amb2.sensor.vx" valueReference="71" description="rotor velocity along X at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="rb1.bearing.frictionEnergy" valueReference="129" description="energy dissipated by the bearing friction torque since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="amb2.sensor.vy" valueReference="72" description="rotor velocity along Y at the AMB2 sensor plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="rb1.contact.peakForce" valueReference="130" description="largest rotor-ring normal contact force since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="amb1.rotor.x" valueReference="73" description="rotor displacement along X at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="rb1.contact.peakPenetration" valueReference="131" description="largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="amb1.rotor.y" valueReference="74" description="rotor displacement along Y at the AMB1 actuator plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="rb1.innerRing.slip" valueReference="132" description="slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="amb2.rotor.x" valueReference="75" description="rotor displacement along X at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="rb1.innerRing.timeToRolling" valueReference="133" description="time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s" displayUnit="ms"/>
+    <ScalarVariable name="amb2.rotor.y" valueReference="76" description="rotor displacement along Y at the AMB2 actuator plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="rb1.innerRing.rolling" valueReference="134" description="true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 1" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="rb1.housing.x" valueReference="77" description="displacement of bearing housing 1 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="rb1.whirl.rate" valueReference="135" description="precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Hz"/>
+    <ScalarVariable name="rb1.housing.y" valueReference="78" description="displacement of bearing housing 1 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="rb1.whirl.backwardRevolutions" valueReference="136" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="rb2.housing.x" valueReference="79" description="displacement of bearing housing 2 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="rb1.whirl.contactFraction" valueReference="137" description="fraction of the time since the drop with the journal in contact with the ring at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="rb2.housing.y" valueReference="80" description="displacement of bearing housing 2 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="rb1.whirl.coverage" valueReference="138" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="rb1.innerRing.x" valueReference="81" description="displacement of the inner ring of retainer bearing 1 along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="rb1.orbit.radius" valueReference="139" description="journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb1.innerRing.y" valueReference="82" description="displacement of the inner ring of retainer bearing 1 along Y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="rb1.orbit.max" valueReference="140" description="largest journal orbit radius since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.innerRing.x" valueReference="83" description="displacement of the inner ring of retainer bearing 2 along X" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="rb2.ball.maxLoad" valueReference="141" description="largest ball load now (Eq. 4) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="rb2.innerRing.y" valueReference="84" description="displacement of the inner ring of retainer bearing 2 along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="rb2.ball.peakLoad" valueReference="142" description="largest ball load since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="rb1.innerRing.speed" valueReference="85" description="angular speed of the inner ring of retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="rb2.race.inner.pressure" valueReference="143" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper&apos;s fits of Eqs. (7) and (10) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="MPa"/>
+    <ScalarVariable name="rb2.innerRing.speed" valueReference="86" description="angular speed of the inner ring of retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="rb2.race.inner.peakPressure" valueReference="144" description="largest Hertz contact pressure at the inner race since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="MPa"/>
+    <ScalarVariable name="rotor.speed" valueReference="87" description="rotor angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="rb2.race.outer.pressure" valueReference="145" description="largest Hertz contact pressure at the outer race now at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="MPa"/>
+    <ScalarVariable name="rotor.angle" valueReference="88" description="rotor angle of rotation" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="rb2.race.outer.peakPressure" valueReference="146" description="largest Hertz contact pressure at the outer race since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="MPa"/>
+    <ScalarVariable name="rb1.contact.force" valueReference="89" description="magnitude of the rotor-ring normal contact force at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="rb2.staticSafety" valueReference="147" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="rb1.contact.Fx" valueReference="90" description="contact force (normal and friction) on the rotor along X at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="rb2.minStaticSafety" valueReference="148" description="smallest static safety factor since the drop (see staticSafety) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="rb1.contact.Fy" valueReference="91" description="contact force (normal and friction) on the rotor along Y at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="rb2.contact.frictionPower" valueReference="149" description="power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W" displayUnit="kW"/>
+    <ScalarVariable name="rb1.contact.penetration" valueReference="92" description="rotor-ring penetration at retainer bearing 1 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="rb2.contact.frictionEnergy" valueReference="150" description="energy dissipated by the rotor-ring friction since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J" displayUnit="kJ"/>
+    <ScalarVariable name="rb1.contact.slipVelocity" valueReference="93" description="slip velocity rotor surface minus ring surface at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="rb2.bearing.frictionPower" valueReference="151" description="power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="W"/>
+    <ScalarVariable name="rb2.contact.force" valueReference="94" description="magnitude of the rotor-ring normal contact force at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="rb2.bearing.frictionEnergy" valueReference="152" description="energy dissipated by the bearing friction torque since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="rb2.contact.Fx" valueReference="95" description="contact force (normal and friction) on the rotor along X at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="rb2.contact.peakForce" valueReference="153" description="largest rotor-ring normal contact force since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.Fy" valueReference="96" description="contact force (normal and friction) on the rotor along Y at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="rb2.contact.peakPenetration" valueReference="154" description="largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rb2.contact.penetration" valueReference="97" description="rotor-ring penetration at retainer bearing 2 (negative: gap open)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
     <!-- index 157 -->
+    <ScalarVariable name="rb2.contact.slipVelocity" valueReference="98" description="slip velocity rotor surface minus ring surface at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="dropped" valueReference="99" description="true once the AMBs have failed (latching)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="rb1.ball.maxLoad" valueReference="118" description="largest ball load now (Eq. 4) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="rb1.ball.peakLoad" valueReference="119" description="largest ball load since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="rb1.race.inner.pressure" valueReference="120" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper&apos;s fits of Eqs. (7) and (10) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="rb1.race.inner.peakPressure" valueReference="121" description="largest Hertz contact pressure at the inner race since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="rb1.race.outer.pressure" valueReference="122" description="largest Hertz contact pressure at the outer race now at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="rb1.race.outer.peakPressure" valueReference="123" description="largest Hertz contact pressure at the outer race since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="rb1.staticSafety" valueReference="124" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="rb1.minStaticSafety" valueReference="125" description="smallest static safety factor since the drop (see staticSafety) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="rb1.contact.frictionPower" valueReference="126" description="power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="rb1.contact.frictionEnergy" valueReference="127" description="energy dissipated by the rotor-ring friction since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="rb1.bearing.frictionPower" valueReference="128" description="power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="rb1.bearing.frictionEnergy" valueReference="129" description="energy dissipated by the bearing friction torque since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="rb1.contact.peakForce" valueReference="130" description="largest rotor-ring normal contact force since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="rb1.contact.peakPenetration" valueReference="131" description="largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="rb1.innerRing.slip" valueReference="132" description="slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="rb1.innerRing.timeToRolling" valueReference="133" description="time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s" displayUnit="ms"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="rb1.innerRing.rolling" valueReference="134" description="true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 1" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="rb1.whirl.rate" valueReference="135" description="precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="rb1.whirl.backwardRevolutions" valueReference="136" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="rb1.whirl.contactFraction" valueReference="137" description="fraction of the time since the drop with the journal in contact with the ring at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="rb1.whirl.coverage" valueReference="138" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="rb1.orbit.radius" valueReference="139" description="journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="rb1.orbit.max" valueReference="140" description="largest journal orbit radius since the drop at retainer bearing 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="rb2.ball.maxLoad" valueReference="141" description="largest ball load now (Eq. 4) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="rb2.ball.peakLoad" valueReference="142" description="largest ball load since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="rb2.race.inner.pressure" valueReference="143" description="largest Hertz contact pressure at the inner race now, p_max = 3Q/(2 pi a b), semi-axes a, b by Hamrock and Brewe with the paper&apos;s fits of Eqs. (7) and (10) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="rb2.race.inner.peakPressure" valueReference="144" description="largest Hertz contact pressure at the inner race since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="rb2.race.outer.pressure" valueReference="145" description="largest Hertz contact pressure at the outer race now at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="rb2.race.outer.peakPressure" valueReference="146" description="largest Hertz contact pressure at the outer race since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="rb2.staticSafety" valueReference="147" description="static safety factor now: the ball load at which the more stressed race reaches bearing.staticPressureLimit (ISO 76: 4200 MPa, the pressure that defines C0) over the largest ball load, i.e. (p_limit/p_max)^3; capped at 1000 when unloaded; below 1 the permanent deformation exceeds the 1e-4 of the ball diameter that ISO 76 tolerates at C0 at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="rb2.minStaticSafety" valueReference="148" description="smallest static safety factor since the drop (see staticSafety) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="rb2.contact.frictionPower" valueReference="149" description="power dissipated by the rotor-ring friction now, mu F_r times the slip velocity (Eqs. 23-24) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" displayUnit="kW"/>
+    </ScalarVariable>
+    <!-- index 191 -->
+    <ScalarVariable name="rb2.contact.frictionEnergy" valueReference="150" description="energy dissipated by the rotor-ring friction since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <!-- index 192 -->
+    <ScalarVariable name="rb2.bearing.frictionPower" valueReference="151" description="power dissipated by the bearing friction torque T1+T2+T3 now (Eqs. 14-17) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- index 193 -->
+    <ScalarVariable name="rb2.bearing.frictionEnergy" valueReference="152" description="energy dissipated by the bearing friction torque since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 194 -->
+    <ScalarVariable name="rb2.contact.peakForce" valueReference="153" description="largest rotor-ring normal contact force since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 195 -->
+    <ScalarVariable name="rb2.contact.peakPenetration" valueReference="154" description="largest rotor-ring penetration since the drop (0: never in contact) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="um"/>
+    </ScalarVariable>
+    <!-- index 196 -->
     <ScalarVariable name="rb2.innerRing.slip" valueReference="155" description="slip of the inner-ring surface behind the rotor surface, |W r_r - w r_i| / |W r_r| (1: ring at rest) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 158 -->
+    <!-- index 197 -->
     <ScalarVariable name="rb2.innerRing.timeToRolling" valueReference="156" description="time from the drop until the slip first fell below metrics.rollingSlip; while innerRing.rolling is false, the time since the drop (a lower bound) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="s" displayUnit="ms"/>
     </ScalarVariable>
-    <!-- index 159 -->
+    <!-- index 198 -->
     <ScalarVariable name="rb2.innerRing.rolling" valueReference="157" description="true once the inner ring has rolled (slip below metrics.rollingSlip) since the drop at retainer bearing 2" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 160 -->
+    <!-- index 199 -->
     <ScalarVariable name="rb2.whirl.rate" valueReference="158" description="precession rate of the journal about the inner-ring centre now, positive with the spin at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 161 -->
+    <!-- index 200 -->
     <ScalarVariable name="rb2.whirl.backwardRevolutions" valueReference="159" description="largest backward run of the journal&apos;s precession about the inner-ring centre since the drop, in revolutions: how far its angle fell behind its forward-most value while the journal stayed at least metrics.whirlEccentricity of the gap from the ring centre (a pass closer, a flight across the clearance, starts a new run) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 162 -->
+    <!-- index 201 -->
     <ScalarVariable name="rb2.whirl.contactFraction" valueReference="160" description="fraction of the time since the drop with the journal in contact with the ring at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 163 -->
+    <!-- index 202 -->
     <ScalarVariable name="rb2.whirl.coverage" valueReference="161" description="fraction of the ring&apos;s 12 sectors of 30 deg that the contact point has touched in contact since the drop (1: it stayed in contact over the top of the ring; reported beside the whirl verdict, not part of it) at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 164 -->
+    <!-- index 203 -->
     <ScalarVariable name="rb2.orbit.radius" valueReference="162" description="journal orbit radius now, distance of the rotor at the bearing from the bearing axis at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 165 -->
+    <!-- index 204 -->
     <ScalarVariable name="rb2.orbit.max" valueReference="163" description="largest journal orbit radius since the drop at retainer bearing 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="um"/>
     </ScalarVariable>
-    <!-- index 166 -->
+    <!-- index 205 -->
     <ScalarVariable name="whirl" valueReference="164" description="true once either retainer bearing whirls backward: its whirl.backwardRevolutions (the largest backward run of the journal&apos;s precession about the ring centre) has reached metrics.whirlRevolutions" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
       <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies="76" dependenciesKind="dependent"/>
+      <Unknown index="119" dependencies=""/>
       <Unknown index="120" dependencies=""/>
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
@@ -873,7 +990,7 @@
       <Unknown index="155" dependencies=""/>
       <Unknown index="156" dependencies=""/>
       <Unknown index="157" dependencies=""/>
-      <Unknown index="158" dependencies=""/>
+      <Unknown index="158" dependencies="115" dependenciesKind="dependent"/>
       <Unknown index="159" dependencies=""/>
       <Unknown index="160" dependencies=""/>
       <Unknown index="161" dependencies=""/>
@@ -882,30 +999,47 @@
       <Unknown index="164" dependencies=""/>
       <Unknown index="165" dependencies=""/>
       <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
@@ -935,11 +1069,6 @@
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
       <Unknown index="116"/>
       <Unknown index="117"/>
       <Unknown index="118"/>
@@ -991,6 +1120,45 @@
       <Unknown index="164"/>
       <Unknown index="165"/>
       <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

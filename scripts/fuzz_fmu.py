@@ -1391,6 +1391,7 @@ def state_layout(blob: bytes) -> tuple[list[tuple[int, str]], list[tuple[int, st
                 pos += n
             else:
                 pos += 4 if tag == 1 else 1
+            pos += 1  # format 4: whether the parameter was set
         pos += 1
         f64_array("calculated")
         # format 3: the structural parameters (u64 each) before the model state

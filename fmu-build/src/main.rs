@@ -266,17 +266,14 @@ fn package(
         z.file(entry, data, true);
     }
     z.dir("resources/");
-    let mut files: Vec<PathBuf> = match kind
-        .resource_folder
-        .map(|f| std::fs::read_dir(root.join(f)))
-    {
-        Some(Ok(rd)) => rd
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.is_file())
-            .collect(),
-        Some(Err(e)) => return Err(format!("{}: {e}", kind.resource_folder.unwrap_or(""))),
-        None => Vec::new(),
-    };
+    let mut files: Vec<PathBuf> = Vec::new();
+    for folder in kind.resource_folders {
+        let rd = std::fs::read_dir(root.join(folder)).map_err(|e| format!("{folder}: {e}"))?;
+        files.extend(
+            rd.filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.is_file()),
+        );
+    }
     files.sort();
     for f in &files {
         let name = f

@@ -8,7 +8,7 @@
 //! magic "RDFMUST\0" | format version u32 LE | payload length u64 LE | payload
 //! payload: GUID string | mode u8 | start f64 | stop opt f64 | tolerance opt f64 |
 //!          last successful time f64 | terminated u8 | last step status u32 |
-//!          inputs [f64] | parameters [tagged value] | calculated opt [f64] |
+//!          inputs [f64] | parameters [tagged value, set u8] | calculated opt [f64] |
 //!          structural [u64] | model opt [f64]
 //! ```
 //! with strings and arrays prefixed by their u32 length, all little-endian. Deserialization
@@ -27,8 +27,9 @@ use crate::sim::vars::{ParamValues, Value};
 const HEADER_MAGIC: &[u8; 8] = b"RDFMUST\0";
 /// Version of the serialized format; bump on any layout change. 2: the simulation state ends
 /// with the drop-severity metrics (`Severity::save`). 3: the FMU's GUID or FMI 3 token, and
-/// the structural parameters after the calculated ones.
-pub const FORMAT_VERSION: u32 = 3;
+/// the structural parameters after the calculated ones. 4: after each parameter, whether it was
+/// set (the machine file's values give way to set parameters only).
+pub const FORMAT_VERSION: u32 = 4;
 const HEADER_LEN: usize = 8 + 4 + 8;
 
 /// A copy of an instance's values.
@@ -80,6 +81,7 @@ impl FmuState {
                     p.string(s)
                 }
             }
+            p.u8(v.params.is_set_index(i) as u8);
         }
         p.opt_f64s(v.calculated.as_deref());
         p.u32(v.structural.len() as u32);
@@ -196,6 +198,12 @@ impl FmuState {
                     t => return Err(format!("unknown value tag {t}")),
                 };
                 params.set_index(i, value).map_err(|e| e.0)?;
+                let set = match r.u8()? {
+                    0 => false,
+                    1 => true,
+                    x => return Err(format!("parameter {i}: set flag {x} is not 0 or 1")),
+                };
+                params.mark_set(i, set);
             }
             v.params = params;
             v.calculated = r.opt_f64s()?;

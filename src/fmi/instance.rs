@@ -315,8 +315,8 @@ impl Instance {
                 Category::StatusWarning,
                 &format!(
                     "{call}: {w}: no resources folder{}",
-                    if kind.resource_folder.is_some() {
-                        "; rotor.file must be a built-in rotor name or an absolute path"
+                    if !kind.resource_folders.is_empty() {
+                        "; rotor.file and machine.file must be built-in names or absolute paths"
                     } else {
                         ""
                     }

@@ -109,9 +109,9 @@ pub struct ModelKind {
     /// The committed copy of its modelDescription.xml, from the workspace root (a test checks it
     /// equals the generated one).
     pub description_file: &'static str,
-    /// The resource files the FMU ships, from the workspace root (fmu-build): a folder whose
-    /// files go into `resources/`, if any.
-    pub resource_folder: Option<&'static str>,
+    /// The resource files the FMU ships, from the workspace root (fmu-build): folders whose
+    /// files go into `resources/` (flat).
+    pub resource_folders: &'static [&'static str],
     /// The variable table ([`model_statics`]).
     pub variables: fn() -> &'static [Variable],
     pub by_value_reference: fn(u32) -> Option<&'static Variable>,

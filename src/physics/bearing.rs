@@ -115,8 +115,10 @@ pub struct BallBearingSpec {
     pub diametral_clearance: f64,
     /// Bearing damping coefficient C_b [N s/m] on the relative ring velocity, Table 2.
     pub damping: f64,
-    /// Race conformity R_r [-] (groove radius = R_r·d), Table 2; must exceed 0.5.
+    /// Inner-race conformity R_r [-] (groove radius = R_r·d), Table 2; must exceed 0.5.
     pub conformity: f64,
+    /// Outer-race conformity [-] (Table 2 gives one value for both races); must exceed 0.5.
+    pub outer_conformity: f64,
     /// Young's modulus E of rings and balls [Pa], Table 2, Eq. (8).
     pub youngs_modulus: f64,
     /// Poisson's ratio ν of rings and balls [-], Table 2, Eq. (8).
@@ -183,6 +185,7 @@ impl BallBearingSpec {
             diametral_clearance: 15e-6,
             damping: 250.0,
             conformity: 0.52,
+            outer_conformity: 0.52,
             youngs_modulus: 207e9,
             poisson_ratio: 0.3,
             density: 7800.0,
@@ -273,14 +276,18 @@ impl BallBearingSpec {
                 reason: "the inner-ring shoulder must stay below the pitch circle (shoulder_height < ball_radius)",
             });
         }
-        let rr = check::finite("BallBearingSpec.conformity", self.conformity)?;
-        if rr <= 0.5 {
-            return Err(PhysicsError::Inconsistent {
-                field: "BallBearingSpec.conformity",
-                value: rr,
-                reason:
-                    "must exceed 0.5 (the groove radius R_r·d must be larger than the ball radius)",
-            });
+        for (field, value) in [
+            ("BallBearingSpec.conformity", self.conformity),
+            ("BallBearingSpec.outer_conformity", self.outer_conformity),
+        ] {
+            let rr = check::finite(field, value)?;
+            if rr <= 0.5 {
+                return Err(PhysicsError::Inconsistent {
+                    field,
+                    value: rr,
+                    reason: "must exceed 0.5 (the groove radius R_r·d must be larger than the ball radius)",
+                });
+            }
         }
         if self.seals > 2 {
             return Err(PhysicsError::OutOfRange {
@@ -705,9 +712,18 @@ impl BallBearing {
         let nu = spec.poisson_ratio;
         // Eq. (8) with identical materials: 1/E′ = (1 − ν²)/E.
         let effective_modulus = spec.youngs_modulus / (1.0 - nu * nu);
-        let r_by = -spec.conformity * d;
-        let inner = RaceContact::new(r, 0.5 * dm - r - 0.25 * cd, r_by, effective_modulus);
-        let outer = RaceContact::new(r, -(0.5 * dm + r + 0.25 * cd), r_by, effective_modulus);
+        let inner = RaceContact::new(
+            r,
+            0.5 * dm - r - 0.25 * cd,
+            -spec.conformity * d,
+            effective_modulus,
+        );
+        let outer = RaceContact::new(
+            r,
+            -(0.5 * dm + r + 0.25 * cd),
+            -spec.outer_conformity * d,
+            effective_modulus,
+        );
         // Eq. (5).
         let stiffness =
             (inner.stiffness.powf(-2.0 / 3.0) + outer.stiffness.powf(-2.0 / 3.0)).powf(-1.5);
@@ -1044,19 +1060,31 @@ impl BallBearing {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn dry(spec: &BallBearingSpec) -> BallBearing {
+    pub(crate) fn dry(spec: &BallBearingSpec) -> BallBearing {
         BallBearing::new(spec, &Lubricant::default(), false).unwrap()
     }
 
     /// Independent evaluation of Eqs. (5)–(10) for a ball r on pitch d_m with clearance c_d,
     /// conformity 0.52, E = 207 GPa, ν = 0.3, written out term by term.
     fn hand_k_tot(dm: f64, r: f64, cd: f64) -> f64 {
-        let e_prime = 207e9 / (1.0 - 0.3 * 0.3); // Eq. (8): 227.47 GPa
-        let groove = -0.52 * 2.0 * r; // r_by
-        let race = |r_bx: f64| {
+        hand_k_tot_of(dm, r, cd, 207e9, 0.3, [0.52, 0.52])
+    }
+
+    /// As [`hand_k_tot`] for any modulus, Poisson ratio and (inner, outer) conformity.
+    pub(crate) fn hand_k_tot_of(
+        dm: f64,
+        r: f64,
+        cd: f64,
+        e: f64,
+        nu: f64,
+        conformity: [f64; 2],
+    ) -> f64 {
+        let e_prime = e / (1.0 - nu * nu); // Eq. (8): 227.47 GPa for the paper's steel
+        let race = |r_bx: f64, rr: f64| {
+            let groove = -rr * 2.0 * r; // r_by
             let rx = 1.0 / (1.0 / r + 1.0 / r_bx);
             let ry = 1.0 / (1.0 / r + 1.0 / groove);
             let rsum = 1.0 / (1.0 / rx + 1.0 / ry);
@@ -1065,8 +1093,8 @@ mod tests {
             let zeta = 1.5277 + 0.6023 * (ry / rx).ln();
             std::f64::consts::PI * k * e_prime * (rsum * xi / (4.5 * zeta * zeta * zeta)).sqrt()
         };
-        let kin = race(dm / 2.0 - r - cd / 4.0);
-        let kout = race(-(dm / 2.0 + r + cd / 4.0));
+        let kin = race(dm / 2.0 - r - cd / 4.0, conformity[0]);
+        let kout = race(-(dm / 2.0 + r + cd / 4.0), conformity[1]);
         (kin.powf(-2.0 / 3.0) + kout.powf(-2.0 / 3.0)).powf(-1.5)
     }
 
@@ -1116,7 +1144,7 @@ mod tests {
     }
 
     /// Displacement (0, −y) of the ring giving a force +F on it, by bisection.
-    fn solve_for_load(b: &BallBearing, f_target: f64, cage: f64) -> BearingForce {
+    pub(crate) fn solve_for_load(b: &BallBearing, f_target: f64, cage: f64) -> BearingForce {
         let (mut lo, mut hi) = (0.0, 1e-3);
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);

@@ -204,53 +204,12 @@ impl RotorDescription {
     /// Only a regular file of at most [`MAX_FILE_BYTES`] is read (not a device, FIFO or
     /// directory), and never more than that however the file changes while it is read.
     pub fn from_file(path: &std::path::Path) -> Result<Self, RotorError> {
-        use std::io::Read;
-        let io = |e: std::io::Error| {
-            RotorError::Io(format!("cannot read rotor file '{}': {e}", path.display()))
-        };
-        // Opened without blocking (a FIFO swapped in for the file would block an open for
-        // ever), then checked on the open handle, so the file checked is the file read.
-        let mut options = std::fs::OpenOptions::new();
-        options.read(true);
-        #[cfg(target_os = "linux")]
-        {
-            use std::os::unix::fs::OpenOptionsExt;
-            const O_NONBLOCK: i32 = 0o4000; // Linux, x86-64 and AArch64
-            options.custom_flags(O_NONBLOCK);
-        }
-        let file = options.open(path).map_err(io)?;
-        let meta = file.metadata().map_err(io)?;
-        if !meta.is_file() {
-            return Err(RotorError::Io(format!(
-                "rotor file '{}' is not a regular file",
-                path.display()
-            )));
-        }
-        let too_large = |n: u64| {
-            RotorError::Io(format!(
-                "rotor file '{}' has {n} bytes or more, above the limit of {MAX_FILE_BYTES} bytes",
-                path.display()
-            ))
-        };
-        if meta.len() > MAX_FILE_BYTES {
-            return Err(too_large(meta.len()));
-        }
-        let mut text = String::new();
-        file.take(MAX_FILE_BYTES + 1)
-            .read_to_string(&mut text)
-            .map_err(io)?;
-        if text.len() as u64 > MAX_FILE_BYTES {
-            return Err(too_large(text.len() as u64));
-        }
-        Self::from_json_str(&text)
+        Self::from_json_str(&read_limited(path, "rotor file")?)
     }
 
     /// Parses and validates a rotor description from JSON text.
     pub fn from_json_str(text: &str) -> Result<Self, RotorError> {
-        let value: Value = serde_json::from_str(text).map_err(|e| {
-            RotorError::Syntax(format!("line {}, column {}: {e}", e.line(), e.column()))
-        })?;
-        Self::from_json(&value)
+        Self::from_json(&parse_json(text)?)
     }
 
     /// Validates a parsed JSON value.
@@ -531,16 +490,66 @@ impl RotorDescription {
     }
 }
 
+/// The text of the description file `path` (`what` names it in errors): only a regular file of
+/// at most [`MAX_FILE_BYTES`] is read (not a device, FIFO or directory), and never more than that
+/// however the file changes while it is read. Rotor and machine files alike.
+pub(crate) fn read_limited(path: &std::path::Path, what: &str) -> Result<String, RotorError> {
+    use std::io::Read;
+    let io =
+        |e: std::io::Error| RotorError::Io(format!("cannot read {what} '{}': {e}", path.display()));
+    // Opened without blocking (a FIFO swapped in for the file would block an open for
+    // ever), then checked on the open handle, so the file checked is the file read.
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(target_os = "linux")]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        const O_NONBLOCK: i32 = 0o4000; // Linux, x86-64 and AArch64
+        options.custom_flags(O_NONBLOCK);
+    }
+    let file = options.open(path).map_err(io)?;
+    let meta = file.metadata().map_err(io)?;
+    if !meta.is_file() {
+        return Err(RotorError::Io(format!(
+            "{what} '{}' is not a regular file",
+            path.display()
+        )));
+    }
+    let too_large = |n: u64| {
+        RotorError::Io(format!(
+            "{what} '{}' has {n} bytes or more, above the limit of {MAX_FILE_BYTES} bytes",
+            path.display()
+        ))
+    };
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(too_large(meta.len()));
+    }
+    let mut text = String::new();
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_string(&mut text)
+        .map_err(io)?;
+    if text.len() as u64 > MAX_FILE_BYTES {
+        return Err(too_large(text.len() as u64));
+    }
+    Ok(text)
+}
+
+/// JSON text parsed, a syntax error with its line and column.
+pub(crate) fn parse_json(text: &str) -> Result<Value, RotorError> {
+    serde_json::from_str(text)
+        .map_err(|e| RotorError::Syntax(format!("line {}, column {}: {e}", e.line(), e.column())))
+}
+
 /// A JSON object being read: remembers its path and which keys were used, so that an unknown key
 /// is reported by [`Obj::finish`].
-struct Obj<'a> {
+pub(crate) struct Obj<'a> {
     path: String,
     map: &'a Map<String, Value>,
     used: Vec<&'a str>,
 }
 
 impl<'a> Obj<'a> {
-    fn new(value: &'a Value, path: &str) -> Result<Self, RotorError> {
+    pub(crate) fn new(value: &'a Value, path: &str) -> Result<Self, RotorError> {
         match value {
             Value::Object(map) => Ok(Self {
                 path: path.to_string(),
@@ -558,7 +567,7 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn key(&self, key: &str) -> String {
+    pub(crate) fn key(&self, key: &str) -> String {
         if self.path.is_empty() {
             key.to_string()
         } else {
@@ -566,25 +575,25 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn invalid(&self, key: &str, reason: &str) -> RotorError {
+    pub(crate) fn invalid(&self, key: &str, reason: &str) -> RotorError {
         RotorError::Invalid {
             key: self.key(key),
             reason: reason.to_string(),
         }
     }
 
-    fn get(&mut self, key: &str) -> Option<&'a Value> {
+    pub(crate) fn get(&mut self, key: &str) -> Option<&'a Value> {
         let (k, v) = self.map.get_key_value(key)?;
         self.used.push(k.as_str());
         Some(v)
     }
 
-    fn required(&mut self, key: &str) -> Result<&'a Value, RotorError> {
+    pub(crate) fn required(&mut self, key: &str) -> Result<&'a Value, RotorError> {
         self.get(key)
             .ok_or_else(|| RotorError::missing(&self.key(key)))
     }
 
-    fn opt_number(&mut self, key: &str) -> Result<Option<f64>, RotorError> {
+    pub(crate) fn opt_number(&mut self, key: &str) -> Result<Option<f64>, RotorError> {
         match self.get(key) {
             None => Ok(None),
             Some(Value::Number(n)) => {
@@ -599,13 +608,13 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn number(&mut self, key: &str) -> Result<f64, RotorError> {
+    pub(crate) fn number(&mut self, key: &str) -> Result<f64, RotorError> {
         self.required(key)?;
         self.opt_number(key)?
             .ok_or_else(|| RotorError::missing(&self.key(key)))
     }
 
-    fn positive(&mut self, key: &str) -> Result<f64, RotorError> {
+    pub(crate) fn positive(&mut self, key: &str) -> Result<f64, RotorError> {
         let x = self.number(key)?;
         if x > 0.0 {
             Ok(x)
@@ -615,7 +624,7 @@ impl<'a> Obj<'a> {
     }
 
     /// A number in `[min, max]`; the error names both bounds.
-    fn bounded(&mut self, key: &str, min: f64, max: f64) -> Result<f64, RotorError> {
+    pub(crate) fn bounded(&mut self, key: &str, min: f64, max: f64) -> Result<f64, RotorError> {
         let x = self.number(key)?;
         if (min..=max).contains(&x) {
             Ok(x)
@@ -625,13 +634,16 @@ impl<'a> Obj<'a> {
     }
 
     /// An array of at most [`MAX_NODES`] elements (each adds at least one mesh node).
-    fn counted_array(&mut self, key: &str) -> Result<&'a Vec<Value>, RotorError> {
+    pub(crate) fn counted_array(&mut self, key: &str) -> Result<&'a Vec<Value>, RotorError> {
         self.required(key)?;
         self.opt_counted_array(key)?
             .ok_or_else(|| RotorError::missing(&self.key(key)))
     }
 
-    fn opt_counted_array(&mut self, key: &str) -> Result<Option<&'a Vec<Value>>, RotorError> {
+    pub(crate) fn opt_counted_array(
+        &mut self,
+        key: &str,
+    ) -> Result<Option<&'a Vec<Value>>, RotorError> {
         let arr = self.opt_array(key)?;
         if let Some(a) = arr {
             if a.len() > MAX_NODES {
@@ -647,7 +659,7 @@ impl<'a> Obj<'a> {
         Ok(arr)
     }
 
-    fn non_negative(&mut self, key: &str) -> Result<f64, RotorError> {
+    pub(crate) fn non_negative(&mut self, key: &str) -> Result<f64, RotorError> {
         let x = self.number(key)?;
         if x >= 0.0 {
             Ok(x)
@@ -656,7 +668,7 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn opt_string(&mut self, key: &str) -> Result<Option<String>, RotorError> {
+    pub(crate) fn opt_string(&mut self, key: &str) -> Result<Option<String>, RotorError> {
         match self.get(key) {
             None => Ok(None),
             Some(Value::String(s)) => Ok(Some(s.clone())),
@@ -664,13 +676,13 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn string(&mut self, key: &str) -> Result<String, RotorError> {
+    pub(crate) fn string(&mut self, key: &str) -> Result<String, RotorError> {
         self.required(key)?;
         self.opt_string(key)?
             .ok_or_else(|| RotorError::missing(&self.key(key)))
     }
 
-    fn opt_array(&mut self, key: &str) -> Result<Option<&'a Vec<Value>>, RotorError> {
+    pub(crate) fn opt_array(&mut self, key: &str) -> Result<Option<&'a Vec<Value>>, RotorError> {
         match self.get(key) {
             None => Ok(None),
             Some(Value::Array(a)) => Ok(Some(a)),
@@ -678,7 +690,7 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn opt_object(&mut self, key: &str) -> Result<Option<Obj<'a>>, RotorError> {
+    pub(crate) fn opt_object(&mut self, key: &str) -> Result<Option<Obj<'a>>, RotorError> {
         let path = self.key(key);
         match self.get(key) {
             None => Ok(None),
@@ -686,14 +698,14 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn object(&mut self, key: &str) -> Result<Obj<'a>, RotorError> {
+    pub(crate) fn object(&mut self, key: &str) -> Result<Obj<'a>, RotorError> {
         self.required(key)?;
         self.opt_object(key)?
             .ok_or_else(|| RotorError::missing(&self.key(key)))
     }
 
     /// Errors on the first key that was never read.
-    fn finish(&self) -> Result<(), RotorError> {
+    pub(crate) fn finish(&self) -> Result<(), RotorError> {
         match self.map.keys().find(|k| !self.used.contains(&k.as_str())) {
             Some(k) => Err(RotorError::UnknownKey(self.key(k))),
             None => Ok(()),

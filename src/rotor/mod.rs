@@ -64,3 +64,12 @@ pub const DEFAULT_ROTOR_JSON: &str = include_str!("../../resources/rotors/rotor_
 
 /// The §3.2.2 variant with one more sleeve (first free–free frequency 197.0 Hz in the paper).
 pub const VARIANT_197HZ_ROTOR_JSON: &str = include_str!("../../resources/rotors/rotor_197hz.json");
+/// The example test rig's rotor (resources/machines/machine_testrig.json).
+pub const TESTRIG_ROTOR_JSON: &str = include_str!("../../resources/rotors/rotor_testrig.json");
+
+/// The built-in rotor files by name (found without a resources folder).
+pub const BUILT_IN: &[(&str, &str)] = &[
+    ("rotor_default.json", DEFAULT_ROTOR_JSON),
+    ("rotor_197hz.json", VARIANT_197HZ_ROTOR_JSON),
+    ("rotor_testrig.json", TESTRIG_ROTOR_JSON),
+];

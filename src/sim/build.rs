@@ -4,19 +4,23 @@
 
 use std::path::{Path, PathBuf};
 
+use super::machine::{BearingSetup, Machine};
 use super::metrics::MetricSettings;
 use super::model::{rb, DropModel, RetainerBearing};
 use super::vars::{ParamValues, CALCULATED};
 use super::SimError;
 use crate::integrate::{rk4_stability_limit, DopriSettings, DormandPrince, Integrator, Rk4};
 use crate::physics::aero::AeroTorque;
-use crate::physics::bearing::{BallBearing, BallBearingSpec, ClearanceClass, Lubricant};
+use crate::physics::bearing::{BallBearing, Lubricant};
 use crate::physics::contact::{ContactDamping, ContactSpec, RingContact};
 use crate::physics::friction::FrictionModel;
 use crate::rotor::{self, ModalRotor, PlaneModes, RotorDescription, RotorModel};
 
 /// Everything [`super::Simulation::new`] needs.
 pub struct Built {
+    /// The parameters the model was built from: the caller's, with the machine file's
+    /// defaults for those not set.
+    pub params: ParamValues,
     pub model: DropModel,
     pub integrator: Integrator,
     pub initial_state: Vec<f64>,
@@ -28,17 +32,19 @@ fn model_err(e: impl std::fmt::Display) -> SimError {
     SimError::Model(e.to_string())
 }
 
-/// Reads the rotor named by `rotor.file`: an absolute path, a name in `resource_dir`, or (without
-/// a resources folder) one of the built-in rotor files by name.
-pub fn load_rotor(
-    params: &ParamValues,
+/// The text of the description file named `name` by parameter `param`: an absolute path
+/// (read with `read`), a name in `resource_dir` (which it may not leave), or, when it is not
+/// there, one of the built-in files by name.
+pub fn resource_text(
+    param: &str,
+    name: &str,
     resource_dir: Option<&Path>,
-) -> Result<RotorDescription, SimError> {
-    let name = params.string("rotor.file");
+    built_in: &[(&str, &'static str)],
+    read: impl Fn(&Path) -> Result<String, SimError>,
+) -> Result<String, SimError> {
     let path = PathBuf::from(name);
-    let rotor_err = |e: rotor::RotorError| SimError::Rotor(format!("'{name}': {e}"));
     if path.is_absolute() {
-        return RotorDescription::from_file(&path).map_err(rotor_err);
+        return read(&path);
     }
     // A relative name stays inside the resources folder: no `..`, and (through symlinks) not
     // resolving to a file outside it.
@@ -49,39 +55,56 @@ pub fn load_rotor(
         )
     }) {
         return Err(SimError::Rotor(format!(
-            "rotor.file '{name}' leaves the resources folder: a relative name may not contain '..' (give an absolute path for a file elsewhere)"
+            "{param} '{name}' leaves the resources folder: a relative name may not contain '..' (give an absolute path for a file elsewhere)"
         )));
     }
     if let Some(dir) = resource_dir {
         let p = dir.join(&path);
         if p.exists() {
             // The file checked is the file read: the canonical path.
-            let canonical = match (p.canonicalize(), dir.canonicalize()) {
-                (Ok(f), Ok(d)) if f.starts_with(&d) => f,
-                _ => {
-                    return Err(SimError::Rotor(format!(
-                        "rotor.file '{name}' resolves to a file outside the resources folder '{}'",
-                        dir.display()
-                    )))
-                }
+            return match (p.canonicalize(), dir.canonicalize()) {
+                (Ok(f), Ok(d)) if f.starts_with(&d) => read(&f),
+                _ => Err(SimError::Rotor(format!(
+                    "{param} '{name}' resolves to a file outside the resources folder '{}'",
+                    dir.display()
+                ))),
             };
-            return RotorDescription::from_file(&canonical).map_err(rotor_err);
         }
     }
-    match name {
-        "rotor_default.json" => {
-            RotorDescription::from_json_str(rotor::DEFAULT_ROTOR_JSON).map_err(rotor_err)
-        }
-        "rotor_197hz.json" => {
-            RotorDescription::from_json_str(rotor::VARIANT_197HZ_ROTOR_JSON).map_err(rotor_err)
-        }
-        _ => Err(SimError::Rotor(match resource_dir {
-            Some(d) => format!("rotor file '{name}' not found in '{}'", d.display()),
+    match built_in.iter().find(|(n, _)| *n == name) {
+        Some((_, text)) => Ok(text.to_string()),
+        None => Err(SimError::Rotor(match resource_dir {
+            Some(d) => format!("{param}: file '{name}' not found in '{}'", d.display()),
             None => format!(
-                "rotor file '{name}' not found (no resources folder; give an absolute path)"
+                "{param}: file '{name}' not found (no resources folder; give an absolute path)"
             ),
         })),
     }
+}
+
+/// Reads the rotor named by `rotor.file`: an absolute path, a name in `resource_dir`, or (without
+/// a resources folder) one of the built-in rotor files by name.
+pub fn load_rotor(
+    params: &ParamValues,
+    resource_dir: Option<&Path>,
+) -> Result<RotorDescription, SimError> {
+    let name = params.string("rotor.file");
+    let rotor_err = |e: rotor::RotorError| SimError::Rotor(format!("'{name}': {e}"));
+    let text = resource_text("rotor.file", name, resource_dir, rotor::BUILT_IN, |p| {
+        crate::rotor::description::read_limited(p, "rotor file").map_err(rotor_err)
+    })?;
+    RotorDescription::from_json_str(&text).map_err(rotor_err)
+}
+
+/// The machine named by `machine.file` and the parameters with its defaults for those not set
+/// (what the model is built from).
+pub fn machine_and_params(
+    params: &ParamValues,
+    resource_dir: Option<&Path>,
+) -> Result<(Machine, ParamValues), SimError> {
+    let machine = Machine::load(params, resource_dir)?;
+    let effective = machine.apply_defaults(params)?;
+    Ok((machine, effective))
 }
 
 /// `solver.maxStepsPerCall`, checked.
@@ -111,6 +134,7 @@ fn calculated(
     modes: &PlaneModes,
     kept: &ModalRotor,
     bearings: &[BallBearing; 2],
+    setups: &[BearingSetup; 2],
 ) -> Vec<f64> {
     let mp = model.mass_properties;
     let f = modes.bending_frequencies_hz();
@@ -130,6 +154,16 @@ fn calculated(
             .iter()
             .map(BallBearing::ball_load_at_pressure_limit),
     );
+    for (b, s) in bearings.iter().zip(setups) {
+        v.extend([
+            s.spec.inner_diameter,
+            s.spec.static_load_rating,
+            b.stiffness(),
+            s.air_gap,
+            s.housing.stiffness[1],
+            s.housing.mass[1],
+        ]);
+    }
     debug_assert_eq!(v.len(), CALCULATED.len());
     v
 }
@@ -139,12 +173,16 @@ pub fn calculated_parameters(
     params: &ParamValues,
     resource_dir: Option<&Path>,
 ) -> Result<Vec<f64>, SimError> {
+    let (machine, params) = machine_and_params(params, resource_dir)?;
+    let params = &params;
     let desc = load_rotor(params, resource_dir)?;
+    let setups = machine.resolve(params, &desc)?;
     let model = RotorModel::new(&desc, 1).map_err(|e| SimError::Rotor(e.to_string()))?;
     let modes = PlaneModes::solve(&model).map_err(|e| SimError::Rotor(e.to_string()))?;
     let kept = ModalRotor::new(&model, &modes, flexible_count(params)?)
         .map_err(|e| SimError::Model(e.to_string()))?;
-    Ok(calculated(&model, &modes, &kept, &ball_bearings(params)?))
+    let bearings = ball_bearings(params, &setups)?;
+    Ok(calculated(&model, &modes, &kept, &bearings, &setups))
 }
 
 /// The lubricant of both retainer bearings from the parameters.
@@ -197,59 +235,40 @@ const BEARING_FIELD_PARAMETERS: &[(&str, &str)] = &[
     ),
 ];
 
-/// Both retainer bearings (RB1, RB2 of Table 2) with the parameters' data.
-fn ball_bearings(params: &ParamValues) -> Result<[BallBearing; 2], SimError> {
+/// Both retainer bearings from their resolved machine data (with the lubricant and the inner
+/// rings' inertia overrides of the parameters).
+fn ball_bearings(
+    params: &ParamValues,
+    setups: &[BearingSetup; 2],
+) -> Result<[BallBearing; 2], SimError> {
     let lub = lubricant(params);
     let film = params.boolean("lubricant.film");
-    let make = |base: BallBearingSpec, inertia: &str| -> Result<BallBearing, SimError> {
-        let mut spec = bearing_spec(params, base)?;
+    let make = |k: usize| -> Result<BallBearing, SimError> {
+        let mut spec = setups[k].spec;
+        let inertia = ["rb1.innerRing.inertia", "rb2.innerRing.inertia"][k];
         let j = params.real(inertia);
         spec.inertia_override = (j > 0.0).then_some(j);
         BallBearing::new(&spec, &lub, film).map_err(|e| {
             let param = BEARING_FIELD_PARAMETERS
                 .iter()
                 .find(|(field, _)| *field == e.field())
-                .map_or(String::new(), |(_, p)| format!("parameter '{p}': "));
-            SimError::Model(format!("{param}{e} (retainer bearing {})", &inertia[..3]))
+                .map_or(String::new(), |(_, p)| {
+                    format!(
+                        "parameter '{p}' (or its rb{} variant, or the machine file): ",
+                        k + 1
+                    )
+                });
+            SimError::Model(format!("{param}{e} (retainer bearing {})", k + 1))
         })
     };
-    Ok([
-        make(BallBearingSpec::rb1(), "rb1.innerRing.inertia")?,
-        make(BallBearingSpec::rb2(), "rb2.innerRing.inertia")?,
-    ])
-}
-
-/// Bearing specification `base` with the parameters' clearance, damping and friction data.
-fn bearing_spec(params: &ParamValues, base: BallBearingSpec) -> Result<BallBearingSpec, SimError> {
-    let mut s = base;
-    s.diametral_clearance = match params.item("bearing.clearanceClass") {
-        "value" => params.real("bearing.clearance"),
-        class => {
-            let c = match class {
-                "zero" => ClearanceClass::Zero,
-                "C2" => ClearanceClass::C2,
-                "normal" => ClearanceClass::Normal,
-                _ => ClearanceClass::C3,
-            };
-            c.diametral_clearance(s.inner_diameter).map_err(model_err)?
-        }
-    };
-    s.damping = params.real("bearing.damping");
-    s.f0 = params.real("bearing.f0");
-    s.c_t = params.real("bearing.CT");
-    s.seals = params.integer("bearing.seals") as u8;
-    s.density = params.real("bearing.density");
-    s.shoulder_height = params.real("bearing.ringShoulderHeight");
-    s.cage_mass = params.real("bearing.cageMass");
-    s.friction_smoothing_speed = params.real("bearing.frictionSmoothingSpeed");
-    s.damping_onset_deformation = params.real("bearing.dampingOnset");
-    s.static_pressure_limit = params.real("bearing.staticPressureLimit");
-    Ok(s)
+    Ok([make(0)?, make(1)?])
 }
 
 /// Builds the whole model.
 pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built, SimError> {
     let mut warnings = Vec::new();
+    let (machine, params) = machine_and_params(params, resource_dir)?;
+    let params = &params;
     let desc = load_rotor(params, resource_dir)?;
     desc.require_stations("the drop model")
         .map_err(|e| SimError::Rotor(format!("'{}': {e}", params.string("rotor.file"))))?;
@@ -259,12 +278,12 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
     let flexible = flexible_count(params)?;
     let modal = ModalRotor::new(&rotor_model, &modes, flexible)
         .map_err(|e| SimError::Model(e.to_string()))?;
-    let ball_bearings = ball_bearings(params)?;
-    let calculated = calculated(&rotor_model, &modes, &modal, &ball_bearings);
+    let setups = machine.resolve(params, &desc)?;
+    let ball_bearings = ball_bearings(params, &setups)?;
+    let calculated = calculated(&rotor_model, &modes, &modal, &ball_bearings, &setups);
     let st = rotor_model.stations;
     let mp = rotor_model.mass_properties;
 
-    let air_gap = params.real("contact.airGap");
     let damping_model = match params.item("contact.dampingModel") {
         "linear" => ContactDamping::Linear,
         _ => ContactDamping::HuntCrossley,
@@ -273,9 +292,19 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
         ContactDamping::Linear => params.real("contact.damping"),
         ContactDamping::HuntCrossley => params.real("contact.huntCrossleyDamping"),
     };
-    let make_bearing = |bearing: BallBearing, node: usize| -> Result<RetainerBearing, SimError> {
-        // Eq. (22): the journal radius is the bore radius less the air gap.
+    let make_bearing = |bearing: BallBearing,
+                        setup: &BearingSetup,
+                        node: usize|
+     -> Result<RetainerBearing, SimError> {
+        // Eq. (22): the journal radius is the bore radius less the air gap (the machine checks
+        // that the rotor file's journal agrees).
+        let air_gap = setup.air_gap;
         let journal_radius = 0.5 * bearing.spec().inner_diameter - air_gap;
+        for (what, x) in [("housing.mass", setup.housing.mass)] {
+            if x.iter().any(|&m| m <= 0.0) {
+                return Err(SimError::Model(format!("{what} = {x:?} must be positive")));
+            }
+        }
         let contact = RingContact::new(&ContactSpec {
             stiffness: params.real("contact.stiffness"),
             exponent: params.real("contact.exponent"),
@@ -291,11 +320,15 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
             ring_inertia: bearing.combined_inertia(),
             contact,
             bearing,
+            housing: setup.housing,
             row: modal.row(node),
         })
     };
     let [bb1, bb2] = ball_bearings;
-    let bearings = [make_bearing(bb1, st.rb1)?, make_bearing(bb2, st.rb2)?];
+    let bearings = [
+        make_bearing(bb1, &setups[0], st.rb1)?,
+        make_bearing(bb2, &setups[1], st.rb2)?,
+    ];
 
     let mu = params.real("friction.mu");
     let v_reg = params.real("friction.regularisationVelocity");
@@ -340,15 +373,6 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
     model.node_rows = (0..rotor_model.node_count())
         .flat_map(|i| modal.row(i))
         .collect();
-    let housing_mass = params.real("housing.mass");
-    if housing_mass <= 0.0 {
-        return Err(SimError::Model(format!(
-            "housing.mass = {housing_mass} must be positive"
-        )));
-    }
-    model.housing_mass = housing_mass;
-    model.support_stiffness = params.real("support.stiffness");
-    model.support_damping = params.real("support.damping");
     model.unbalance_me = params.real("unbalance.mass") * params.real("unbalance.radius");
     model.unbalance_angle = params.real("unbalance.angle");
     model.initial_speed = speed;
@@ -423,6 +447,7 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
 
     let initial_state = initial_state(&model, speed)?;
     Ok(Built {
+        params: params.clone(),
         model,
         integrator,
         initial_state,
@@ -605,8 +630,9 @@ fn initial_state(model: &DropModel, speed: f64) -> Result<Vec<f64>, SimError> {
             }
         }
         let ey = 0.5 * (lo + hi);
-        let housing_y = if model.support_stiffness > 0.0 {
-            -(model.housing_mass + s.ring_mass) * model.gravity / model.support_stiffness
+        let (mh, ks) = (s.housing.mass[1], s.housing.stiffness[1]);
+        let housing_y = if ks > 0.0 {
+            -(mh + s.ring_mass) * model.gravity / ks
         } else {
             0.0
         };

@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod build;
+pub mod machine;
 pub mod metrics;
 pub mod model;
 pub mod runner;
@@ -98,11 +99,14 @@ impl Simulation {
             )));
         }
         let built = build::build(params, resource_dir)?;
+        // The parameters with the machine file's defaults for those not set; `params` itself
+        // is kept (the importer's, what a rebuild compares).
+        let effective = built.params;
         let mut model = built.model;
         // A timed drop at or before the start drops at once with the ideal hold (the paper's
         // scenario: drop.time = 0); with the AMB force inputs it is ignored, so that the
         // controller acts until a later timed drop or the Boolean input `drop`.
-        let drop_time = params.real("drop.time");
+        let drop_time = effective.real("drop.time");
         // Compared in time since the start, with a tolerance of the round-off of the two
         // absolute times only (not one growing with the start time).
         let at_start = drop_time - start_time
@@ -129,8 +133,8 @@ impl Simulation {
             time: 0.0,
             timed_drop,
             scheduled_drop: timed_drop,
-            max_steps: build::max_steps_per_call(params)?,
-            solver_step: params.real("solver.step"),
+            max_steps: build::max_steps_per_call(&effective)?,
+            solver_step: effective.real("solver.step"),
             calculated: built.calculated,
             warnings,
         })

@@ -49,11 +49,35 @@ pub mod rb {
     pub const LEN: usize = 10;
 }
 
+/// A retainer bearing's housing on its support (paper Fig. 3: m_h, k_s, c_s), per axis
+/// `[x, y]`, so that a machine's two housings and their two directions may differ.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Housing {
+    /// Mass [kg] moving with the housing in each direction.
+    pub mass: [f64; 2],
+    /// Support stiffness [N/m].
+    pub stiffness: [f64; 2],
+    /// Support damping [N s/m].
+    pub damping: [f64; 2],
+}
+
+impl Housing {
+    /// The same mass, stiffness and damping in both directions.
+    pub fn isotropic(mass: f64, stiffness: f64, damping: f64) -> Self {
+        Self {
+            mass: [mass; 2],
+            stiffness: [stiffness; 2],
+            damping: [damping; 2],
+        }
+    }
+}
+
 /// One retainer bearing station: the rotor–ring contact, the ball bearing and the housing.
 #[derive(Debug, Clone)]
 pub struct RetainerBearing {
     pub contact: RingContact,
     pub bearing: BallBearing,
+    pub housing: Housing,
     /// Translational mass of the inner ring with its balls [kg].
     pub ring_mass: f64,
     /// Combined inertia of ring and balls, Eq. (18) [kg m²].
@@ -95,9 +119,6 @@ pub struct DropModel {
     /// Rotor polar inertia [kg m²].
     pub polar_inertia: f64,
     pub gravity: f64,
-    pub housing_mass: f64,
-    pub support_stiffness: f64,
-    pub support_damping: f64,
     /// Unbalance m·e [kg m] and its angle at θ = 0 [rad].
     pub unbalance_me: f64,
     pub unbalance_angle: f64,
@@ -165,9 +186,6 @@ impl DropModel {
             aero,
             polar_inertia,
             gravity,
-            housing_mass: 1.0,
-            support_stiffness: 0.0,
-            support_damping: 0.0,
             unbalance_me: 0.0,
             unbalance_angle: 0.0,
             initial_speed: 0.0,
@@ -371,13 +389,12 @@ impl DropModel {
             e += 0.5 * s.ring_mass * (y[i + rb::RING_VX].powi(2) + y[i + rb::RING_VY].powi(2));
             e += 0.5 * s.ring_inertia * y[i + rb::RING_SPEED].powi(2);
             e += s.ring_mass * self.gravity * y[i + rb::RING_Y];
-            e += 0.5
-                * self.housing_mass
-                * (y[i + rb::HOUSING_VX].powi(2) + y[i + rb::HOUSING_VY].powi(2));
-            e += self.housing_mass * self.gravity * y[i + rb::HOUSING_Y];
-            e += 0.5
-                * self.support_stiffness
-                * (y[i + rb::HOUSING_X].powi(2) + y[i + rb::HOUSING_Y].powi(2));
+            let h = &s.housing;
+            e += 0.5 * h.mass[0] * y[i + rb::HOUSING_VX].powi(2)
+                + 0.5 * h.mass[1] * y[i + rb::HOUSING_VY].powi(2);
+            e += h.mass[1] * self.gravity * y[i + rb::HOUSING_Y];
+            e += 0.5 * h.stiffness[0] * y[i + rb::HOUSING_X].powi(2)
+                + 0.5 * h.stiffness[1] * y[i + rb::HOUSING_Y].powi(2);
             let n = self.n;
             let journal = [Self::dot(&s.row, &y[0..n]), Self::dot(&s.row, &y[n..2 * n])];
             e += s
@@ -527,14 +544,17 @@ impl OdeSystem for DropModel {
             dy[i + rb::RING_ANGLE] = y[i + rb::RING_SPEED];
             dy[i + rb::RING_SPEED] =
                 (snap.contact.torque_on_ring + snap.friction_torque) / s.ring_inertia;
-            let mh = self.housing_mass;
-            let (ks, cs) = (self.support_stiffness, self.support_damping);
+            let Housing {
+                mass: mh,
+                stiffness: ks,
+                damping: cs,
+            } = s.housing;
             dy[i + rb::HOUSING_X] = y[i + rb::HOUSING_VX];
             dy[i + rb::HOUSING_Y] = y[i + rb::HOUSING_VY];
             dy[i + rb::HOUSING_VX] =
-                (-fb[0] - ks * y[i + rb::HOUSING_X] - cs * y[i + rb::HOUSING_VX]) / mh;
+                (-fb[0] - ks[0] * y[i + rb::HOUSING_X] - cs[0] * y[i + rb::HOUSING_VX]) / mh[0];
             dy[i + rb::HOUSING_VY] =
-                (-fb[1] - ks * y[i + rb::HOUSING_Y] - cs * y[i + rb::HOUSING_VY]) / mh
+                (-fb[1] - ks[1] * y[i + rb::HOUSING_Y] - cs[1] * y[i + rb::HOUSING_VY]) / mh[1]
                     - self.gravity;
         }
 

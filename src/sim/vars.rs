@@ -220,6 +220,10 @@ pub const PAPER_SPEED: f64 = 15_000.0 * std::f64::consts::PI / 30.0;
 pub static STRICTLY_POSITIVE: &[&str] = &[
     "housing.mass",
     "contact.airGap",
+    "rb1.housing.mass",
+    "rb1.contact.airGap",
+    "rb2.housing.mass",
+    "rb2.contact.airGap",
     "contact.stiffness",
     "solver.step",
     "solver.tolerance",
@@ -353,6 +357,87 @@ pub static PARAMETERS: &[ParamSpec] = &[
         "largest ball deformation over which the bearing damping Cb is faded in (smoothstep) as the clearance closes"),
     real(108, "bearing.staticPressureLimit", crate::physics::bearing::ISO_76_BALL_PRESSURE, "Pa", "MPa", Some(1e8), Some(2e10),
         "Hertz contact pressure that defines the static load rating C0 (ISO 76: 4200 MPa for ball bearings); the static safety factor is the ball load that produces it over the largest ball load"),
+    ParamSpec {
+        name: "machine.file",
+        vr: 197,
+        kind: Kind::String,
+        default: Default::String("machine_paper.json"),
+        unit: "",
+        display_unit: "",
+        min: None,
+        max: None,
+        description: "machine description (JSON): per retainer bearing its deep-groove ball bearing (Table 2 data), housing and air gap, and defaults for any parameter (e.g. rotor.file, speed.initial); a file name in the FMU's resources folder or an absolute path. A parameter that is set wins over the file; rb1./rb2. parameters win over the shared ones",
+    },
+    enumeration(171, "rb1.bearing.clearanceClass", &CLEARANCE_CLASS, "value",
+        "retainer bearing 1 only: its radial clearance class (see bearing.clearanceClass); set, it and rb1.bearing.clearance win over bearing.clearance* and the machine file"),
+    real(172, "rb1.bearing.clearance", 15e-6, "m", "um", Some(0.0), None,
+        "retainer bearing 1 only: diametral clearance when its clearance class is 'value' (see bearing.clearance); set, it wins over bearing.clearance and the machine file"),
+    real(173, "rb1.bearing.damping", 250.0, "N.s/m", "", Some(0.0), None,
+        "retainer bearing 1 only: bearing damping Cb on the relative ring velocity (see bearing.damping); set, it wins over bearing.damping and the machine file"),
+    real(174, "rb1.bearing.f0", 1.5, "", "", Some(0.0), None,
+        "retainer bearing 1 only: viscous friction factor f0 of Eq. (15) (see bearing.f0); set, it wins over bearing.f0 and the machine file"),
+    real(175, "rb1.bearing.CT", 3e-4, "", "", Some(0.0), None,
+        "retainer bearing 1 only: load friction factor C_T of Eq. (16) (see bearing.CT); set, it wins over bearing.CT and the machine file"),
+    real(176, "rb1.bearing.density", 7800.0, "kg/m3", "", Some(1.0), Some(30000.0),
+        "retainer bearing 1 only: density of the rings and balls (see bearing.density); set, it wins over bearing.density and the machine file"),
+    real(177, "rb1.bearing.ringShoulderHeight", 0.0, "m", "mm", Some(0.0), None,
+        "retainer bearing 1 only: height of the inner ring's shoulders above the groove bottom (see bearing.ringShoulderHeight); set, it wins over bearing.ringShoulderHeight and the machine file"),
+    real(178, "rb1.bearing.cageMass", 0.0, "kg", "g", Some(0.0), Some(1.0),
+        "retainer bearing 1 only: cage mass (see bearing.cageMass); set, it wins over bearing.cageMass and the machine file"),
+    real(179, "rb1.support.stiffness", 3e8, "N/m", "", Some(0.0), None,
+        "retainer bearing 1 only: housing support stiffness, both directions (see support.stiffness); set, it wins over support.stiffness and the machine file"),
+    real(180, "rb1.support.damping", 5000.0, "N.s/m", "", Some(0.0), None,
+        "retainer bearing 1 only: housing support damping, both directions (see support.damping); set, it wins over support.damping and the machine file"),
+    real(181, "rb1.housing.mass", 5.0, "kg", "", Some(0.0), None,
+        "retainer bearing 1 only: housing mass, both directions (see housing.mass); set, it wins over housing.mass and the machine file"),
+    real(182, "rb1.contact.airGap", 300e-6, "m", "um", Some(0.0), None,
+        "retainer bearing 1 only: radial air gap between journal and inner ring (see contact.airGap); set, it wins over contact.airGap and the machine file"),
+    ParamSpec {
+        name: "rb1.bearing.seals",
+        vr: 183,
+        kind: Kind::Integer,
+        default: Default::Integer(0),
+        unit: "",
+        display_unit: "",
+        min: Some(0.0),
+        max: Some(2.0),
+        description: "retainer bearing 1 only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file",
+    },
+    enumeration(184, "rb2.bearing.clearanceClass", &CLEARANCE_CLASS, "value",
+        "retainer bearing 2 only: its radial clearance class (see bearing.clearanceClass); set, it and rb2.bearing.clearance win over bearing.clearance* and the machine file"),
+    real(185, "rb2.bearing.clearance", 15e-6, "m", "um", Some(0.0), None,
+        "retainer bearing 2 only: diametral clearance when its clearance class is 'value' (see bearing.clearance); set, it wins over bearing.clearance and the machine file"),
+    real(186, "rb2.bearing.damping", 250.0, "N.s/m", "", Some(0.0), None,
+        "retainer bearing 2 only: bearing damping Cb on the relative ring velocity (see bearing.damping); set, it wins over bearing.damping and the machine file"),
+    real(187, "rb2.bearing.f0", 1.5, "", "", Some(0.0), None,
+        "retainer bearing 2 only: viscous friction factor f0 of Eq. (15) (see bearing.f0); set, it wins over bearing.f0 and the machine file"),
+    real(188, "rb2.bearing.CT", 3e-4, "", "", Some(0.0), None,
+        "retainer bearing 2 only: load friction factor C_T of Eq. (16) (see bearing.CT); set, it wins over bearing.CT and the machine file"),
+    real(189, "rb2.bearing.density", 7800.0, "kg/m3", "", Some(1.0), Some(30000.0),
+        "retainer bearing 2 only: density of the rings and balls (see bearing.density); set, it wins over bearing.density and the machine file"),
+    real(190, "rb2.bearing.ringShoulderHeight", 0.0, "m", "mm", Some(0.0), None,
+        "retainer bearing 2 only: height of the inner ring's shoulders above the groove bottom (see bearing.ringShoulderHeight); set, it wins over bearing.ringShoulderHeight and the machine file"),
+    real(191, "rb2.bearing.cageMass", 0.0, "kg", "g", Some(0.0), Some(1.0),
+        "retainer bearing 2 only: cage mass (see bearing.cageMass); set, it wins over bearing.cageMass and the machine file"),
+    real(192, "rb2.support.stiffness", 3e8, "N/m", "", Some(0.0), None,
+        "retainer bearing 2 only: housing support stiffness, both directions (see support.stiffness); set, it wins over support.stiffness and the machine file"),
+    real(193, "rb2.support.damping", 5000.0, "N.s/m", "", Some(0.0), None,
+        "retainer bearing 2 only: housing support damping, both directions (see support.damping); set, it wins over support.damping and the machine file"),
+    real(194, "rb2.housing.mass", 5.0, "kg", "", Some(0.0), None,
+        "retainer bearing 2 only: housing mass, both directions (see housing.mass); set, it wins over housing.mass and the machine file"),
+    real(195, "rb2.contact.airGap", 300e-6, "m", "um", Some(0.0), None,
+        "retainer bearing 2 only: radial air gap between journal and inner ring (see contact.airGap); set, it wins over contact.airGap and the machine file"),
+    ParamSpec {
+        name: "rb2.bearing.seals",
+        vr: 196,
+        kind: Kind::Integer,
+        default: Default::Integer(0),
+        unit: "",
+        display_unit: "",
+        min: Some(0.0),
+        max: Some(2.0),
+        description: "retainer bearing 2 only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file",
+    },
     ParamSpec {
         name: "lubricant.film",
         vr: 30,
@@ -716,6 +801,90 @@ pub static CALCULATED: &[CalculatedSpec] = &[
         display_unit: "kN",
         description: "ball load at which the more stressed race of retainer bearing 2 reaches bearing.staticPressureLimit (static safety factor 1)",
     },
+    CalculatedSpec {
+        name: "rb1.bearing.bore",
+        vr: 198,
+        unit: "m",
+        display_unit: "mm",
+        description: "bore d_i of retainer bearing 1 in use (the machine file's)",
+    },
+    CalculatedSpec {
+        name: "rb1.bearing.C0",
+        vr: 199,
+        unit: "N",
+        display_unit: "kN",
+        description: "static load rating C0 of retainer bearing 1 in use (Table 2, the machine file's)",
+    },
+    CalculatedSpec {
+        name: "rb1.bearing.Ktot",
+        vr: 200,
+        unit: "N/m^n",
+        display_unit: "",
+        description: "total ball stiffness K_tot of retainer bearing 1, Eq. (5), in N/m^1.5",
+    },
+    CalculatedSpec {
+        name: "rb1.contact.airGapInUse",
+        vr: 201,
+        unit: "m",
+        display_unit: "um",
+        description: "radial air gap at retainer bearing 1 in use (rb1.contact.airGap, contact.airGap or the machine file)",
+    },
+    CalculatedSpec {
+        name: "rb1.housing.stiffnessY",
+        vr: 202,
+        unit: "N/m",
+        display_unit: "",
+        description: "vertical support stiffness of the housing of retainer bearing 1 in use",
+    },
+    CalculatedSpec {
+        name: "rb1.housing.massY",
+        vr: 203,
+        unit: "kg",
+        display_unit: "",
+        description: "vertical housing mass of retainer bearing 1 in use",
+    },
+    CalculatedSpec {
+        name: "rb2.bearing.bore",
+        vr: 204,
+        unit: "m",
+        display_unit: "mm",
+        description: "bore d_i of retainer bearing 2 in use (the machine file's)",
+    },
+    CalculatedSpec {
+        name: "rb2.bearing.C0",
+        vr: 205,
+        unit: "N",
+        display_unit: "kN",
+        description: "static load rating C0 of retainer bearing 2 in use (Table 2, the machine file's)",
+    },
+    CalculatedSpec {
+        name: "rb2.bearing.Ktot",
+        vr: 206,
+        unit: "N/m^n",
+        display_unit: "",
+        description: "total ball stiffness K_tot of retainer bearing 2, Eq. (5), in N/m^1.5",
+    },
+    CalculatedSpec {
+        name: "rb2.contact.airGapInUse",
+        vr: 207,
+        unit: "m",
+        display_unit: "um",
+        description: "radial air gap at retainer bearing 2 in use (rb2.contact.airGap, contact.airGap or the machine file)",
+    },
+    CalculatedSpec {
+        name: "rb2.housing.stiffnessY",
+        vr: 208,
+        unit: "N/m",
+        display_unit: "",
+        description: "vertical support stiffness of the housing of retainer bearing 2 in use",
+    },
+    CalculatedSpec {
+        name: "rb2.housing.massY",
+        vr: 209,
+        unit: "kg",
+        display_unit: "",
+        description: "vertical housing mass of retainer bearing 2 in use",
+    },
 ];
 
 /// A structural parameter: an unsigned size that array variables take their length from (FMI 3
@@ -876,6 +1045,9 @@ pub fn param_index(name: &str) -> Option<usize> {
 pub struct ParamValues {
     vocab: &'static Vocabulary,
     values: Vec<Value>,
+    /// Which parameters were set (by the importer, a scenario file, the command line), as
+    /// opposed to left at their defaults: a set parameter wins over the machine file.
+    explicit: Vec<bool>,
 }
 
 /// RotorDrop's parameters at their defaults.
@@ -888,7 +1060,7 @@ impl std::default::Default for ParamValues {
 impl ParamValues {
     /// The parameters of `vocab` at their defaults.
     pub fn new(vocab: &'static Vocabulary) -> Self {
-        let values = vocab
+        let values: Vec<Value> = vocab
             .parameters
             .iter()
             .map(|p| match (p.default, p.kind) {
@@ -902,12 +1074,44 @@ impl ParamValues {
                 (Default::Enum(_), _) => unreachable!("enumeration default on a non-enumeration"),
             })
             .collect();
-        Self { vocab, values }
+        let explicit = vec![false; values.len()];
+        Self {
+            vocab,
+            values,
+            explicit,
+        }
     }
 
     /// The vocabulary these are the parameters of.
     pub fn vocabulary(&self) -> &'static Vocabulary {
         self.vocab
+    }
+
+    /// Was parameter `index` set (rather than left at its default)?
+    pub fn is_set_index(&self, index: usize) -> bool {
+        self.explicit[index]
+    }
+
+    /// Was parameter `name` set (rather than left at its default)?
+    pub fn is_set(&self, name: &str) -> bool {
+        self.explicit[self.index(name)]
+    }
+
+    /// Marks parameter `index` as set or as at its default (a restored FMU state).
+    pub fn mark_set(&mut self, index: usize, set: bool) {
+        self.explicit[index] = set;
+    }
+
+    /// Sets `name` to `value` unless it was set already, keeping it marked as not set (the
+    /// machine file's defaults: an importer's value wins, and a later machine may change it).
+    pub fn set_default(&mut self, name: &str, value: &serde_json::Value) -> Result<(), ParamError> {
+        let i = self.spec(name)?.0;
+        if self.explicit[i] {
+            return Ok(());
+        }
+        self.set_json(name, value)?;
+        self.explicit[i] = false;
+        Ok(())
     }
 
     /// The value of parameter `index` (see [`Vocabulary::parameters`]).
@@ -1029,6 +1233,7 @@ impl ParamValues {
             }
         };
         self.values[index] = stored;
+        self.explicit[index] = true;
         Ok(())
     }
 

@@ -51,8 +51,9 @@ def test_archive_has_model_description_library_resources_and_documentation(fmu):
     names = zipfile.ZipFile(fmu).namelist()
     for n in ["modelDescription.xml", "binaries/linux64/RotorDrop.so", "documentation/index.html"]:
         assert n in names
-    rotors = sorted(p.name for p in (Path(__file__).resolve().parents[2] / "resources" / "rotors").iterdir())
-    assert sorted(n[len("resources/"):] for n in names if n.startswith("resources/") and n != "resources/") == rotors
+    root = Path(__file__).resolve().parents[2] / "resources"
+    shipped = sorted(p.name for folder in ("rotors", "machines") for p in (root / folder).iterdir())
+    assert sorted(n[len("resources/"):] for n in names if n.startswith("resources/") and n != "resources/") == shipped
 
 
 def _outputs(md):
