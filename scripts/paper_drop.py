@@ -67,12 +67,15 @@ def main(argv=None):
     stop = args.stop_time if args.stop_time is not None else float(md.defaultExperiment.stopTime)
     step = args.step if args.step is not None else float(md.defaultExperiment.stepSize)
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    # the air gap in use at RB2 (the machine file's, or a parameter's), for the orbit plot
+    gap_name = "rb2.contact.airGapInUse"
+    has_gap = any(v.name == gap_name for v in md.modelVariables)
     result = fmpy.simulate_fmu(
         args.fmu,
         stop_time=stop,
         output_interval=step,
         start_values=start_values,
-        output=outputs,
+        output=outputs + ([gap_name] if has_gap else []),
     )
     names = result.dtype.names
     data = np.column_stack([result[n].astype(float) for n in names])
@@ -93,9 +96,7 @@ def main(argv=None):
         import matplotlib.pyplot as plt
 
         t = result["time"]
-        gap_um = 300.0
-        if "contact.airGap" in start_values:
-            gap_um = start_values["contact.airGap"] * 1e6
+        gap_um = float(result[gap_name][0]) * 1e6 if has_gap else 300.0
         fig, ax = plt.subplots(figsize=(6, 6))
         th = np.linspace(0, 2 * math.pi, 361)
         ax.plot(gap_um * np.cos(th), gap_um * np.sin(th), "k--", lw=0.8, label="air gap")

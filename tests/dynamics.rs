@@ -5,9 +5,10 @@
 //! Tolerances are justified where they are asserted. Nothing here times anything (the benchmark is
 //! `rotordrop bench`).
 
-use rotordrop::physics::bearing::{BallBearing, BallBearingSpec, Lubricant};
+use rotordrop::physics::bearing::{BallBearing, Lubricant};
 use rotordrop::rotor::{self, RotorDescription, RotorModel};
 use rotordrop::sim::bench::rms_orbit_distance;
+use rotordrop::sim::machine::{BearingSetup, Machine};
 use rotordrop::sim::metrics::whirl_indicator;
 use rotordrop::sim::runner::{self, History, RunSettings, Scenario};
 use rotordrop::sim::vars::{Output, ParamValues, Value, OUTPUTS};
@@ -53,17 +54,17 @@ struct StationHand {
     journal_y: f64,
 }
 
-fn station_hand(f: f64, spec: BallBearingSpec, p: &ParamValues) -> StationHand {
+fn station_hand(f: f64, setup: &BearingSetup, p: &ParamValues) -> StationHand {
     let k_contact = p.real("contact.stiffness");
-    let air_gap = p.real("contact.airGap");
-    let ks = p.real("support.stiffness");
+    let air_gap = setup.air_gap;
+    let ks = setup.housing.stiffness[1];
     let gravity = p.real("gravity");
-    let housing_mass = p.real("housing.mass");
+    let housing_mass = setup.housing.mass[1];
     // Rotor–ring Hertz contact at rest (no damping force): F = K δ^1.5.
     let penetration = (f / k_contact).powf(2.0 / 3.0);
     // Ring on its balls: at speed 0 there is no film; solve F_balls,y(e_y) = F + m_ring g by
     // bisection on the physics API (monotone in the sag), cage at angle 0 (the ring never turned).
-    let bearing = BallBearing::new(&spec, &Lubricant::default(), false).unwrap();
+    let bearing = BallBearing::new(&setup.spec, &Lubricant::default(), false).unwrap();
     let m_ring = bearing.translational_mass();
     let target = f + m_ring * gravity;
     let (mut lo, mut hi) = (-1e-3, 0.0);
@@ -79,7 +80,7 @@ fn station_hand(f: f64, spec: BallBearingSpec, p: &ParamValues) -> StationHand {
         }
     }
     let sag = 0.5 * (lo + hi);
-    // Housing spring carries journal load, ring and housing weight.
+    // Housing spring carries journal load, ring and housing weight (vertical stiffness and mass).
     let housing_y = -(f + m_ring * gravity + housing_mass * gravity) / ks;
     let ring_y = housing_y + sag;
     StationHand {
@@ -90,38 +91,47 @@ fn station_hand(f: f64, spec: BallBearingSpec, p: &ParamValues) -> StationHand {
     }
 }
 
-#[test]
-fn static_rest_on_both_retainer_bearings_matches_hand_force_balance_within_1_percent() {
-    // Non-spinning rotor dropped at t = 0 and left to settle. Damping raised only to settle fast
-    // (the static solution does not depend on damping): modal damping ×300 (ζ₁ ≈ 0.5), contact
-    // damping 5000 N s/m (ζ ≈ 0.13 of the rotor bouncing on its contacts; higher would make the
-    // 0.05 kg ring on C/m = 1e5 1/s stiff for RK4 at 1.5e-5 s).
-    let p = params(&[
+/// Non-spinning rotor of `machine` (with `extra` parameters) dropped at t = 0 and left to settle;
+/// every station quantity against the hand force balance.
+fn check_static_rest(machine: &str, extra: &[(&str, Value)]) {
+    // Damping raised only to settle fast (the static solution does not depend on damping):
+    // modal damping ×300 (ζ₁ ≈ 0.5), contact damping 5000 N s/m (ζ ≈ 0.13 of the rotor bouncing
+    // on its contacts; higher would make the light ring on C/m = 1e5 1/s stiff for RK4 at
+    // 1.5e-5 s).
+    let mut pairs = vec![
+        ("machine.file", Value::String(machine.into())),
         ("speed.initial", r(0.0)),
         ("drop.time", r(0.0)),
         ("modes.dampingScale", r(300.0)),
         ("contact.damping", r(5000.0)),
-    ]);
+    ];
+    pairs.extend(extra.iter().cloned());
+    let p = params(&pairs);
     let mut sim = Simulation::new(&p, None, 0.0).unwrap();
     sim.step_to(0.6).unwrap();
     let o = outputs(&sim);
 
+    // The machine's bearings and housings as the model resolves them, and its rotor.
+    let m = Machine::load(&p, None).unwrap();
+    let effective = m.apply_defaults(&p).unwrap();
+    let desc = rotordrop::sim::build::load_rotor(&effective, None).unwrap();
+    let setups = m.resolve(&effective, &desc).unwrap();
+    let rm = RotorModel::new(&desc, 1).unwrap();
     // Rigid-body force balance of the free–free rotor on two point supports (statically
     // determinate whatever the bending): F1 + F2 = m g, moments about RB1.
-    let rm = default_rotor();
     let mp = rm.mass_properties;
     let g = p.real("gravity");
     let (z1, z2) = (rm.nodes[rm.stations.rb1], rm.nodes[rm.stations.rb2]);
     let f2 = mp.mass * g * (mp.center_of_mass - z1) / (z2 - z1);
     let f1 = mp.mass * g - f2;
-    // Table 2 bearings at the default clearance (15 um, class 'value').
     let hands = [
-        station_hand(f1, BallBearingSpec::rb1(), &p),
-        station_hand(f2, BallBearingSpec::rb2(), &p),
+        station_hand(f1, &setups[0], &p),
+        station_hand(f2, &setups[1], &p),
     ];
     println!(
-        "rotor m = {:.3} kg, z_cm = {:.4} m, z_rb1 = {z1:.4} m, z_rb2 = {z2:.4} m",
-        mp.mass, mp.center_of_mass
+        "{machine}: rotor m = {:.3} kg, z_cm = {:.4} m, z_rb1 = {z1:.4} m, z_rb2 = {z2:.4} m; housings k_y {:.2e} / {:.2e} N/m, m_y {} / {} kg",
+        mp.mass, mp.center_of_mass, setups[0].housing.stiffness[1], setups[1].housing.stiffness[1],
+        setups[0].housing.mass[1], setups[1].housing.mass[1]
     );
     let cols = [
         (
@@ -165,6 +175,19 @@ fn static_rest_on_both_retainer_bearings_matches_hand_force_balance_within_1_per
     let v = o[Output::RB2_ROTOR_VY as usize].hypot(o[Output::RB1_ROTOR_VY as usize]);
     println!("residual journal speed {v:.2e} m/s");
     assert!(v < 1e-5, "still moving at {v} m/s");
+}
+
+#[test]
+fn static_rest_on_both_retainer_bearings_matches_hand_force_balance_within_1_percent() {
+    check_static_rest("machine_paper.json", &[]);
+}
+
+#[test]
+fn static_rest_of_the_example_machine_with_unequal_housings_matches_the_hand_force_balance() {
+    // Another rotor, two other bearings, housings 3 kg on 2e8 N/m and 8 kg on 5e8 N/m
+    // vertically (resources/machines/machine_testrig.json): the lever rule and each station's
+    // springs by hand, to 1 %.
+    check_static_rest("machine_testrig.json", &[]);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -341,6 +341,9 @@ def main(argv=None):
     ap.add_argument("--no-sobol", action="store_true", help="Morris screening only")
     ap.add_argument("--stop-time", type=float, default=None, help="default 0.1 s (the paper's; --quick 0.03 s)")
     ap.add_argument("--modes", type=int, default=None, help="modes.flexible (default: the FMU's; --quick 4)")
+    ap.add_argument("--machine", default=None,
+                    help="machine.file of every run: a machine in the FMU's resources (e.g. machine_testrig.json) or an "
+                         "absolute path (default: the paper's); the inputs are varied around that machine")
     ap.add_argument("--solver-step", type=float, default=5e-6,
                     help="solver.step [s] of every run (default 5e-6: see the docstring, 'Solver')")
     ap.add_argument("--output-step", type=float, default=1e-3,
@@ -358,6 +361,8 @@ def main(argv=None):
     common = {"solver.step": args.solver_step}
     if modes is not None:
         common["modes.flexible"] = modes
+    if args.machine:
+        common["machine.file"] = args.machine
     rf.preflight(args.fmu, dict(common, **{rf.INERTIA_SCALE: 1.0}))
     os.makedirs(args.out, exist_ok=True)
     say = (lambda *a: print(*a, file=sys.stderr)) if args.json else print

@@ -65,9 +65,12 @@ def floats(text):
     return [float(x) for x in text.split(",") if x.strip()]
 
 
-def build_cases(grids, mus, speeds, scales, f0s, base_rpm, modes):
-    """The cases of every grid: (grid, row value, mu) plus the FMU parameters."""
+def build_cases(grids, mus, speeds, scales, f0s, base_rpm, modes, machine=None):
+    """The cases of every grid: (grid, row value, mu) plus the FMU parameters (machine: a
+    machine.file for every case)."""
     common = {} if modes is None else {"modes.flexible": int(modes)}
+    if machine:
+        common["machine.file"] = machine
     cases = []
     for g in grids:
         rows = {"speed": speeds, "inertia": scales, "f0": f0s}[g]
@@ -223,6 +226,9 @@ def main(argv=None):
     ap.add_argument("--base-rpm", type=float, default=PAPER_RPM, help="speed of the inertia and f0 grids [rpm]")
     ap.add_argument("--stop-time", type=float, default=None, help="default 0.1 s (the paper's; --quick 0.03 s)")
     ap.add_argument("--modes", type=int, default=None, help="modes.flexible (default: the FMU's; --quick 4)")
+    ap.add_argument("--machine", default=None,
+                    help="machine.file of every case: a machine in the FMU's resources (e.g. machine_testrig.json) or an "
+                         "absolute path (default: the paper's); give --base-rpm and --speeds for its speed")
     ap.add_argument("--output-step", type=float, default=1e-4, help="output interval [s] (default 1e-4)")
     args = ap.parse_args(argv)
     q = args.quick
@@ -242,7 +248,7 @@ def main(argv=None):
     modes = args.modes if args.modes is not None else (4 if q else None)
     mus = sorted(mus)
 
-    cases = build_cases(grids, mus, speeds, scales, f0s, args.base_rpm, modes)
+    cases = build_cases(grids, mus, speeds, scales, f0s, args.base_rpm, modes, args.machine)
     rf.preflight(args.fmu, cases[0]["params"])
     os.makedirs(args.out, exist_ok=True)
     t0 = time.perf_counter()

@@ -1,0 +1,155 @@
+//! Machine files end to end (issue 15): every consistency error through the command line and
+//! through the FMU (fmi2Error with a log line naming both sides), the precedence of set
+//! parameters visible in the calculated parameters, and the paper's drop unchanged when its
+//! machine file is given explicitly.
+
+mod common;
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use common::{Fmu, ERROR, OK};
+use rotordrop::sim::vars::{ParamValues, Value, OUTPUTS};
+use rotordrop::sim::Simulation;
+
+fn paper_machine() -> serde_json::Value {
+    let text =
+        std::fs::read_to_string(common::root().join("resources/machines/machine_paper.json"))
+            .unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+/// The paper's machine with `edit` applied, written to a temporary file; its path.
+fn machine_file(tag: &str, edit: impl FnOnce(&mut serde_json::Value)) -> PathBuf {
+    let mut v = paper_machine();
+    edit(&mut v);
+    let dir = std::env::temp_dir().join(format!("rotordrop-machine-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(format!("{tag}.json"));
+    std::fs::write(&p, v.to_string()).unwrap();
+    p
+}
+
+/// (what, edit, the strings the error must contain: both sides of the check).
+type Case = (
+    &'static str,
+    fn(&mut serde_json::Value),
+    &'static [&'static str],
+);
+
+const CASES: &[Case] = &[
+    (
+        "journal",
+        |v| v["rb2"]["air_gap"] = serde_json::json!(500e-6),
+        &["rb2", "69.400 mm", "70.000 mm", "69.000 mm"],
+    ),
+    (
+        "raceways",
+        |v| v["rb1"]["bearing"]["outside_diameter"] = serde_json::json!(0.090),
+        &["rb1", "outer raceway", "90.600 mm", "90.000 mm"],
+    ),
+    (
+        "balls",
+        |v| v["rb2"]["bearing"]["balls"] = serde_json::json!(50),
+        &["rb2", "50 balls", "280.000 mm", "251.327 mm"],
+    ),
+    (
+        "conformity",
+        |v| v["rb1"]["bearing"]["inner_conformity"] = serde_json::json!(0.49),
+        &["rb1", "inner_conformity = 0.49", "0.5"],
+    ),
+    (
+        "C0",
+        |v| v["rb2"]["bearing"]["C0"] = serde_json::json!(-5),
+        &["rb2", "C0 = -5.0 N"],
+    ),
+    (
+        "unknown key",
+        |v| v["rb1"]["housing"]["stiffnes"] = serde_json::json!(1e8),
+        &["rb1.housing.stiffnes"],
+    ),
+];
+
+#[test]
+fn every_consistency_error_is_refused_by_the_command_line_naming_both_sides() {
+    for (what, edit, needles) in CASES {
+        let file = machine_file(what, *edit);
+        let out = Command::new(env!("CARGO_BIN_EXE_rotordrop"))
+            .args(["simulate", "--set"])
+            .arg(format!("machine.file={}", file.display()))
+            .args(["--set", "stop_time=0.001", "--out"])
+            .arg(file.with_extension("csv"))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        println!("{what}: {}", err.trim());
+        assert!(!out.status.success(), "{what}: accepted");
+        for n in *needles {
+            assert!(err.contains(n), "{what}: '{n}' not in: {err}");
+        }
+        assert!(!file.with_extension("csv").exists(), "{what}: wrote a CSV");
+    }
+}
+
+#[test]
+fn every_consistency_error_is_an_fmi2_error_at_initialization_with_a_log_line() {
+    for (what, edit, needles) in CASES {
+        let file = machine_file(&format!("fmu-{what}"), *edit);
+        let f = Fmu::new("machine");
+        assert_eq!(f.set_string("machine.file", file.to_str().unwrap()), OK);
+        assert_eq!(f.setup(0.0, None), OK);
+        assert_eq!(f.enter_init(), OK);
+        assert_eq!(f.exit_init(), ERROR, "{what}: accepted");
+        let e = f.last_error();
+        for n in *needles {
+            assert!(e.contains(n), "{what}: '{n}' not in: {e}");
+        }
+    }
+}
+
+#[test]
+fn the_calculated_parameters_show_the_bearing_data_in_use() {
+    // The example machine's data, readable in initialization mode before any step.
+    let f = Fmu::new("rig");
+    assert_eq!(f.set_string("machine.file", "machine_testrig.json"), OK);
+    assert_eq!(f.set_real("rb2.support.stiffness", 7e8), OK);
+    assert_eq!(f.setup(0.0, None), OK);
+    assert_eq!(f.enter_init(), OK);
+    assert_eq!(f.real("rb1.bearing.C0"), 11600.0);
+    assert_eq!(f.real("rb2.bearing.C0"), 19000.0);
+    assert_eq!(f.real("rb1.bearing.bore"), 0.040);
+    assert_eq!(f.real("rb1.contact.airGapInUse"), 250e-6);
+    // rb1's housing from the file (2e8 vertically), rb2's from its own parameter.
+    assert_eq!(f.real("rb1.housing.stiffnessY"), 2.0e8);
+    assert_eq!(f.real("rb2.housing.stiffnessY"), 7e8);
+    assert_eq!(f.real("rb2.housing.massY"), 8.0);
+    // K_tot of the 12-ball bearing: 9.54e9 N/m^1.5 (src/sim/machine/tests.rs checks it by hand).
+    assert!((f.real("rb1.bearing.Ktot") - 9.54e9).abs() < 0.01e9);
+    // The rig's rotor came from the machine's defaults: 27.6 kg, not the paper's 53.3 kg.
+    assert!((f.real("rotor.mass") - 27.57).abs() < 0.01);
+}
+
+#[test]
+fn the_paper_drop_is_the_same_with_its_machine_file_given_explicitly() {
+    // machine.file = the absolute path of a copy of machine_paper.json gives the built-in
+    // default's drop bit for bit (25 ms: through the first contacts).
+    let copy = machine_file("paper-copy", |_| {});
+    let run = |p: &ParamValues| {
+        let mut sim = Simulation::new(p, None, 0.0).unwrap();
+        sim.step_to(0.025).unwrap();
+        let mut out = vec![0.0; OUTPUTS.len()];
+        sim.outputs(&mut out);
+        out
+    };
+    let mut p = ParamValues::default();
+    p.set("modes.flexible", Value::Integer(8)).unwrap();
+    let a = run(&p);
+    p.set("machine.file", Value::String(copy.to_str().unwrap().into()))
+        .unwrap();
+    let b = run(&p);
+    assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()));
+    assert!(
+        a[rotordrop::sim::vars::Output::RB2_PEAK_FORCE as usize] > 0.0,
+        "no contact yet"
+    );
+}
