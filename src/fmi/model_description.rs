@@ -57,21 +57,10 @@ pub fn real(x: f64) -> String {
     }
 }
 
-fn variable_xml(out: &mut String, v: &Variable) {
-    let _ = write!(
-        out,
-        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
-        escape(v.name),
-        v.value_reference,
-        escape(v.description),
-        v.causality.as_str(),
-        v.variability.as_str()
-    );
-    if let Some(initial) = v.initial {
-        let _ = write!(out, " initial=\"{}\"", initial.as_str());
-    }
-    out.push_str(">\n      <");
-    out.push_str(v.ty.element());
+/// The attributes of a variable's type, FMI 2 and FMI 3 alike: declaredType, unit, displayUnit,
+/// min, max and start (a String's start only when `string_start` is true: FMI 3 writes it as a
+/// `<Start>` element).
+fn type_attributes(out: &mut String, v: &Variable, string_start: bool) {
     if let FmiType::Enumeration(ty) = v.ty {
         let _ = write!(out, " declaredType=\"{}\"", escape(ty.name));
     }
@@ -82,7 +71,7 @@ fn variable_xml(out: &mut String, v: &Variable) {
         let _ = write!(out, " displayUnit=\"{}\"", escape(v.display_unit));
     }
     let bound = |x: f64| match v.ty {
-        FmiType::Integer => format!("{}", x as i64),
+        FmiType::Integer | FmiType::UInt64 => format!("{}", x as i64),
         _ => real(x),
     };
     if let Some(min) = v.min {
@@ -104,11 +93,29 @@ fn variable_xml(out: &mut String, v: &Variable) {
         Some(Start::Boolean(b)) => {
             let _ = write!(out, " start=\"{b}\"");
         }
-        Some(Start::String(s)) => {
+        Some(Start::String(s)) if string_start => {
             let _ = write!(out, " start=\"{}\"", escape(s));
         }
-        None => {}
+        Some(Start::String(_)) | None => {}
     }
+}
+
+fn variable_xml(out: &mut String, v: &Variable) {
+    let _ = write!(
+        out,
+        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
+        escape(v.name),
+        v.value_reference,
+        escape(v.description),
+        v.causality.as_str(),
+        v.variability.as_str()
+    );
+    if let Some(initial) = v.initial {
+        let _ = write!(out, " initial=\"{}\"", initial.as_str());
+    }
+    out.push_str(">\n      <");
+    out.push_str(v.ty.element());
+    type_attributes(out, v, true);
     out.push_str("/>\n    </ScalarVariable>\n");
 }
 
@@ -309,40 +316,7 @@ fn variable_xml3(out: &mut String, v: &Variable) {
     if let Some(initial) = v.initial {
         let _ = write!(out, " initial=\"{}\"", initial.as_str());
     }
-    if let FmiType::Enumeration(ty) = v.ty {
-        let _ = write!(out, " declaredType=\"{}\"", escape(ty.name));
-    }
-    if !v.unit.is_empty() {
-        let _ = write!(out, " unit=\"{}\"", escape(v.unit));
-    }
-    if !v.display_unit.is_empty() {
-        let _ = write!(out, " displayUnit=\"{}\"", escape(v.display_unit));
-    }
-    let bound = |x: f64| match v.ty {
-        FmiType::Integer | FmiType::UInt64 => format!("{}", x as i64),
-        _ => real(x),
-    };
-    if let Some(min) = v.min {
-        let _ = write!(out, " min=\"{}\"", bound(min));
-    }
-    if let Some(max) = v.max {
-        let _ = write!(out, " max=\"{}\"", bound(max));
-    }
-    match &v.start {
-        Some(Start::Real(x)) => {
-            let _ = write!(out, " start=\"{}\"", real(*x));
-        }
-        Some(Start::Integer(i)) => {
-            let _ = write!(out, " start=\"{i}\"");
-        }
-        Some(Start::UInt64(i)) => {
-            let _ = write!(out, " start=\"{i}\"");
-        }
-        Some(Start::Boolean(b)) => {
-            let _ = write!(out, " start=\"{b}\"");
-        }
-        Some(Start::String(_)) | None => {}
-    }
+    type_attributes(out, v, false);
     match (&v.start, v.dimension) {
         (Some(Start::String(s)), _) => {
             let _ = writeln!(
