@@ -58,8 +58,8 @@ def compiler(out_dir: pathlib.Path, cflags):
     def build(name: str) -> pathlib.Path:
         if name not in built:
             exe = pathlib.Path(out_dir) / name
-            cmd = [cc, *cflags, f"-I{fmi2_headers()}", "-o", str(exe), str(C_DIR / f"{name}.c"),
-                   "-ldl", "-lm"]
+            cmd = [cc, *cflags, f"-I{fmi2_headers()}", f"-I{header_folder('fmi3Functions.h')}", "-o",
+                   str(exe), str(C_DIR / f"{name}.c"), "-ldl", "-lm"]
             r = subprocess.run(cmd, capture_output=True, text=True)
             assert r.returncode == 0, f"{' '.join(cmd)} failed:\n{r.stdout}{r.stderr}"
             built[name] = exe

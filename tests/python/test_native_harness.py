@@ -317,3 +317,30 @@ def test_library_exports_only_the_fmi_functions(so):
         f"exported besides the FMI 2.0 and 3.0 functions: {stray}; missing: {missing}; not in "
         f"the text section: {not_text}"
     )
+
+
+def test_memcheck_the_fmi3_api_has_no_errors_and_no_definite_leaks(compile_c, fmu, tmp_path):
+    """The FMI 3.0 API of RotorDrop3.fmu (tests/c/fmi3_harness.c: configuration mode, a wrong
+    structural parameter refused at initialization, reset, two instances, steps, the node array
+    with a too small nValues refused, FMU states serialized, mutated and across instances, event
+    mode refused, free, dlclose) under valgrind: every status as expected, 0 errors, 0 bytes
+    definitely lost."""
+    from fmpy import read_model_description
+    fmu3 = pathlib.Path(fmu).with_name("RotorDrop3.fmu")
+    d = tmp_path / "fmu3"
+    with zipfile.ZipFile(fmu3) as z:
+        z.extractall(d)
+    md = read_model_description(str(fmu3))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    so = d / "binaries" / "x86_64-linux" / f"{md.coSimulation.modelIdentifier}.so"
+    args = [str(so), md.instantiationToken, f"{d / 'resources'}/", str(vr["rotor.nodeCount"]),
+            str(vr["rotor.nodes.y"]), str(vr["rb2.rotor.y"])]
+    exe = compile_c("fmi3_harness")
+    native = subprocess.run([str(exe), *args], capture_output=True, text=True, timeout=120)
+    print(native.stdout.strip().splitlines()[-1] if native.stdout.strip() else native.stderr)
+    assert native.returncode == 0, native.stdout + native.stderr
+    valgrind = valgrind_or_skip()
+    r = subprocess.run([valgrind, *VALGRIND, str(exe), *args], capture_output=True, text=True, timeout=600)
+    fig = valgrind_figures(r.stderr)
+    print(f"memcheck fmi3: exit {r.returncode}, {fig}")
+    assert_clean(r, fig)
