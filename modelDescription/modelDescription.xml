@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{e0850150-26f8-ff6c-7955-93b3a60217f0}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorDrop" guid="{ac2ab883-acd3-1653-b98b-5a819680c578}" description="Flexible rotor on active magnetic bearings dropping onto retainer ball bearings (Karkkainen, Sopanen, Mikkola, J. Sound Vib. 306 (2007) 601-617)" version="0.1.0" generationTool="rotordrop 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorDrop" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -286,168 +286,168 @@
       <String start="machine_paper.json"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="rb1.bearing.clearanceClass" valueReference="171" description="retainer bearing 1 only: its radial clearance class (see bearing.clearanceClass); set, it and rb1.bearing.clearance win over bearing.clearance* and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ClearanceClass" start="1"/>
-    </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="rb1.bearing.clearance" valueReference="172" description="retainer bearing 1 only: diametral clearance when its clearance class is &apos;value&apos; (see bearing.clearance); set, it wins over bearing.clearance and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
-    </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="rb1.bearing.damping" valueReference="173" description="retainer bearing 1 only: bearing damping Cb on the relative ring velocity (see bearing.damping); set, it wins over bearing.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="250"/>
-    </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="rb1.bearing.f0" valueReference="174" description="retainer bearing 1 only: viscous friction factor f0 of Eq. (15) (see bearing.f0); set, it wins over bearing.f0 and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1.5"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="rb1.bearing.CT" valueReference="175" description="retainer bearing 1 only: load friction factor C_T of Eq. (16) (see bearing.CT); set, it wins over bearing.CT and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.0003"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="rb1.bearing.density" valueReference="176" description="retainer bearing 1 only: density of the rings and balls (see bearing.density); set, it wins over bearing.density and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="1" max="30000" start="7800"/>
-    </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="rb1.bearing.ringShoulderHeight" valueReference="177" description="retainer bearing 1 only: height of the inner ring&apos;s shoulders above the groove bottom (see bearing.ringShoulderHeight); set, it wins over bearing.ringShoulderHeight and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="rb1.bearing.cageMass" valueReference="178" description="retainer bearing 1 only: cage mass (see bearing.cageMass); set, it wins over bearing.cageMass and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" displayUnit="g" min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="rb1.support.stiffness" valueReference="179" description="retainer bearing 1 only: housing support stiffness, both directions (see support.stiffness); set, it wins over support.stiffness and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="3e8"/>
-    </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable name="rb1.support.damping" valueReference="180" description="retainer bearing 1 only: housing support damping, both directions (see support.damping); set, it wins over support.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="5000"/>
-    </ScalarVariable>
-    <!-- index 51 -->
-    <ScalarVariable name="rb1.housing.mass" valueReference="181" description="retainer bearing 1 only: housing mass, both directions (see housing.mass); set, it wins over housing.mass and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="5"/>
-    </ScalarVariable>
-    <!-- index 52 -->
-    <ScalarVariable name="rb1.contact.airGap" valueReference="182" description="retainer bearing 1 only: radial air gap between journal and inner ring (see contact.airGap); set, it wins over contact.airGap and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="0.0003"/>
-    </ScalarVariable>
-    <!-- index 53 -->
-    <ScalarVariable name="rb1.bearing.seals" valueReference="183" description="retainer bearing 1 only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
-    </ScalarVariable>
-    <!-- index 54 -->
-    <ScalarVariable name="rb2.bearing.clearanceClass" valueReference="184" description="retainer bearing 2 only: its radial clearance class (see bearing.clearanceClass); set, it and rb2.bearing.clearance win over bearing.clearance* and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ClearanceClass" start="1"/>
-    </ScalarVariable>
-    <!-- index 55 -->
-    <ScalarVariable name="rb2.bearing.clearance" valueReference="185" description="retainer bearing 2 only: diametral clearance when its clearance class is &apos;value&apos; (see bearing.clearance); set, it wins over bearing.clearance and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
-    </ScalarVariable>
-    <!-- index 56 -->
-    <ScalarVariable name="rb2.bearing.damping" valueReference="186" description="retainer bearing 2 only: bearing damping Cb on the relative ring velocity (see bearing.damping); set, it wins over bearing.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="250"/>
-    </ScalarVariable>
-    <!-- index 57 -->
-    <ScalarVariable name="rb2.bearing.f0" valueReference="187" description="retainer bearing 2 only: viscous friction factor f0 of Eq. (15) (see bearing.f0); set, it wins over bearing.f0 and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1.5"/>
-    </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="rb2.bearing.CT" valueReference="188" description="retainer bearing 2 only: load friction factor C_T of Eq. (16) (see bearing.CT); set, it wins over bearing.CT and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.0003"/>
-    </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="rb2.bearing.density" valueReference="189" description="retainer bearing 2 only: density of the rings and balls (see bearing.density); set, it wins over bearing.density and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="1" max="30000" start="7800"/>
-    </ScalarVariable>
-    <!-- index 60 -->
-    <ScalarVariable name="rb2.bearing.ringShoulderHeight" valueReference="190" description="retainer bearing 2 only: height of the inner ring&apos;s shoulders above the groove bottom (see bearing.ringShoulderHeight); set, it wins over bearing.ringShoulderHeight and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0"/>
-    </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="rb2.bearing.cageMass" valueReference="191" description="retainer bearing 2 only: cage mass (see bearing.cageMass); set, it wins over bearing.cageMass and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" displayUnit="g" min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 62 -->
-    <ScalarVariable name="rb2.support.stiffness" valueReference="192" description="retainer bearing 2 only: housing support stiffness, both directions (see support.stiffness); set, it wins over support.stiffness and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="3e8"/>
-    </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="rb2.support.damping" valueReference="193" description="retainer bearing 2 only: housing support damping, both directions (see support.damping); set, it wins over support.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="5000"/>
-    </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="rb2.housing.mass" valueReference="194" description="retainer bearing 2 only: housing mass, both directions (see housing.mass); set, it wins over housing.mass and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="5"/>
-    </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="rb2.contact.airGap" valueReference="195" description="retainer bearing 2 only: radial air gap between journal and inner ring (see contact.airGap); set, it wins over contact.airGap and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="um" min="0" start="0.0003"/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="rb2.bearing.seals" valueReference="196" description="retainer bearing 2 only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
-    </ScalarVariable>
-    <!-- index 67 -->
     <ScalarVariable name="lubricant.film" valueReference="30" description="include the elastohydrodynamic film thickness in the ball deformation, Eq. (12)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 42 -->
     <ScalarVariable name="lubricant.viscosity" valueReference="31" description="kinematic viscosity of the bearing lubricant (Table 2: 25 cSt)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2/s" displayUnit="cSt" min="0" start="2.5e-5"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 43 -->
     <ScalarVariable name="lubricant.density" valueReference="32" description="lubricant density (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0" start="870"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 44 -->
     <ScalarVariable name="lubricant.pressureViscosity" valueReference="33" description="pressure-viscosity coefficient alpha (not in the paper: mineral oil)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/Pa" min="0" start="2e-8"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 45 -->
     <ScalarVariable name="lubricant.filmLoadFloor" valueReference="109" description="load added to each ball&apos;s dry Hertz load in the film formula, so that W^-0.067 stays finite for unloaded balls" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1e-6" max="10000" start="1"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 46 -->
     <ScalarVariable name="lubricant.filmSpeedRegularisation" valueReference="110" description="entrainment speed over which the film is regularised through zero speed, u_eff = sqrt(u^2 + u_reg^2) - u_reg" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-9" max="10" start="0.01"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 47 -->
     <ScalarVariable name="aero.deceleration" valueReference="34" description="deceleration factor a of n = n0/(1 + a t), Eq. (25) (paper: 0.1 1/s; a/4 in §3.2.2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="0.1"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 48 -->
     <ScalarVariable name="gravity" valueReference="35" description="gravitational acceleration, acting along -Y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 49 -->
     <ScalarVariable name="metrics.rollingSlip" valueReference="111" description="the inner ring rolls once |rotor surface speed - ring surface speed| is below this fraction of the rotor surface speed (rbK.innerRing.timeToRolling)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.05"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 50 -->
     <ScalarVariable name="metrics.whirlEccentricity" valueReference="112" description="the journal&apos;s precession angle about the ring centre is taken only where its eccentricity is at least this fraction of the air gap (near the centre the angle is noise); a pass closer ends a backward run" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 51 -->
     <ScalarVariable name="metrics.whirlRevolutions" valueReference="113" description="backward run of the journal&apos;s precession about the ring centre, in revolutions, that makes a whirl (1: it went round the ring backward without crossing the centre region)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.01" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 52 -->
     <ScalarVariable name="solver.method" valueReference="36" description="time integration method" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" start="1"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 53 -->
     <ScalarVariable name="solver.step" valueReference="37" description="fixed step of RK4 (paper: 1.5e-5 s); the maximum step of the adaptive method" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="us" min="1e-9" max="1" start="1.5e-5"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 54 -->
     <ScalarVariable name="solver.tolerance" valueReference="38" description="relative tolerance of the adaptive method" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="1e-6"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 55 -->
     <ScalarVariable name="solver.maxStepsPerCall" valueReference="165" description="most integration steps one fmi2DoStep may take: a communication step that needs more steps of solver.step is refused before any work (fmi2Error, the instance unchanged); the adaptive method also stops where the budget runs out (fmi2Discard, consistent at the last successful time)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="10000000" start="1000000"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="rb1.bearing.clearanceClass" valueReference="171" description="retainer bearing 1 only: its radial clearance class (see bearing.clearanceClass); set, it and rb1.bearing.clearance win over bearing.clearance* and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ClearanceClass" start="1"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="rb1.bearing.clearance" valueReference="172" description="retainer bearing 1 only: diametral clearance when its clearance class is &apos;value&apos; (see bearing.clearance); set, it wins over bearing.clearance and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="rb1.bearing.damping" valueReference="173" description="retainer bearing 1 only: bearing damping Cb on the relative ring velocity (see bearing.damping); set, it wins over bearing.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="250"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="rb1.bearing.f0" valueReference="174" description="retainer bearing 1 only: viscous friction factor f0 of Eq. (15) (see bearing.f0); set, it wins over bearing.f0 and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="rb1.bearing.CT" valueReference="175" description="retainer bearing 1 only: load friction factor C_T of Eq. (16) (see bearing.CT); set, it wins over bearing.CT and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.0003"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="rb1.bearing.density" valueReference="176" description="retainer bearing 1 only: density of the rings and balls (see bearing.density); set, it wins over bearing.density and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1" max="30000" start="7800"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="rb1.bearing.ringShoulderHeight" valueReference="177" description="retainer bearing 1 only: height of the inner ring&apos;s shoulders above the groove bottom (see bearing.ringShoulderHeight); set, it wins over bearing.ringShoulderHeight and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="rb1.bearing.cageMass" valueReference="178" description="retainer bearing 1 only: cage mass (see bearing.cageMass); set, it wins over bearing.cageMass and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="g" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="rb1.support.stiffness" valueReference="179" description="retainer bearing 1 only: housing support stiffness, both directions (see support.stiffness); set, it wins over support.stiffness and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="3e8"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="rb1.support.damping" valueReference="180" description="retainer bearing 1 only: housing support damping, both directions (see support.damping); set, it wins over support.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="5000"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="rb1.housing.mass" valueReference="181" description="retainer bearing 1 only: housing mass, both directions (see housing.mass); set, it wins over housing.mass and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="5"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="rb1.contact.airGap" valueReference="182" description="retainer bearing 1 only: radial air gap between journal and inner ring (see contact.airGap); set, it wins over contact.airGap and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="0.0003"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="rb1.bearing.seals" valueReference="183" description="retainer bearing 1 only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="rb2.bearing.clearanceClass" valueReference="184" description="retainer bearing 2 only: its radial clearance class (see bearing.clearanceClass); set, it and rb2.bearing.clearance win over bearing.clearance* and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ClearanceClass" start="1"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="rb2.bearing.clearance" valueReference="185" description="retainer bearing 2 only: diametral clearance when its clearance class is &apos;value&apos; (see bearing.clearance); set, it wins over bearing.clearance and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="1.5e-5"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="rb2.bearing.damping" valueReference="186" description="retainer bearing 2 only: bearing damping Cb on the relative ring velocity (see bearing.damping); set, it wins over bearing.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="250"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="rb2.bearing.f0" valueReference="187" description="retainer bearing 2 only: viscous friction factor f0 of Eq. (15) (see bearing.f0); set, it wins over bearing.f0 and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="rb2.bearing.CT" valueReference="188" description="retainer bearing 2 only: load friction factor C_T of Eq. (16) (see bearing.CT); set, it wins over bearing.CT and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.0003"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="rb2.bearing.density" valueReference="189" description="retainer bearing 2 only: density of the rings and balls (see bearing.density); set, it wins over bearing.density and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1" max="30000" start="7800"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="rb2.bearing.ringShoulderHeight" valueReference="190" description="retainer bearing 2 only: height of the inner ring&apos;s shoulders above the groove bottom (see bearing.ringShoulderHeight); set, it wins over bearing.ringShoulderHeight and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="rb2.bearing.cageMass" valueReference="191" description="retainer bearing 2 only: cage mass (see bearing.cageMass); set, it wins over bearing.cageMass and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="g" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="rb2.support.stiffness" valueReference="192" description="retainer bearing 2 only: housing support stiffness, both directions (see support.stiffness); set, it wins over support.stiffness and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="3e8"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="rb2.support.damping" valueReference="193" description="retainer bearing 2 only: housing support damping, both directions (see support.damping); set, it wins over support.damping and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="5000"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="rb2.housing.mass" valueReference="194" description="retainer bearing 2 only: housing mass, both directions (see housing.mass); set, it wins over housing.mass and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="5"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="rb2.contact.airGap" valueReference="195" description="retainer bearing 2 only: radial air gap between journal and inner ring (see contact.airGap); set, it wins over contact.airGap and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="um" min="0" start="0.0003"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="rb2.bearing.seals" valueReference="196" description="retainer bearing 2 only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="rotor.mass" valueReference="39" description="rotor mass including layers and disks (Table 1)" causality="calculatedParameter" variability="fixed" initial="calculated">

@@ -215,18 +215,41 @@ pub fn feedthrough_inputs(
     }
 }
 
+/// The XML declaration and the `<fmiModelDescription ...>` start tag: `identity` holds the
+/// version, name and GUID or token attributes, `extra` any attributes after the common ones.
+fn header(kind: &ModelKind, identity: &str, extra: &str) -> String {
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        out,
+        "<fmiModelDescription {identity} description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" variableNamingConvention=\"structured\"{extra}>",
+        escape(kind.description),
+        env!("CARGO_PKG_VERSION"),
+        env!("CARGO_PKG_VERSION"),
+    );
+    out
+}
+
+/// The `<Item>`s of an enumeration type (values from 1), each line starting with `indent`.
+fn enumeration_items(out: &mut String, ty: &crate::sim::vars::EnumType, indent: &str) {
+    for (i, (name, desc)) in ty.items.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "{indent}<Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
+            escape(name),
+            i + 1,
+            escape(desc)
+        );
+    }
+}
+
 /// FMI 2.0's modelDescription.xml.
 fn generate2(kind: &ModelKind, guid: &str) -> String {
     let vars = kind.variables();
     let id = kind.identifier();
-    let mut out = String::new();
-    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(
-        out,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{id}\" guid=\"{guid}\" description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
-        escape(kind.description),
-        env!("CARGO_PKG_VERSION"),
-        env!("CARGO_PKG_VERSION"),
+    let mut out = header(
+        kind,
+        &format!("fmiVersion=\"2.0\" modelName=\"{id}\" guid=\"{guid}\""),
+        " numberOfEventIndicators=\"0\"",
     );
     let _ = writeln!(
         out,
@@ -242,15 +265,7 @@ fn generate2(kind: &ModelKind, guid: &str) -> String {
     for ty in enum_types {
         let _ = writeln!(out, "    <SimpleType name=\"{}\">", escape(ty.name));
         out.push_str("      <Enumeration>\n");
-        for (i, (name, desc)) in ty.items.iter().enumerate() {
-            let _ = writeln!(
-                out,
-                "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
-                escape(name),
-                i + 1,
-                escape(desc)
-            );
-        }
+        enumeration_items(&mut out, ty, "        ");
         out.push_str("      </Enumeration>\n    </SimpleType>\n");
     }
     if !enum_types.is_empty() {
@@ -343,15 +358,13 @@ fn generate3(flavour: Flavour, token: &str) -> String {
     let kind = flavour.kind;
     let vars = flavour.variables();
     let id = flavour.identifier();
-    let mut out = String::new();
-    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(
-        out,
-        "<fmiModelDescription fmiVersion=\"3.0\" modelName=\"{}\" instantiationToken=\"{token}\" description=\"{}\" version=\"{}\" generationTool=\"rotordrop {} (src/fmi/model_description.rs)\" variableNamingConvention=\"structured\">",
-        kind.identifier(),
-        escape(kind.description),
-        env!("CARGO_PKG_VERSION"),
-        env!("CARGO_PKG_VERSION"),
+    let mut out = header(
+        kind,
+        &format!(
+            "fmiVersion=\"3.0\" modelName=\"{}\" instantiationToken=\"{token}\"",
+            kind.identifier()
+        ),
+        "",
     );
     // No event mode, no intermediate update, no early return, no clocks (README: FMI 3).
     let _ = writeln!(
@@ -364,15 +377,7 @@ fn generate3(flavour: Flavour, token: &str) -> String {
         out.push_str("  <TypeDefinitions>\n");
         for ty in enum_types {
             let _ = writeln!(out, "    <EnumerationType name=\"{}\">", escape(ty.name));
-            for (i, (name, desc)) in ty.items.iter().enumerate() {
-                let _ = writeln!(
-                    out,
-                    "      <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
-                    escape(name),
-                    i + 1,
-                    escape(desc)
-                );
-            }
+            enumeration_items(&mut out, ty, "      ");
             out.push_str("    </EnumerationType>\n");
         }
         out.push_str("  </TypeDefinitions>\n");

@@ -147,7 +147,7 @@ pub enum Default {
 }
 
 /// One parameter of the model.
-#[derive(Debug)]
+#[derive(Debug, Clone, Copy)]
 pub struct ParamSpec {
     pub name: &'static str,
     /// FMI value reference: fixed for good once released (see [`VALUE_REFERENCES_FILE`]).
@@ -215,6 +215,94 @@ const fn enumeration(
 /// 15 000 rpm in rad/s, the paper's initial speed (§3.2).
 pub const PAPER_SPEED: f64 = 15_000.0 * std::f64::consts::PI / 30.0;
 
+/// The per-bearing variants of the bearing, housing and air-gap parameters of retainer bearing
+/// `$k` (a literal 1 or 2), value references from `$vr`: each wins over its shared parameter
+/// and the machine file when set (`sim::machine`).
+macro_rules! bearing_parameters {
+    ($k:literal, $vr:expr) => {
+        [
+            enumeration($vr, concat!("rb", $k, ".bearing.clearanceClass"), &CLEARANCE_CLASS, "value",
+                concat!("retainer bearing ", $k, " only: its radial clearance class (see bearing.clearanceClass); set, it and rb", $k, ".bearing.clearance win over bearing.clearance* and the machine file")),
+            bearing_real!($k, $vr + 1, "bearing.clearance", 15e-6, "m", "um", Some(0.0), None, "diametral clearance when its clearance class is 'value'"),
+            bearing_real!($k, $vr + 2, "bearing.damping", 250.0, "N.s/m", "", Some(0.0), None, "bearing damping Cb on the relative ring velocity"),
+            bearing_real!($k, $vr + 3, "bearing.f0", 1.5, "", "", Some(0.0), None, "viscous friction factor f0 of Eq. (15)"),
+            bearing_real!($k, $vr + 4, "bearing.CT", 3e-4, "", "", Some(0.0), None, "load friction factor C_T of Eq. (16)"),
+            bearing_real!($k, $vr + 5, "bearing.density", 7800.0, "kg/m3", "", Some(1.0), Some(30000.0), "density of the rings and balls"),
+            bearing_real!($k, $vr + 6, "bearing.ringShoulderHeight", 0.0, "m", "mm", Some(0.0), None, "height of the inner ring's shoulders above the groove bottom"),
+            bearing_real!($k, $vr + 7, "bearing.cageMass", 0.0, "kg", "g", Some(0.0), Some(1.0), "cage mass"),
+            bearing_real!($k, $vr + 8, "support.stiffness", 3e8, "N/m", "", Some(0.0), None, "housing support stiffness, both directions"),
+            bearing_real!($k, $vr + 9, "support.damping", 5000.0, "N.s/m", "", Some(0.0), None, "housing support damping, both directions"),
+            bearing_real!($k, $vr + 10, "housing.mass", 5.0, "kg", "", Some(0.0), None, "housing mass, both directions"),
+            bearing_real!($k, $vr + 11, "contact.airGap", 300e-6, "m", "um", Some(0.0), None, "radial air gap between journal and inner ring"),
+            ParamSpec {
+                name: concat!("rb", $k, ".bearing.seals"),
+                vr: $vr + 12,
+                kind: Kind::Integer,
+                default: Default::Integer(0),
+                unit: "",
+                display_unit: "",
+                min: Some(0.0),
+                max: Some(2.0),
+                description: concat!("retainer bearing ", $k, " only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file"),
+            },
+        ]
+    };
+}
+
+/// One Real row of [`bearing_parameters`]: `rb$k.$shared`, with the shared parameter's default,
+/// unit and range.
+macro_rules! bearing_real {
+    ($k:literal, $vr:expr, $shared:literal, $default:expr, $unit:literal, $disp:literal, $min:expr, $max:expr, $what:literal) => {
+        real(
+            $vr,
+            concat!("rb", $k, ".", $shared),
+            $default,
+            $unit,
+            $disp,
+            $min,
+            $max,
+            concat!(
+                "retainer bearing ",
+                $k,
+                " only: ",
+                $what,
+                " (see ",
+                $shared,
+                "); set, it wins over ",
+                $shared,
+                " and the machine file"
+            ),
+        )
+    };
+}
+
+const RB1_PARAMETERS: [ParamSpec; 13] = bearing_parameters!(1, 171);
+const RB2_PARAMETERS: [ParamSpec; 13] = bearing_parameters!(2, 184);
+
+const N_PARAMETERS: usize = SHARED_PARAMETERS.len() + RB1_PARAMETERS.len() + RB2_PARAMETERS.len();
+
+/// All parameters: the shared ones, then those of retainer bearing 1 and 2. Order is the order
+/// of the variables in modelDescription.xml.
+pub static PARAMETERS: &[ParamSpec] = &{
+    let mut all = [SHARED_PARAMETERS[0]; N_PARAMETERS];
+    let (n1, n2) = (
+        SHARED_PARAMETERS.len(),
+        SHARED_PARAMETERS.len() + RB1_PARAMETERS.len(),
+    );
+    let mut i = 0;
+    while i < N_PARAMETERS {
+        all[i] = if i < n1 {
+            SHARED_PARAMETERS[i]
+        } else if i < n2 {
+            RB1_PARAMETERS[i - n1]
+        } else {
+            RB2_PARAMETERS[i - n2]
+        };
+        i += 1;
+    }
+    all
+};
+
 /// Parameters whose value must be strictly positive (their `min` of 0 is exclusive): checked when
 /// they are set, so that an FMU's fmi2SetReal already refuses 0.
 pub static STRICTLY_POSITIVE: &[&str] = &[
@@ -244,8 +332,8 @@ pub const MAX_STEPS_PER_CALL_LIMIT: i32 = 10_000_000;
 /// Integer parameters that must be even (bending modes come in pairs, one per plane).
 pub static EVEN: &[&str] = &["modes.flexible"];
 
-/// All parameters. Order is the order of the variables in modelDescription.xml.
-pub static PARAMETERS: &[ParamSpec] = &[
+/// The parameters other than the per-bearing ones (see [`PARAMETERS`]).
+const SHARED_PARAMETERS: &[ParamSpec] = &[
     ParamSpec {
         name: "rotor.file",
         vr: 0,
@@ -367,76 +455,6 @@ pub static PARAMETERS: &[ParamSpec] = &[
         min: None,
         max: None,
         description: "machine description (JSON): per retainer bearing its deep-groove ball bearing (Table 2 data), housing and air gap, and defaults for any parameter (e.g. rotor.file, speed.initial); a file name in the FMU's resources folder or an absolute path. A parameter that is set wins over the file; rb1./rb2. parameters win over the shared ones",
-    },
-    enumeration(171, "rb1.bearing.clearanceClass", &CLEARANCE_CLASS, "value",
-        "retainer bearing 1 only: its radial clearance class (see bearing.clearanceClass); set, it and rb1.bearing.clearance win over bearing.clearance* and the machine file"),
-    real(172, "rb1.bearing.clearance", 15e-6, "m", "um", Some(0.0), None,
-        "retainer bearing 1 only: diametral clearance when its clearance class is 'value' (see bearing.clearance); set, it wins over bearing.clearance and the machine file"),
-    real(173, "rb1.bearing.damping", 250.0, "N.s/m", "", Some(0.0), None,
-        "retainer bearing 1 only: bearing damping Cb on the relative ring velocity (see bearing.damping); set, it wins over bearing.damping and the machine file"),
-    real(174, "rb1.bearing.f0", 1.5, "", "", Some(0.0), None,
-        "retainer bearing 1 only: viscous friction factor f0 of Eq. (15) (see bearing.f0); set, it wins over bearing.f0 and the machine file"),
-    real(175, "rb1.bearing.CT", 3e-4, "", "", Some(0.0), None,
-        "retainer bearing 1 only: load friction factor C_T of Eq. (16) (see bearing.CT); set, it wins over bearing.CT and the machine file"),
-    real(176, "rb1.bearing.density", 7800.0, "kg/m3", "", Some(1.0), Some(30000.0),
-        "retainer bearing 1 only: density of the rings and balls (see bearing.density); set, it wins over bearing.density and the machine file"),
-    real(177, "rb1.bearing.ringShoulderHeight", 0.0, "m", "mm", Some(0.0), None,
-        "retainer bearing 1 only: height of the inner ring's shoulders above the groove bottom (see bearing.ringShoulderHeight); set, it wins over bearing.ringShoulderHeight and the machine file"),
-    real(178, "rb1.bearing.cageMass", 0.0, "kg", "g", Some(0.0), Some(1.0),
-        "retainer bearing 1 only: cage mass (see bearing.cageMass); set, it wins over bearing.cageMass and the machine file"),
-    real(179, "rb1.support.stiffness", 3e8, "N/m", "", Some(0.0), None,
-        "retainer bearing 1 only: housing support stiffness, both directions (see support.stiffness); set, it wins over support.stiffness and the machine file"),
-    real(180, "rb1.support.damping", 5000.0, "N.s/m", "", Some(0.0), None,
-        "retainer bearing 1 only: housing support damping, both directions (see support.damping); set, it wins over support.damping and the machine file"),
-    real(181, "rb1.housing.mass", 5.0, "kg", "", Some(0.0), None,
-        "retainer bearing 1 only: housing mass, both directions (see housing.mass); set, it wins over housing.mass and the machine file"),
-    real(182, "rb1.contact.airGap", 300e-6, "m", "um", Some(0.0), None,
-        "retainer bearing 1 only: radial air gap between journal and inner ring (see contact.airGap); set, it wins over contact.airGap and the machine file"),
-    ParamSpec {
-        name: "rb1.bearing.seals",
-        vr: 183,
-        kind: Kind::Integer,
-        default: Default::Integer(0),
-        unit: "",
-        display_unit: "",
-        min: Some(0.0),
-        max: Some(2.0),
-        description: "retainer bearing 1 only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file",
-    },
-    enumeration(184, "rb2.bearing.clearanceClass", &CLEARANCE_CLASS, "value",
-        "retainer bearing 2 only: its radial clearance class (see bearing.clearanceClass); set, it and rb2.bearing.clearance win over bearing.clearance* and the machine file"),
-    real(185, "rb2.bearing.clearance", 15e-6, "m", "um", Some(0.0), None,
-        "retainer bearing 2 only: diametral clearance when its clearance class is 'value' (see bearing.clearance); set, it wins over bearing.clearance and the machine file"),
-    real(186, "rb2.bearing.damping", 250.0, "N.s/m", "", Some(0.0), None,
-        "retainer bearing 2 only: bearing damping Cb on the relative ring velocity (see bearing.damping); set, it wins over bearing.damping and the machine file"),
-    real(187, "rb2.bearing.f0", 1.5, "", "", Some(0.0), None,
-        "retainer bearing 2 only: viscous friction factor f0 of Eq. (15) (see bearing.f0); set, it wins over bearing.f0 and the machine file"),
-    real(188, "rb2.bearing.CT", 3e-4, "", "", Some(0.0), None,
-        "retainer bearing 2 only: load friction factor C_T of Eq. (16) (see bearing.CT); set, it wins over bearing.CT and the machine file"),
-    real(189, "rb2.bearing.density", 7800.0, "kg/m3", "", Some(1.0), Some(30000.0),
-        "retainer bearing 2 only: density of the rings and balls (see bearing.density); set, it wins over bearing.density and the machine file"),
-    real(190, "rb2.bearing.ringShoulderHeight", 0.0, "m", "mm", Some(0.0), None,
-        "retainer bearing 2 only: height of the inner ring's shoulders above the groove bottom (see bearing.ringShoulderHeight); set, it wins over bearing.ringShoulderHeight and the machine file"),
-    real(191, "rb2.bearing.cageMass", 0.0, "kg", "g", Some(0.0), Some(1.0),
-        "retainer bearing 2 only: cage mass (see bearing.cageMass); set, it wins over bearing.cageMass and the machine file"),
-    real(192, "rb2.support.stiffness", 3e8, "N/m", "", Some(0.0), None,
-        "retainer bearing 2 only: housing support stiffness, both directions (see support.stiffness); set, it wins over support.stiffness and the machine file"),
-    real(193, "rb2.support.damping", 5000.0, "N.s/m", "", Some(0.0), None,
-        "retainer bearing 2 only: housing support damping, both directions (see support.damping); set, it wins over support.damping and the machine file"),
-    real(194, "rb2.housing.mass", 5.0, "kg", "", Some(0.0), None,
-        "retainer bearing 2 only: housing mass, both directions (see housing.mass); set, it wins over housing.mass and the machine file"),
-    real(195, "rb2.contact.airGap", 300e-6, "m", "um", Some(0.0), None,
-        "retainer bearing 2 only: radial air gap between journal and inner ring (see contact.airGap); set, it wins over contact.airGap and the machine file"),
-    ParamSpec {
-        name: "rb2.bearing.seals",
-        vr: 196,
-        kind: Kind::Integer,
-        default: Default::Integer(0),
-        unit: "",
-        display_unit: "",
-        min: Some(0.0),
-        max: Some(2.0),
-        description: "retainer bearing 2 only: its number of rubbing seals (see bearing.seals); set, it wins over bearing.seals and the machine file",
     },
     ParamSpec {
         name: "lubricant.film",
