@@ -745,8 +745,10 @@ pub unsafe extern "C" fn fmi3DoStep(
     last_successful_time: *mut fmi3Float64,
 ) -> fmi3Status {
     guard(c, Func3::DoStep, |i| {
-        // The out arguments are written whatever the step's outcome (FMI 3.0 §4.2.1): no
-        // events, no early return; terminate after a discarded step (the model cannot go on).
+        // Once the step runs, the out arguments are written whatever its outcome: no events,
+        // no early return; terminate after a discarded step (the model cannot go on). A call the
+        // state machine refuses returns fmi3Error before this, with the outputs undefined (as
+        // FMI 3.0 leaves them on fmi3Error).
         let r = i.do_step(t, h);
         let discarded = matches!(&r, Err(e) if e.status == fmi3Status_fmi3Discard);
         unsafe {
