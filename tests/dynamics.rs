@@ -115,7 +115,7 @@ fn check_static_rest(machine: &str, extra: &[(&str, Value)]) {
     let m = Machine::load(&p, None).unwrap();
     let effective = m.apply_defaults(&p).unwrap();
     let desc = rotordrop::sim::build::load_rotor(&effective, None).unwrap();
-    let setups = m.resolve(&effective, &desc).unwrap();
+    let setups = m.resolve(&effective, &desc).unwrap().0;
     let rm = RotorModel::new(&desc, 1).unwrap();
     // Rigid-body force balance of the free–free rotor on two point supports (statically
     // determinate whatever the bending): F1 + F2 = m g, moments about RB1.

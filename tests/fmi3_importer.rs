@@ -277,6 +277,24 @@ fn the_call_sequence_follows_the_fmi3_state_machine() {
     f.init(None);
     assert_eq!(f.step(0.0, 1e-3).0, OK);
     assert!((f.get("time") - 1e-3).abs() < 1e-15);
+    // Configuration Mode: only the structural parameters are read there (a Float64 output is
+    // not: reading it would build the model before the start time is known); a start at 5 s
+    // then steps from 5 s.
+    let g = Fmu3::new();
+    assert_eq!(unsafe { lib3().fmi3EnterConfigurationMode(g.c) }, OK);
+    let (v, mut y, mut n) = (vr("rb2.rotor.y"), 0.0, 0u64);
+    assert_eq!(
+        unsafe { lib3().fmi3GetFloat64(g.c, &v, 1, &mut y, 1) },
+        ERROR
+    );
+    let vn = vr("rotor.nodeCount");
+    assert_eq!(unsafe { lib3().fmi3GetUInt64(g.c, &vn, 1, &mut n, 1) }, OK);
+    assert_eq!(unsafe { lib3().fmi3ExitConfigurationMode(g.c) }, OK);
+    let s = unsafe { lib3().fmi3EnterInitializationMode(g.c, false, 0.0, 5.0, false, 0.0) };
+    assert_eq!(s, OK);
+    assert_eq!(g.exit_init(), OK);
+    assert_eq!(g.step(5.0, 1e-4).0, OK, "{:?}", g.log.lines());
+    assert!((g.get("time") - (5.0 + 1e-4)).abs() < 1e-12);
 }
 
 #[test]

@@ -153,3 +153,54 @@ fn the_paper_drop_is_the_same_with_its_machine_file_given_explicitly() {
         "no contact yet"
     );
 }
+
+#[test]
+fn an_importer_that_writes_every_start_value_changes_nothing() {
+    // Some masters set every parameter to its start value before initialization: the machine
+    // file must still decide (set means set to another value).
+    let xml = common::model_description();
+    let f = Fmu::new("all-starts");
+    assert_eq!(f.set_string("machine.file", "machine_testrig.json"), OK);
+    let mut n = 0;
+    for chunk in xml.split("<ScalarVariable name=\"").skip(1) {
+        let head = chunk.split("</ScalarVariable>").next().unwrap();
+        let name = head.split('"').next().unwrap();
+        if !head.contains("causality=\"parameter\"") || !head.contains("<Real") {
+            continue;
+        }
+        let start = head
+            .split("start=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap();
+        assert_eq!(f.set_real(name, start.parse().unwrap()), OK, "{name}");
+        n += 1;
+    }
+    assert!(n > 60, "only {n} Real parameters");
+    assert_eq!(f.setup(0.0, None), OK);
+    assert_eq!(f.enter_init(), OK);
+    assert_eq!(f.exit_init(), OK, "{:?}", f.log.lines());
+    assert_eq!(f.real("rb1.housing.stiffnessY"), 2.0e8);
+    assert_eq!(f.real("rb1.contact.airGapInUse"), 250e-6);
+}
+
+#[test]
+fn a_set_air_gap_on_the_paper_machine_runs_with_a_warning() {
+    // The air-gap studies of before machine files keep working: contact.airGap = 250 um on the
+    // paper's rotor (journal 74.4 mm, bore 75 mm) logs a warning at initialization and runs.
+    let f = Fmu::new("gap");
+    assert_eq!(f.set_real("contact.airGap", 250e-6), OK);
+    f.init(None);
+    assert!(
+        f.log
+            .lines()
+            .iter()
+            .any(|l| l.status == common::WARNING && l.message.contains("set parameter")),
+        "{:?}",
+        f.log.lines()
+    );
+    assert_eq!(f.step(0.0, 1e-3), OK);
+    assert_eq!(f.real("rb2.contact.airGapInUse"), 250e-6);
+}

@@ -88,6 +88,7 @@ ORBIT_OUTPUTS = [
 CALCULATED = ["rotor.mass", "rotor.Ip", "rotor.Id", "rotor.freeFree.f1", "rotor.freeFree.f2",
               "rotor.freeFree.f3", "rotor.freeFree.f4", "modes.highestFrequency"]
 INERTIA_SCALE = "innerRing.inertiaScale"  # pseudo-parameter, see the module docstring
+GAP_IN_USE = "rb2.contact.airGapInUse"  # the calculated air gap of RB2 (machine file or parameters)
 COMBINED_INERTIA = [f"{b}.innerRing.combinedInertia" for b in BEARINGS]
 INERTIA_OVERRIDE = [f"{b}.innerRing.inertia" for b in BEARINGS]
 
@@ -323,8 +324,15 @@ def run_case(fmu_path, case, stop_time=0.1, output_interval=1e-4):
     error); never raises (the error goes in the row)."""
     row = dict(case)
     try:
-        r = runner(fmu_path).run(case, stop_time=stop_time, output_interval=output_interval)
-        row.update(orbit_metrics(r, gap=float(case.get("contact.airGap", 300e-6))))
+        fmu = runner(fmu_path)
+        r = fmu.run(case, stop_time=stop_time, output_interval=output_interval)
+        # the air gap in use at RB2: the case's, else its machine's (machine.file)
+        if "contact.airGap" in case:
+            gap = float(case["contact.airGap"])
+        else:
+            base = {k: v for k, v in case.items() if k != INERTIA_SCALE}
+            gap = fmu.calculated(base, names=[GAP_IN_USE])[GAP_IN_USE]
+        row.update(orbit_metrics(r, gap=gap))
         row.update(severity_metrics(r))
         row["error"] = ""
     except Exception as e:  # a failed case is a row with its error

@@ -745,22 +745,23 @@ pub unsafe extern "C" fn fmi3DoStep(
     last_successful_time: *mut fmi3Float64,
 ) -> fmi3Status {
     guard(c, Func3::DoStep, |i| {
-        // Once the step runs, the out arguments are written whatever its outcome: no events,
-        // no early return; terminate after a discarded step (the model cannot go on). A call the
-        // state machine refuses returns fmi3Error before this, with the outputs undefined (as
-        // FMI 3.0 leaves them on fmi3Error).
+        // The out arguments are checked before the step and written after it whatever its
+        // outcome: no events, no early return; terminate after a discarded step (the model
+        // cannot go on). A call the state machine refuses returns fmi3Error before this, with
+        // the outputs undefined (as FMI 3.0 leaves them on fmi3Error).
+        let (e, term, early, last) = unsafe {
+            (
+                out(event_handling_needed, "eventHandlingNeeded")?,
+                out(terminate, "terminateSimulation")?,
+                out(early_return, "earlyReturn")?,
+                out(last_successful_time, "lastSuccessfulTime")?,
+            )
+        };
         let r = i.do_step(t, h);
-        let discarded = matches!(&r, Err(e) if e.status == fmi3Status_fmi3Discard);
-        unsafe {
-            put(event_handling_needed, "eventHandlingNeeded", false)?;
-            put(terminate, "terminateSimulation", discarded)?;
-            put(early_return, "earlyReturn", false)?;
-            put(
-                last_successful_time,
-                "lastSuccessfulTime",
-                i.values.last_successful_time,
-            )?;
-        }
+        *e = false;
+        *term = matches!(&r, Err(err) if err.status == fmi3Status_fmi3Discard);
+        *early = false;
+        *last = i.values.last_successful_time;
         r
     })
 }

@@ -384,6 +384,12 @@ impl Instance {
                 )));
             }
         }
+        // A model built before (FMI 3 lets outputs be read in Configuration Mode) was built for
+        // another start time or tolerance: build it again for these.
+        if start.to_bits() != self.values.start_time.to_bits() || tolerance != self.values.tolerance
+        {
+            self.invalidate_model();
+        }
         self.values.start_time = start;
         self.values.stop_time = stop;
         self.values.tolerance = tolerance;

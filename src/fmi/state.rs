@@ -199,8 +199,9 @@ macro_rules! fmi3_functions {
     };
 }
 
-/// Getters: once initialization has begun (and structural parameters in Configuration Mode).
-const GET3: u8 = CONF | INIT | DONE | FAIL | TERM | ERR;
+/// Getters: once initialization has begun; in Configuration Mode only the structural
+/// parameters (`fmi3GetUInt64`).
+const GET3: u8 = INIT | DONE | FAIL | TERM | ERR;
 /// Setters: before and during initialization, inputs at communication points, structural
 /// parameters in Configuration Mode (the variable's causality is checked by the instance).
 const SET3: u8 = INST | CONF | INIT | DONE;
@@ -221,7 +222,7 @@ fmi3_functions! {
     GetInt32 = "fmi3GetInt32", GET3;
     GetUInt32 = "fmi3GetUInt32", GET3;
     GetInt64 = "fmi3GetInt64", GET3;
-    GetUInt64 = "fmi3GetUInt64", GET3;
+    GetUInt64 = "fmi3GetUInt64", GET3 | CONF;
     GetBoolean = "fmi3GetBoolean", GET3;
     GetString = "fmi3GetString", GET3;
     GetBinary = "fmi3GetBinary", GET3;
@@ -240,8 +241,8 @@ fmi3_functions! {
     SetString = "fmi3SetString", SET3;
     SetBinary = "fmi3SetBinary", SET3;
     SetClock = "fmi3SetClock", ANY;
-    GetNumberOfVariableDependencies = "fmi3GetNumberOfVariableDependencies", INIT | DONE | FAIL | TERM | ERR;
-    GetVariableDependencies = "fmi3GetVariableDependencies", INIT | DONE | FAIL | TERM | ERR;
+    GetNumberOfVariableDependencies = "fmi3GetNumberOfVariableDependencies", ANY;
+    GetVariableDependencies = "fmi3GetVariableDependencies", ANY;
     GetFMUState = "fmi3GetFMUState", ANY;
     SetFMUState = "fmi3SetFMUState", ANY;
     FreeFMUState = "fmi3FreeFMUState", ANY;

@@ -176,7 +176,7 @@ pub fn calculated_parameters(
     let (machine, params) = machine_and_params(params, resource_dir)?;
     let params = &params;
     let desc = load_rotor(params, resource_dir)?;
-    let setups = machine.resolve(params, &desc)?;
+    let (setups, _) = machine.resolve(params, &desc)?;
     let model = RotorModel::new(&desc, 1).map_err(|e| SimError::Rotor(e.to_string()))?;
     let modes = PlaneModes::solve(&model).map_err(|e| SimError::Rotor(e.to_string()))?;
     let kept = ModalRotor::new(&model, &modes, flexible_count(params)?)
@@ -278,7 +278,8 @@ pub fn build(params: &ParamValues, resource_dir: Option<&Path>) -> Result<Built,
     let flexible = flexible_count(params)?;
     let modal = ModalRotor::new(&rotor_model, &modes, flexible)
         .map_err(|e| SimError::Model(e.to_string()))?;
-    let setups = machine.resolve(params, &desc)?;
+    let (setups, machine_warnings) = machine.resolve(params, &desc)?;
+    warnings.extend(machine_warnings);
     let ball_bearings = ball_bearings(params, &setups)?;
     let calculated = calculated(&rotor_model, &modes, &modal, &ball_bearings, &setups);
     let st = rotor_model.stations;

@@ -41,7 +41,7 @@ use std::path::Path;
 use serde_json::{Map, Value};
 
 use super::model::Housing;
-use super::vars::ParamValues;
+use super::vars::{ParamValues, Value as P};
 use super::SimError;
 use crate::physics::bearing::{BallBearingSpec, ClearanceClass};
 use crate::rotor::description::{parse_json, read_limited, Obj, RotorDescription};
@@ -155,6 +155,12 @@ impl Machine {
     pub fn apply_defaults(&self, params: &ParamValues) -> Result<ParamValues, SimError> {
         let mut p = params.clone();
         for (key, value) in &self.defaults {
+            if key.starts_with("rb1.") || key.starts_with("rb2.") {
+                return Err(SimError::Model(format!(
+                    "machine file '{}': defaults.{key}: a bearing's own data goes in its 'rb1'/'rb2' object, not in defaults",
+                    self.name
+                )));
+            }
             if key == "machine.file" {
                 return Err(SimError::Model(format!(
                     "machine file '{}': defaults.machine.file: a machine cannot name another machine",
@@ -170,13 +176,19 @@ impl Machine {
 
     /// Both bearings as the model builds them: the file's data with the parameters on top (see
     /// the module documentation), checked against themselves and against the rotor's journals.
+    ///
+    /// The warnings: a journal that does not match bore − 2·air gap when the air gap comes from
+    /// a set parameter rather than the file (the model takes the journal radius from bore/2 −
+    /// air gap, Eq. 22, as before machine files, so that a parameter study of the air gap keeps
+    /// working).
     pub fn resolve(
         &self,
         params: &ParamValues,
         rotor: &RotorDescription,
-    ) -> Result<[BearingSetup; 2], SimError> {
+    ) -> Result<([BearingSetup; 2], Vec<String>), SimError> {
         let stations = [rotor.stations.rb1, rotor.stations.rb2];
-        let setup = |k: usize| -> Result<BearingSetup, SimError> {
+        let mut warnings = Vec::new();
+        let mut setup = |k: usize| -> Result<BearingSetup, SimError> {
             let e = &self.bearings[k];
             let rb = format!("rb{}", k + 1);
             let real = |shared: &str, file: Option<f64>| pick(params, &rb, shared, file);
@@ -201,15 +213,48 @@ impl Machine {
                 damping: axes("support.damping", e.housing_damping),
             };
             let air_gap = real("contact.airGap", e.air_gap);
+            // The values the file gave (or the parameters), within the parameters' ranges.
+            let reals = [
+                ("bearing.damping", spec.damping),
+                ("bearing.f0", spec.f0),
+                ("bearing.CT", spec.c_t),
+                ("bearing.density", spec.density),
+                ("bearing.ringShoulderHeight", spec.shoulder_height),
+                ("bearing.cageMass", spec.cage_mass),
+                ("contact.airGap", air_gap),
+            ];
+            let per_axis = [
+                ("housing.mass", housing.mass),
+                ("support.stiffness", housing.stiffness),
+                ("support.damping", housing.damping),
+            ];
+            let mut scratch = ParamValues::default();
+            let each = reals
+                .iter()
+                .copied()
+                .chain(per_axis.iter().flat_map(|&(n, v)| v.map(|x| (n, x))));
+            for (name, x) in each {
+                scratch.set(name, P::Real(x)).map_err(|e| {
+                    SimError::Model(format!(
+                        "machine: {rb}: {e} (from the machine file '{}' or {rb}.{name})",
+                        self.name
+                    ))
+                })?;
+            }
             let setup = BearingSetup {
                 spec,
                 housing,
                 air_gap,
             };
-            check_bearing(&setup, k, rotor, stations[k])?;
+            let gap_set =
+                params.is_set(&format!("{rb}.contact.airGap")) || params.is_set("contact.airGap");
+            if let Some(w) = check_bearing(&setup, k, rotor, stations[k], gap_set)? {
+                warnings.push(w);
+            }
             Ok(setup)
         };
-        Ok([setup(0)?, setup(1)?])
+        let setups = [setup(0)?, setup(1)?];
+        Ok((setups, warnings))
     }
 }
 
@@ -334,11 +379,11 @@ fn bearing_entry(rb: &mut Obj, base: BallBearingSpec) -> Result<BearingEntry, Ro
     if let Some(x) = b.opt_number("outer_conformity")? {
         spec.outer_conformity = x;
     }
-    if let Some(x) = b.opt_number("youngs_modulus")? {
-        spec.youngs_modulus = x;
+    if b.get("youngs_modulus").is_some() {
+        spec.youngs_modulus = b.bounded("youngs_modulus", 1e9, 1e13)?;
     }
-    if let Some(x) = b.opt_number("poisson_ratio")? {
-        spec.poisson_ratio = x;
+    if b.get("poisson_ratio").is_some() {
+        spec.poisson_ratio = b.bounded("poisson_ratio", 0.0, 0.49)?;
     }
     let value = b.opt_number("clearance")?;
     let class = b.opt_string("clearance_class")?;
@@ -417,12 +462,15 @@ fn bearing_entry(rb: &mut Obj, base: BallBearingSpec) -> Result<BearingEntry, Ro
 
 /// The checks of one bearing (`k` = 0, 1) against itself and the rotor's journal at `station`.
 #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail the checks
+/// The checks of one bearing; the journal check is a warning (returned) instead of an error
+/// when the air gap comes from a set parameter (`gap_set`).
 fn check_bearing(
     b: &BearingSetup,
     k: usize,
     rotor: &RotorDescription,
     station: f64,
-) -> Result<(), SimError> {
+    gap_set: bool,
+) -> Result<Option<String>, SimError> {
     let rb = format!("retainer bearing {} (rb{})", k + 1, k + 1);
     let s = &b.spec;
     let mm = |x: f64| format!("{:.3} mm", x * 1e3);
@@ -482,22 +530,34 @@ fn check_bearing(
         .any(|&dj| (dj - want).abs() <= JOURNAL_TOLERANCE)
     {
         let found: Vec<String> = seats.iter().map(|&x| mm(x)).collect();
-        return fail(format!(
+        let message = format!(
             "the rotor file's journal at {station:?} m has diameter {} (the sections there), but bore {} − 2 × air gap {} = {}; they must agree within {} (the air gap is the bore's radius less the journal's, Eq. 22)",
             found.join(" / "),
             mm(bore),
             mm(b.air_gap),
             mm(want),
             mm(JOURNAL_TOLERANCE)
-        ));
+        );
+        if gap_set {
+            return Ok(Some(format!(
+                "machine: {rb}: {message}. The air gap is a set parameter: the model runs with the journal radius bore/2 - air gap, not the rotor file's"
+            )));
+        }
+        return fail(message);
     }
-    Ok(())
+    Ok(None)
 }
 
-/// The outer diameters of the shaft at position `z`: of the section it lies in, or of both
-/// sections when it is where one ends and the next starts (within 1 µm).
+/// The outer diameters of the rotor at position `z`: of the shaft section it lies in, or of both
+/// sections when it is where one ends and the next starts (within 1 µm), and of any layer (a
+/// journal sleeve) over it.
 pub fn journal_diameters(rotor: &RotorDescription, z: f64) -> Vec<f64> {
-    let mut out = Vec::new();
+    let mut out: Vec<f64> = rotor
+        .layers
+        .iter()
+        .filter(|l| z >= l.start - 1e-6 && z <= l.end + 1e-6)
+        .map(|l| l.outer_diameter)
+        .collect();
     let mut start = 0.0;
     for s in &rotor.shaft {
         let end = start + s.length;

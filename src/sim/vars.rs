@@ -1068,6 +1068,20 @@ pub struct ParamValues {
     explicit: Vec<bool>,
 }
 
+/// A parameter's default as a value.
+fn default_value(p: &ParamSpec) -> Value {
+    match (p.default, p.kind) {
+        (Default::Real(v), _) => Value::Real(v),
+        (Default::Integer(v), _) => Value::Integer(v),
+        (Default::Boolean(v), _) => Value::Boolean(v),
+        (Default::String(v), _) => Value::String(v.to_string()),
+        (Default::Enum(item), Kind::Enum(ty)) => {
+            Value::Integer(ty.index_of(item).expect("default enumeration item exists"))
+        }
+        (Default::Enum(_), _) => unreachable!("enumeration default on a non-enumeration"),
+    }
+}
+
 /// RotorDrop's parameters at their defaults.
 impl std::default::Default for ParamValues {
     fn default() -> Self {
@@ -1078,20 +1092,7 @@ impl std::default::Default for ParamValues {
 impl ParamValues {
     /// The parameters of `vocab` at their defaults.
     pub fn new(vocab: &'static Vocabulary) -> Self {
-        let values: Vec<Value> = vocab
-            .parameters
-            .iter()
-            .map(|p| match (p.default, p.kind) {
-                (Default::Real(v), _) => Value::Real(v),
-                (Default::Integer(v), _) => Value::Integer(v),
-                (Default::Boolean(v), _) => Value::Boolean(v),
-                (Default::String(v), _) => Value::String(v.to_string()),
-                (Default::Enum(item), Kind::Enum(ty)) => {
-                    Value::Integer(ty.index_of(item).expect("default enumeration item exists"))
-                }
-                (Default::Enum(_), _) => unreachable!("enumeration default on a non-enumeration"),
-            })
-            .collect();
+        let values: Vec<Value> = vocab.parameters.iter().map(default_value).collect();
         let explicit = vec![false; values.len()];
         Self {
             vocab,
@@ -1111,8 +1112,13 @@ impl ParamValues {
     }
 
     /// Was parameter `name` set (rather than left at its default)?
+    ///
+    /// "Set" means set to a value other than its default (start value): an importer that writes
+    /// every parameter's start value (some do, before initialization) changes nothing, and the
+    /// machine file still decides what the user did not change.
     pub fn is_set(&self, name: &str) -> bool {
-        self.explicit[self.index(name)]
+        let i = self.index(name);
+        self.explicit[i] && self.values[i] != default_value(&self.vocab.parameters[i])
     }
 
     /// Marks parameter `index` as set or as at its default (a restored FMU state).
@@ -1124,7 +1130,7 @@ impl ParamValues {
     /// machine file's defaults: an importer's value wins, and a later machine may change it).
     pub fn set_default(&mut self, name: &str, value: &serde_json::Value) -> Result<(), ParamError> {
         let i = self.spec(name)?.0;
-        if self.explicit[i] {
+        if self.is_set(name) {
             return Ok(());
         }
         self.set_json(name, value)?;

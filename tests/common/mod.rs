@@ -15,6 +15,7 @@ pub use log::*;
 
 pub const OK: fmi2Status = fmi2Status_fmi2OK;
 pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+pub const WARNING: fmi2Status = fmi2Status_fmi2Warning;
 pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
 pub fn root() -> PathBuf {

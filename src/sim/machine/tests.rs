@@ -22,6 +22,7 @@ fn paper() -> [BearingSetup; 2] {
     built_in("machine_paper.json")
         .resolve(&ParamValues::default(), &rotor("rotor_default.json"))
         .unwrap()
+        .0
 }
 
 /// The paper's machine file with `edit` applied to its JSON.
@@ -56,24 +57,28 @@ fn the_paper_machine_is_table_2_and_the_paper_housings_to_the_bit() {
 fn a_set_parameter_wins_over_the_file_and_an_rb_parameter_over_the_shared_one() {
     let m = built_in("machine_testrig.json");
     let r = rotor("rotor_testrig.json");
-    let base = m.resolve(&ParamValues::default(), &r).unwrap();
+    let base = m.resolve(&ParamValues::default(), &r).unwrap().0;
     // The file's values when nothing is set: unequal housings, per-axis stiffness.
     assert_eq!(base[0].housing.stiffness, [1.5e8, 2.0e8]);
     assert_eq!(base[1].housing.damping, [6000.0, 8000.0]);
     assert_eq!(base[1].spec.damping, 300.0);
-    // Set to its default value, the shared parameter still wins (set, not changed).
+    // Set to its default value, a parameter changes nothing (an importer that writes every
+    // start value must not replace the machine file); set to another value, it wins for both.
     let mut p = ParamValues::default();
     p.set("bearing.damping", P::Real(250.0)).unwrap();
-    let s = m.resolve(&p, &r).unwrap();
-    assert_eq!((s[0].spec.damping, s[1].spec.damping), (250.0, 250.0));
+    let s = m.resolve(&p, &r).unwrap().0;
+    assert_eq!((s[0].spec.damping, s[1].spec.damping), (200.0, 300.0));
+    p.set("bearing.damping", P::Real(260.0)).unwrap();
+    let s = m.resolve(&p, &r).unwrap().0;
+    assert_eq!((s[0].spec.damping, s[1].spec.damping), (260.0, 260.0));
     // rb2's own parameter wins over the shared one, for rb2 only.
     p.set("rb2.bearing.damping", P::Real(400.0)).unwrap();
-    let s = m.resolve(&p, &r).unwrap();
-    assert_eq!((s[0].spec.damping, s[1].spec.damping), (250.0, 400.0));
+    let s = m.resolve(&p, &r).unwrap().0;
+    assert_eq!((s[0].spec.damping, s[1].spec.damping), (260.0, 400.0));
     // support.stiffness sets both directions of both housings.
     p.set("support.stiffness", P::Real(1e9)).unwrap();
     p.set("rb1.housing.mass", P::Real(2.0)).unwrap();
-    let s = m.resolve(&p, &r).unwrap();
+    let s = m.resolve(&p, &r).unwrap().0;
     assert_eq!(s[0].housing.stiffness, [1e9, 1e9]);
     assert_eq!(s[1].housing.stiffness, [1e9, 1e9]);
     assert_eq!((s[0].housing.mass, s[1].housing.mass), ([2.0; 2], [8.0; 2]));
@@ -84,7 +89,7 @@ fn a_set_parameter_wins_over_the_file_and_an_rb_parameter_over_the_shared_one() 
     assert_eq!(base[1].spec.diametral_clearance, 20e-6);
     let mut p = ParamValues::default();
     p.set("bearing.clearance", P::Real(5e-6)).unwrap();
-    let s = m.resolve(&p, &r).unwrap();
+    let s = m.resolve(&p, &r).unwrap().0;
     assert_eq!(
         (s[0].spec.diametral_clearance, s[1].spec.diametral_clearance),
         (5e-6, 5e-6)
@@ -178,7 +183,7 @@ fn every_inconsistency_is_an_error_naming_both_sides() {
 #[test]
 fn the_example_bearings_have_the_hand_k_tot_and_stribeck_load_share() {
     let m = built_in("machine_testrig.json");
-    let s = m
+    let (s, _) = m
         .resolve(&ParamValues::default(), &rotor("rotor_testrig.json"))
         .unwrap();
     // K_tot by Eqs. (5)-(10) written out again with each bearing's own data (E = 208 GPa,
@@ -242,4 +247,62 @@ fn a_machine_cannot_name_another_and_a_missing_file_names_the_parameter() {
         e.contains("machine.file") && e.contains("no_such_machine.json"),
         "{e}"
     );
+}
+
+#[test]
+fn file_values_stay_within_the_parameters_ranges_and_rb_defaults_are_refused() {
+    for (edit, needle) in [
+        (
+            Box::new(|v: &mut serde_json::Value| {
+                v["rb1"]["bearing"]["cage_mass"] = serde_json::json!(80.0)
+            }) as Box<dyn FnOnce(&mut serde_json::Value)>,
+            "bearing.cageMass",
+        ),
+        (
+            Box::new(|v: &mut serde_json::Value| {
+                v["rb2"]["bearing"]["density"] = serde_json::json!(0.01)
+            }),
+            "bearing.density",
+        ),
+        (
+            Box::new(|v: &mut serde_json::Value| {
+                v["rb1"]["housing"]["mass"] = serde_json::json!([5.0, 0.0])
+            }),
+            "housing.mass",
+        ),
+    ] {
+        let e = resolve_err(edited(edit).unwrap());
+        assert!(e.contains(needle) && e.contains("machine file"), "{e}");
+    }
+    let e = edited(|v| v["rb1"]["bearing"]["youngs_modulus"] = serde_json::json!(1e3))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("rb1.bearing.youngs_modulus"), "{e}");
+    let bad = edited(|v| v["defaults"] = serde_json::json!({"rb1.housing.mass": 50.0})).unwrap();
+    let e = bad
+        .apply_defaults(&ParamValues::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("defaults.rb1.housing.mass") && e.contains("'rb1'"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_set_air_gap_that_misses_the_journal_is_a_warning_not_an_error() {
+    // A study of the air gap (contact.airGap set) keeps running on the paper's rotor: the
+    // journal radius is bore/2 - gap (Eq. 22) as before machine files; the warning says so.
+    let mut p = ParamValues::default();
+    p.set("contact.airGap", P::Real(250e-6)).unwrap();
+    let (s, w) = built_in("machine_paper.json")
+        .resolve(&p, &rotor("rotor_default.json"))
+        .unwrap();
+    assert_eq!((s[0].air_gap, s[1].air_gap), (250e-6, 250e-6));
+    assert_eq!(w.len(), 2, "{w:?}");
+    assert!(
+        w[0].contains("74.400 mm") && w[0].contains("74.500 mm") && w[0].contains("set parameter"),
+        "{w:?}"
+    );
+    // From the file, the same mismatch is an error (every_inconsistency_... above).
 }
