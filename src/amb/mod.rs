@@ -32,7 +32,7 @@
 
 pub mod vars;
 
-use crate::sim::vars::{ParamValues, Value};
+use crate::sim::vars::ParamValues;
 
 /// Channels in the order amb1 x, amb1 y, amb2 x, amb2 y.
 pub const CHANNELS: usize = 4;
@@ -540,22 +540,6 @@ impl Controller {
         self.power_fail_input = power_fail_input;
         self.sensors = sensors;
         Ok(())
-    }
-
-    /// Sets a parameter value of a controller's parameter set by name (a convenience for tests
-    /// and the native runner).
-    pub fn with(mut params: ParamValues, name: &str, value: f64) -> Result<ParamValues, String> {
-        let v = match params.vocabulary().parameters[params
-            .vocabulary()
-            .param_index(name)
-            .ok_or_else(|| format!("unknown parameter '{name}'"))?]
-        .kind
-        {
-            crate::sim::vars::Kind::Integer => Value::Integer(value as i32),
-            _ => Value::Real(value),
-        };
-        params.set(name, v).map_err(|e| e.0)?;
-        Ok(params)
     }
 }
 

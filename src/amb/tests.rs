@@ -4,10 +4,17 @@
 
 use super::*;
 
+/// The controller's parameters with `pairs` set (an Integer parameter from its f64).
 fn params(pairs: &[(&str, f64)]) -> ParamValues {
+    use crate::sim::vars::{Kind, Value};
     let mut p = ParamValues::new(&vars::VOCABULARY);
     for &(name, x) in pairs {
-        p = Controller::with(p, name, x).unwrap();
+        let i = vars::VOCABULARY.param_index(name).unwrap();
+        let v = match vars::PARAMETERS[i].kind {
+            Kind::Integer => Value::Integer(x as i32),
+            _ => Value::Real(x),
+        };
+        p.set(name, v).unwrap();
     }
     p
 }

@@ -77,8 +77,6 @@ pub static CALCULATED: &[CalculatedSpec] = &[
 
 /// Index of each input in [`INPUTS`].
 pub mod input {
-    pub const AMB1_X: usize = 0;
-    pub const AMB2_Y: usize = 3;
     pub const POWER_FAIL: usize = 4;
 }
 
@@ -116,47 +114,46 @@ pub mod output {
     pub const FAILED: usize = 9;
 }
 
-const fn out(
-    vr: u32,
-    name: &'static str,
-    unit: &'static str,
-    description: &'static str,
-) -> OutputSpec {
+/// A force output [N, shown in kN].
+const fn force(vr: u32, name: &'static str, description: &'static str) -> OutputSpec {
     OutputSpec {
         name,
         vr,
         boolean: false,
-        unit,
-        display_unit: if unit.len() == 1 && unit.as_bytes()[0] == b'N' {
-            "kN"
-        } else {
-            ""
-        },
+        unit: "N",
+        display_unit: "kN",
         description,
+    }
+}
+
+/// A control-current output [A].
+const fn current(vr: u32, name: &'static str, description: &'static str) -> OutputSpec {
+    OutputSpec {
+        unit: "A",
+        display_unit: "",
+        ..force(vr, name, description)
     }
 }
 
 /// Forces in the order amb1 x, amb1 y, amb2 x, amb2 y (RotorDrop's inputs of the same names),
 /// then the control currents in that order, then the two flags.
 pub static OUTPUTS: &[OutputSpec] = &[
-    out(
+    force(
         23,
         "amb1.Fx",
-        "N",
         "AMB1 force on the rotor along X, held over the sample period",
     ),
-    out(24, "amb1.Fy", "N", "AMB1 force on the rotor along Y (up)"),
-    out(25, "amb2.Fx", "N", "AMB2 force on the rotor along X"),
-    out(26, "amb2.Fy", "N", "AMB2 force on the rotor along Y (up)"),
-    out(
+    force(24, "amb1.Fy", "AMB1 force on the rotor along Y (up)"),
+    force(25, "amb2.Fx", "AMB2 force on the rotor along X"),
+    force(26, "amb2.Fy", "AMB2 force on the rotor along Y (up)"),
+    current(
         27,
         "amb1.ix",
-        "A",
         "AMB1 control current along X (on top of the bias current)",
     ),
-    out(28, "amb1.iy", "A", "AMB1 control current along Y"),
-    out(29, "amb2.ix", "A", "AMB2 control current along X"),
-    out(30, "amb2.iy", "A", "AMB2 control current along Y"),
+    current(28, "amb1.iy", "AMB1 control current along Y"),
+    current(29, "amb2.ix", "AMB2 control current along X"),
+    current(30, "amb2.iy", "AMB2 control current along Y"),
     OutputSpec {
         name: "saturated",
         vr: 31,
